@@ -1,0 +1,38 @@
+//! Runtime of [constrained-statics]: the [`ConstrainedStatics`] trait that every derived robot
+//! implements, the [`FrameId`] and [`Wrench`] types, and allocation-free solvers built on
+//! [nalgebra] for the questions of constrained statics.
+//!
+//! # Conventions
+//!
+//! Coordinates `q ∈ Rⁿ` are the joint coordinates in the robot's `JOINT_NAMES` order (radians for
+//! revolute joints, metres for prismatic ones). The potential `V(q)` is gravitational, the gravity
+//! torque is `g(q) = ∂V/∂q`, holonomic constraints are `φ(q) = 0` with Jacobian `J_φ = ∂φ/∂q` and
+//! multipliers `λ`. The actuator torques that hold the robot in equilibrium are
+//!
+//! ```text
+//! τ_a = g(q) + Σᵢ Jᵢ(q)ᵀ wᵢ + J_φ(q)ᵀ λ
+//! ```
+//!
+//! where each wrench `wᵢ = [f; m]` is the wrench **exerted by the robot on its environment** at a
+//! frame origin, in world axes. For a load applied *to* the robot, build it with
+//! [`Wrench::applied_to_robot`], which flips the sign for you.
+//!
+//! Frame Jacobians are `6 × n`: rows 0–2 the linear velocity of the frame origin, rows 3–5 the
+//! angular velocity, both in world axes.
+//!
+//! This crate is `no_std` when its default `std` feature is off (enable `libm` then).
+//!
+//! [constrained-statics]: https://docs.rs/constrained-statics
+#![cfg_attr(not(feature = "std"), no_std)]
+#![warn(missing_docs)]
+
+pub use nalgebra;
+
+mod frame;
+pub mod math;
+mod robot;
+mod wrench;
+
+pub use frame::FrameId;
+pub use robot::ConstrainedStatics;
+pub use wrench::Wrench;

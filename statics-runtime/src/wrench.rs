@@ -1,0 +1,85 @@
+//! Wrenches (force and moment pairs) and their sign convention.
+
+use nalgebra::{SVector, Vector3};
+
+/// A wrench `[force; moment]` at a frame origin, in world axes, **exerted by the robot on its
+/// environment** (the convention of `τ_a = g + Jᵀ w + J_φᵀ λ`).
+///
+/// A robot pushing down on a table with 20 N exerts `force = (0, 0, -20)`. A payload hanging from
+/// the tool is a load applied *to* the robot; build it with [`Wrench::applied_to_robot`], which
+/// stores the opposite wrench, so the formula stays the same.
+///
+/// ```
+/// use statics_runtime::Wrench;
+/// use nalgebra::Vector3;
+/// let push = Wrench::exerted_by_robot(Vector3::new(0.0, -20.0, 0.0), Vector3::zeros());
+/// let load = Wrench::applied_to_robot(Vector3::new(0.0, 20.0, 0.0), Vector3::zeros());
+/// assert_eq!(push, load);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Wrench {
+    /// Force exerted by the robot, newtons, world axes.
+    pub force: Vector3<f64>,
+    /// Moment exerted by the robot about the frame origin, newton-metres, world axes.
+    pub moment: Vector3<f64>,
+}
+
+impl Wrench {
+    /// No force, no moment.
+    pub fn zero() -> Self {
+        Wrench {
+            force: Vector3::zeros(),
+            moment: Vector3::zeros(),
+        }
+    }
+
+    /// A wrench the robot exerts on its environment (the library's convention).
+    pub fn exerted_by_robot(force: Vector3<f64>, moment: Vector3<f64>) -> Self {
+        Wrench { force, moment }
+    }
+
+    /// A pure force the robot exerts on its environment.
+    pub fn force(force: Vector3<f64>) -> Self {
+        Wrench::exerted_by_robot(force, Vector3::zeros())
+    }
+
+    /// A wrench the environment applies to the robot (a payload, a push): stored negated, since
+    /// the robot then exerts the opposite wrench.
+    pub fn applied_to_robot(force: Vector3<f64>, moment: Vector3<f64>) -> Self {
+        Wrench {
+            force: -force,
+            moment: -moment,
+        }
+    }
+
+    /// The six components `[fx, fy, fz, mx, my, mz]`, the order of a frame Jacobian's rows.
+    pub fn to_vector(&self) -> SVector<f64, 6> {
+        SVector::<f64, 6>::new(
+            self.force.x,
+            self.force.y,
+            self.force.z,
+            self.moment.x,
+            self.moment.y,
+            self.moment.z,
+        )
+    }
+
+    /// Builds a wrench from `[fx, fy, fz, mx, my, mz]` in the robot-exerts convention.
+    pub fn from_vector(v: &SVector<f64, 6>) -> Self {
+        Wrench {
+            force: Vector3::new(v[0], v[1], v[2]),
+            moment: Vector3::new(v[3], v[4], v[5]),
+        }
+    }
+
+    /// `true` when every component is finite.
+    pub fn is_finite(&self) -> bool {
+        self.force.iter().chain(self.moment.iter()).all(|x| x.is_finite())
+    }
+}
+
+impl Default for Wrench {
+    fn default() -> Self {
+        Wrench::zero()
+    }
+}
