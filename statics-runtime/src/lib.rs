@@ -31,8 +31,10 @@ pub use nalgebra;
 mod frame;
 pub mod math;
 mod robot;
+pub mod solve;
 mod wrench;
 
 pub use frame::FrameId;
 pub use robot::ConstrainedStatics;
+pub use solve::SolveError;
 pub use wrench::Wrench;

@@ -1,0 +1,220 @@
+//! Constrained static equilibrium: Newton's method on `(q, λ)`.
+//!
+//! Given actuator torques `τ_a` and wrenches `w`, find `q` and `λ` with
+//!
+//! ```text
+//! r(q, λ) = τ_a − g(q) − Σ Jᵢ(q)ᵀ wᵢ − J_φ(q)ᵀ λ = 0,      φ(q) = 0.
+//! ```
+//!
+//! Each iteration takes the exact Newton step (Jacobian
+//! `[−(∂g/∂q + ∂ΣJᵀw/∂q + Σλᵢ∇²φᵢ), −J_φᵀ; J_φ, 0]`, from the robot's generated functions),
+//! solved by the nullspace method of [`kkt_step`]; scales it so `‖δq‖∞ ≤ max_step`; and
+//! backtracks (halving, Armijo condition `‖F(x + αδ)‖ ≤ (1 − 10⁻⁴α)‖F(x)‖`) on the residual norm
+//! `‖F‖ = (‖r‖² + ‖φ‖²)^{1/2}`. With `K = 0` this is plain gravity balance `τ_a = g(q) + ΣJᵀw`.
+
+use super::error::SolveError;
+use super::kkt::kkt_step;
+use super::num::{check_eval, check_input, check_wrenches, finite, norm_inf, sqrt};
+use crate::{ConstrainedStatics, Wrench};
+use nalgebra::SVector;
+
+/// Options of [`equilibrium`] (and its defaults).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EquilibriumOptions {
+    /// Newton iteration budget (default 50).
+    pub max_iterations: usize,
+    /// Absolute tolerance on `‖F‖ = (‖r‖² + ‖φ‖²)^{1/2}` (default `1e-10`).
+    pub tolerance: f64,
+    /// Largest joint step `‖δq‖∞` per iteration, in the units of `q` (default 0.5).
+    pub max_step: f64,
+    /// Step halvings allowed per line search (default 40).
+    pub max_backtracks: usize,
+    /// `Diverged` when `max(‖q‖∞, ‖λ‖∞)` exceeds this (default `1e8`).
+    pub divergence_bound: f64,
+    /// Rank tolerance for `J_φ`; `None` uses `max(n, k) · ε · σ_max`.
+    pub rank_tolerance: Option<f64>,
+}
+
+impl Default for EquilibriumOptions {
+    fn default() -> Self {
+        EquilibriumOptions {
+            max_iterations: 50,
+            tolerance: 1e-10,
+            max_step: 0.5,
+            max_backtracks: 40,
+            divergence_bound: 1e8,
+            rank_tolerance: None,
+        }
+    }
+}
+
+impl EquilibriumOptions {
+    fn validate(&self) -> Result<(), SolveError> {
+        let ok = |x: f64| x.is_finite() && x > 0.0;
+        if self.max_iterations == 0 {
+            return Err(SolveError::InvalidOption {
+                what: "max_iterations must be > 0",
+            });
+        }
+        if !(self.tolerance.is_finite() && self.tolerance >= 0.0) {
+            return Err(SolveError::InvalidOption {
+                what: "tolerance must be finite and >= 0",
+            });
+        }
+        if !(ok(self.max_step) && ok(self.divergence_bound)) {
+            return Err(SolveError::InvalidOption {
+                what: "max_step and divergence_bound must be positive and finite",
+            });
+        }
+        if matches!(self.rank_tolerance, Some(t) if !(t.is_finite() && t >= 0.0)) {
+            return Err(SolveError::InvalidOption {
+                what: "rank_tolerance must be finite and >= 0",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// A converged equilibrium.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EquilibriumReport<const N: usize, const K: usize> {
+    /// Equilibrium configuration.
+    pub q: SVector<f64, N>,
+    /// Constraint multipliers.
+    pub lambda: SVector<f64, K>,
+    /// Newton iterations taken.
+    pub iterations: usize,
+    /// Final `‖F‖ = (‖r‖² + ‖φ‖²)^{1/2}`.
+    pub residual_norm: f64,
+    /// Final torque residual `r = τ_a − g − ΣJᵀw − J_φᵀλ`.
+    pub torque_residual: SVector<f64, N>,
+    /// Final constraint values `φ(q)`.
+    pub constraint_residual: SVector<f64, K>,
+}
+
+/// Residuals `(r, φ, ‖F‖)` at `(q, λ)`; `None` if any is non-finite.
+type Residual<const N: usize, const K: usize> = (SVector<f64, N>, SVector<f64, K>, f64);
+
+fn residual<R, const N: usize, const K: usize, const W: usize>(
+    robot: &R,
+    tau_a: &SVector<f64, N>,
+    wrenches: &[Wrench; W],
+    q: &SVector<f64, N>,
+    lambda: &SVector<f64, K>,
+) -> Option<Residual<N, K>>
+where
+    R: ConstrainedStatics<N, K, W>,
+{
+    let r = tau_a - robot.actuator_torque(q, wrenches, lambda);
+    let phi = robot.constraints(q);
+    if finite(&r) && finite(&phi) {
+        let norm = sqrt(r.norm_squared() + phi.norm_squared());
+        Some((r, phi, norm))
+    } else {
+        None
+    }
+}
+
+/// Solves `τ_a = g(q) + Σ Jᵀw + J_φᵀλ`, `φ(q) = 0` for `(q, λ)` from `(q0, lambda0)` by damped
+/// Newton (see the [module docs](self)).
+///
+/// # Errors
+/// [`SolveError::NonFiniteInput`] for non-finite arguments;
+/// [`SolveError::NonFiniteEvaluation`] when the robot's functions are non-finite at `q0`;
+/// [`SolveError::Singular`] when the KKT system is singular at an iterate;
+/// [`SolveError::LineSearchFailed`] at a local minimum of `‖F‖` that is not a root;
+/// [`SolveError::Diverged`] when an iterate leaves `divergence_bound`;
+/// [`SolveError::NotConverged`] when the iteration budget runs out;
+/// [`SolveError::InvalidOption`] for out-of-range options.
+pub fn equilibrium<R, const N: usize, const K: usize, const W: usize>(
+    robot: &R,
+    tau_a: &SVector<f64, N>,
+    wrenches: &[Wrench; W],
+    q0: &SVector<f64, N>,
+    lambda0: &SVector<f64, K>,
+    options: &EquilibriumOptions,
+) -> Result<EquilibriumReport<N, K>, SolveError>
+where
+    R: ConstrainedStatics<N, K, W>,
+{
+    options.validate()?;
+    check_input(tau_a, "tau_a")?;
+    check_wrenches(wrenches)?;
+    check_input(q0, "q0")?;
+    check_input(lambda0, "lambda0")?;
+    let (mut q, mut lambda) = (*q0, *lambda0);
+    let Some((mut r, mut phi, mut norm)) = residual(robot, tau_a, wrenches, &q, &lambda) else {
+        return Err(SolveError::NonFiniteEvaluation {
+            what: "actuator_torque or constraints",
+        });
+    };
+    let report = |q, lambda, iterations, norm, r, phi| EquilibriumReport {
+        q,
+        lambda,
+        iterations,
+        residual_norm: norm,
+        torque_residual: r,
+        constraint_residual: phi,
+    };
+    for it in 0..options.max_iterations {
+        if norm <= options.tolerance {
+            return Ok(report(q, lambda, it, norm, r, phi));
+        }
+        let h = robot.gravity_stiffness(&q)
+            + robot.wrench_stiffness(&q, wrenches)
+            + robot.constraint_curvature(&q, &lambda);
+        check_eval(&h, "stiffness (gravity, wrench or constraint curvature)")?;
+        let jphi = robot.constraint_jacobian(&q);
+        check_eval(&jphi, "constraint_jacobian")?;
+        let (mut dq, mut dl) = kkt_step(&h, &jphi, &r, &phi, options.rank_tolerance)?;
+        if !(finite(&dq) && finite(&dl)) {
+            return Err(SolveError::Diverged {
+                iterations: it,
+                norm: f64::INFINITY,
+                bound: options.divergence_bound,
+            });
+        }
+        let big = norm_inf(&dq);
+        if big > options.max_step {
+            let s = options.max_step / big;
+            dq *= s;
+            dl *= s;
+        }
+        let mut alpha = 1.0;
+        let mut accepted = None;
+        for _ in 0..=options.max_backtracks {
+            let (qt, lt) = (q + dq * alpha, lambda + dl * alpha);
+            if let Some(res) = residual(robot, tau_a, wrenches, &qt, &lt) {
+                if res.2 <= (1.0 - 1e-4 * alpha) * norm {
+                    accepted = Some((qt, lt, res));
+                    break;
+                }
+            }
+            alpha *= 0.5;
+        }
+        let Some((qt, lt, res)) = accepted else {
+            return Err(SolveError::LineSearchFailed {
+                iterations: it,
+                residual: norm,
+            });
+        };
+        let size = norm_inf(&qt).max(norm_inf(&lt));
+        if size > options.divergence_bound {
+            return Err(SolveError::Diverged {
+                iterations: it + 1,
+                norm: size,
+                bound: options.divergence_bound,
+            });
+        }
+        (q, lambda) = (qt, lt);
+        (r, phi, norm) = res;
+    }
+    if norm <= options.tolerance {
+        Ok(report(q, lambda, options.max_iterations, norm, r, phi))
+    } else {
+        Err(SolveError::NotConverged {
+            iterations: options.max_iterations,
+            residual: norm,
+        })
+    }
+}

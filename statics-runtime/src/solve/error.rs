@@ -1,0 +1,169 @@
+//! The error type of every solver.
+
+use core::fmt;
+
+/// Why a solver gave no answer.
+///
+/// Every variant carries the figures that explain it (a singular value and the tolerance it was
+/// compared with, a residual norm, an iteration count), so a failure can be diagnosed without
+/// re-running the solver. No solver returns `NaN` silently or panics: each failure maps to one of
+/// these variants.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum SolveError {
+    /// An argument (`q`, `τ_a`, a wrench, an option) contains `NaN` or `±∞`.
+    NonFiniteInput {
+        /// Which argument.
+        what: &'static str,
+    },
+    /// A function of the robot returned a non-finite value at a finite configuration.
+    NonFiniteEvaluation {
+        /// Which function.
+        what: &'static str,
+    },
+    /// A matrix that must be invertible is numerically singular: its smallest relevant singular
+    /// value is at or below the tolerance.
+    Singular {
+        /// Which matrix.
+        what: &'static str,
+        /// The smallest singular value that had to be non-zero.
+        smallest_singular_value: f64,
+        /// The tolerance it was compared with.
+        tolerance: f64,
+    },
+    /// A system whose solution must be unique has fewer independent equations than unknowns.
+    RankDeficient {
+        /// Which system.
+        what: &'static str,
+        /// Its numerical rank.
+        rank: usize,
+        /// The rank a unique solution needs (the number of unknowns).
+        required: usize,
+        /// The singular-value tolerance that defined the rank.
+        tolerance: f64,
+    },
+    /// No multipliers balance the torques: the residual `τ_a − g − Σ Jᵀw − J_φᵀλ` of the best
+    /// (least-squares) `λ` exceeds the tolerance.
+    Unbalanceable {
+        /// `‖τ_a − g − Σ Jᵀw − J_φᵀλ‖` at the least-squares `λ`.
+        residual_norm: f64,
+        /// The (absolute) tolerance it was compared with.
+        tolerance: f64,
+    },
+    /// An iteration used its budget without reaching the tolerance.
+    NotConverged {
+        /// Iterations (or sweeps, or pivots) taken.
+        iterations: usize,
+        /// The residual measure when it stopped.
+        residual: f64,
+    },
+    /// The backtracking line search found no step that decreases the residual norm: the iterate
+    /// sits at a local minimum of the residual norm that is not a root.
+    LineSearchFailed {
+        /// Iterations completed.
+        iterations: usize,
+        /// The residual norm at the last accepted iterate.
+        residual: f64,
+    },
+    /// An iterate left the region the options allow (or a step became non-finite).
+    Diverged {
+        /// Iterations completed.
+        iterations: usize,
+        /// `max(‖q‖∞, ‖λ‖∞)` of the offending iterate (`∞` for a non-finite step).
+        norm: f64,
+        /// The bound it exceeded.
+        bound: f64,
+    },
+    /// The projection onto `φ(q) = 0` stalled away from zero (the constraint cannot be reached
+    /// near the starting point).
+    Unreachable {
+        /// `‖φ(q)‖` where it stalled.
+        residual: f64,
+        /// Iterations taken.
+        iterations: usize,
+    },
+    /// No internal force keeps every unilateral multiplier non-negative within the box.
+    Infeasible {
+        /// The largest achievable minimum unilateral multiplier (negative).
+        best_margin: f64,
+        /// The box bound `‖η‖∞ ≤ bound` that was searched.
+        bound: f64,
+    },
+    /// An option is out of range (a negative tolerance, a zero iteration budget).
+    InvalidOption {
+        /// Which option.
+        what: &'static str,
+    },
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            SolveError::NonFiniteInput { what } => write!(f, "non-finite input: {what}"),
+            SolveError::NonFiniteEvaluation { what } => {
+                write!(f, "the robot's {what} returned a non-finite value")
+            }
+            SolveError::Singular {
+                what,
+                smallest_singular_value,
+                tolerance,
+            } => write!(
+                f,
+                "{what} is singular: smallest singular value {smallest_singular_value:e} <= tolerance {tolerance:e}"
+            ),
+            SolveError::RankDeficient {
+                what,
+                rank,
+                required,
+                tolerance,
+            } => write!(
+                f,
+                "{what} is rank deficient: rank {rank} < {required} (singular-value tolerance {tolerance:e}); the solution is not unique"
+            ),
+            SolveError::Unbalanceable {
+                residual_norm,
+                tolerance,
+            } => write!(
+                f,
+                "no multipliers balance the torques: residual {residual_norm:e} > tolerance {tolerance:e}"
+            ),
+            SolveError::NotConverged {
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "not converged after {iterations} iterations (residual {residual:e})"
+            ),
+            SolveError::LineSearchFailed {
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "line search found no decrease after {iterations} iterations (residual {residual:e}): local minimum of the residual norm"
+            ),
+            SolveError::Diverged {
+                iterations,
+                norm,
+                bound,
+            } => write!(
+                f,
+                "diverged after {iterations} iterations: iterate norm {norm:e} exceeds {bound:e}"
+            ),
+            SolveError::Unreachable {
+                residual,
+                iterations,
+            } => write!(
+                f,
+                "constraints unreachable: projection stalled at |phi| = {residual:e} after {iterations} iterations"
+            ),
+            SolveError::Infeasible { best_margin, bound } => write!(
+                f,
+                "no internal force with |eta| <= {bound:e} keeps the unilateral multipliers >= 0 (best margin {best_margin:e})"
+            ),
+            SolveError::InvalidOption { what } => write!(f, "invalid option: {what}"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for SolveError {}

@@ -1,0 +1,45 @@
+//! Allocation-free solvers for the questions of constrained statics.
+//!
+//! All solvers are generic over a robot `R: ConstrainedStatics<N, K, W>`, work on fixed-size
+//! nalgebra matrices only (no heap, `no_std`-compatible), and return
+//! `Result<_, `[`SolveError`]`>`: a failure carries the figures that explain it, and no solver
+//! returns `NaN` or panics.
+//!
+//! | question | function |
+//! |---|---|
+//! | which `λ` balance `τ_a` at `q`? (`J_φᵀλ = τ_a − g − ΣJᵀw`) | [`multipliers`], [`multipliers_least_squares`] |
+//! | torque of each constraint row | [`reaction_torques`] |
+//! | do unilateral contacts pull? | [`check_unilateral`] |
+//! | which internal force keeps them pushing? | [`feasible_internal_force`] |
+//! | where does the robot settle under `τ_a`? | [`equilibrium`] |
+//! | nearest admissible configuration | [`project`] |
+//! | torques of the driven joints of a mechanism | [`driven_torques`] |
+//! | SVD of any const-size matrix | [`svd`] |
+//!
+//! The equilibrium relation throughout is `τ_a = g(q) + Σᵢ Jᵢᵀwᵢ + J_φᵀλ` (wrenches exerted by
+//! the robot).
+
+mod driven;
+mod equilibrium;
+mod error;
+mod kkt;
+mod lp;
+mod multipliers;
+mod num;
+mod project;
+mod svd;
+mod unilateral;
+
+pub use driven::{driven_torques, driven_torques_with_options, DrivenSolution};
+pub use equilibrium::{equilibrium, EquilibriumOptions, EquilibriumReport};
+pub use error::SolveError;
+pub use kkt::kkt_step;
+pub use multipliers::{
+    multipliers, multipliers_least_squares, multipliers_with_options, multipliers_with_tolerance,
+    reaction_torques, MultiplierOptions, MultiplierSolution,
+};
+pub use project::{project, ProjectionOptions, ProjectionReport};
+pub use svd::{svd, Svd};
+pub use unilateral::{
+    check_unilateral, feasible_internal_force, unilateral_violations, InternalForce,
+};
