@@ -36,12 +36,7 @@ fn arm_2r_derivatives_match_finite_differences() {
         Vector3::new(0.2, -0.1, 1.5),
     )];
     for q in [[0.7, 0.5], [-1.2, 2.0], [2.5, -0.4]] {
-        let e = fd::max_derivative_error(
-            &arm,
-            &SVector::from(q),
-            &w,
-            &SVector::from([50.0, -7.0]),
-        );
+        let e = fd::max_derivative_error(&arm, &SVector::from(q), &w, &SVector::from([50.0, -7.0]));
         assert!(e < 1e-6, "error {e} at q = {q:?}");
     }
 }
@@ -54,8 +49,7 @@ fn four_bar_derivatives_match_finite_differences() {
         Vector3::new(0.0, 0.0, 2.0),
     )];
     for q in [[0.4, 0.9, -1.7], [2.0, -1.0, 0.3]] {
-        let e =
-            fd::max_derivative_error(&fb, &SVector::from(q), &w, &SVector::from([3.0, -11.0]));
+        let e = fd::max_derivative_error(&fb, &SVector::from(q), &w, &SVector::from([3.0, -11.0]));
         assert!(e < 1e-6, "error {e} at q = {q:?}");
     }
 }

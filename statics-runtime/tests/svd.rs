@@ -52,7 +52,10 @@ fn check<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>, expected_rank: 
         } else {
             av * 0.0
         };
-        assert!((av - expect).amax() < 1e-13 * scale, "pairing of column {j}");
+        assert!(
+            (av - expect).amax() < 1e-13 * scale,
+            "pairing of column {j}"
+        );
     }
     // Decreasing, and zero past min(R, C).
     for j in 1..C {
@@ -75,7 +78,10 @@ fn check<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>, expected_rank: 
         eig.sort_by(|x, y| y.partial_cmp(x).unwrap());
         for (j, e) in eig.iter().enumerate() {
             let s2 = d.singular_values[j] * d.singular_values[j];
-            assert!((s2 - e).abs() <= 1e-12 * scale * scale * 16.0, "σ{j}² {s2} vs λ {e}");
+            assert!(
+                (s2 - e).abs() <= 1e-12 * scale * scale * 16.0,
+                "σ{j}² {s2} vs λ {e}"
+            );
         }
     }
     let mut sv: Vec<f64> = reference.singular_values.iter().copied().collect();
@@ -165,10 +171,30 @@ fn zero_empty_and_graded_matrices() {
 #[test]
 fn matrix_where_nalgebra_svd_is_inexact() {
     let cols = [
-        [0.7034441235026083, 0.7934753649875195, 1.2899856724543368, -0.1950729376983711],
-        [-0.7827932434525087, 0.9817138909621876, -2.064661807805928, -0.26587156984862936],
-        [-1.0822112597689006, -0.8921879910371425, -2.0954236538045268, 0.21502084607527577],
-        [0.1193188584724108, 2.3062149697619487, -0.5139172946975729, -0.59553135466878],
+        [
+            0.7034441235026083,
+            0.7934753649875195,
+            1.2899856724543368,
+            -0.1950729376983711,
+        ],
+        [
+            -0.7827932434525087,
+            0.9817138909621876,
+            -2.064661807805928,
+            -0.26587156984862936,
+        ],
+        [
+            -1.0822112597689006,
+            -0.8921879910371425,
+            -2.0954236538045268,
+            0.21502084607527577,
+        ],
+        [
+            0.1193188584724108,
+            2.3062149697619487,
+            -0.5139172946975729,
+            -0.59553135466878,
+        ],
     ];
     let a = SMatrix::<f64, 4, 4>::from_fn(|i, j| cols[j][i]);
     let dm = DMatrix::from_fn(4, 4, |i, j| a[(i, j)]);

@@ -37,7 +37,8 @@ where
         qm[j] -= h;
         let dv = (robot.potential(&qp) - robot.potential(&qm)) / (2.0 * h);
         worst = worst.max((dv - g[j]).abs());
-        let dg: SVector<f64, N> = (robot.gravity_torque(&qp) - robot.gravity_torque(&qm)) / (2.0 * h);
+        let dg: SVector<f64, N> =
+            (robot.gravity_torque(&qp) - robot.gravity_torque(&qm)) / (2.0 * h);
         worst = worst.max((dg - gs.column(j)).amax());
         let dphi: SVector<f64, K> = (robot.constraints(&qp) - robot.constraints(&qm)) / (2.0 * h);
         worst = worst.max((dphi - jp.column(j)).amax());

@@ -333,3 +333,30 @@ impl ConstrainedStatics<3, 2, 1> for FourBar {
 pub fn arm_tip(q: &SVector<f64, 2>) -> [f64; 2] {
     chain::point(q, &ARM_L, 1, ARM_L[1]).pos
 }
+
+/// Degrees to radians.
+pub fn deg(x: f64) -> f64 {
+    x.to_radians()
+}
+
+/// Three planes through the end effector's point at q = (40°, 30°): the wall x = x_c, the floor
+/// y = y_c and the diagonal x + y = x_c + y_c. k = 3 > n = 2, so J_φᵀ (2×3) has nullity 1.
+pub fn corner_arm() -> (Arm2R<3>, SVector<f64, 2>) {
+    let q = SVector::from([deg(40.0), deg(30.0)]);
+    let [xc, yc] = arm_tip(&q);
+    let s = 0.5_f64.sqrt();
+    let arm = Arm2R {
+        planes: [
+            Plane::wall(xc),
+            Plane {
+                normal: [0.0, 1.0],
+                offset: yc,
+            },
+            Plane {
+                normal: [s, s],
+                offset: s * (xc + yc),
+            },
+        ],
+    };
+    (arm, q)
+}
