@@ -1,4 +1,53 @@
-//! placeholder
-use proc_macro::TokenStream;
+//! The derive of [constrained-statics](https://docs.rs/constrained-statics).
+//!
+//! Stages, one module each: `attr` (attribute syntax) → `check` (validated `model`) →
+//! `kinematics` and `statics` (symbolic expressions on the `sym` engine) → `emit` (Rust code).
+//! Use the facade crate `constrained-statics`, which documents the attribute grammar.
+
+mod attr;
+mod check;
+mod ctxt;
+mod emit;
+mod kinematics;
+mod model;
+mod statics;
+mod sym;
+mod uexpr;
+
+#[cfg(test)]
+mod tests;
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// Derives the closed-form statics of a robot described by `#[statics(...)]` attributes.
+///
+/// See the `constrained-statics` crate for the grammar and the generated API.
 #[proc_macro_derive(ConstrainedStatics, attributes(statics))]
-pub fn derive(input: TokenStream) -> TokenStream { let _ = input; TokenStream::new() }
+pub fn derive_constrained_statics(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    let input = syn::parse_macro_input!(input as syn::DeriveInput);
+    let base_dir = std::env::var_os("CARGO_MANIFEST_DIR").map(std::path::PathBuf::from);
+    expand(&input, base_dir.as_deref()).into()
+}
+
+/// The generated code, or `compile_error!`s. Never panics on any input.
+pub(crate) fn expand(input: &syn::DeriveInput, _base_dir: Option<&std::path::Path>) -> TokenStream {
+    let mut cx = ctxt::Ctxt::new();
+    let raw = attr::parse_input(&mut cx, input);
+    let model = check::check(&mut cx, &raw, input.ident.span());
+    if let Some(errors) = cx.into_compile_errors() {
+        return errors;
+    }
+    let Some(model) = model else {
+        return quote!(::core::compile_error!("constrained-statics: the robot description is invalid"););
+    };
+    let sym = statics::build(&model);
+    let (tokens, _ops) = emit::api::generate(&input.ident, &model, &sym);
+    quote! {
+        const _: () = {
+            #[allow(unused_imports)]
+            use ::constrained_statics::__private as __cs;
+            #tokens
+        };
+    }
+}

@@ -35,3 +35,20 @@ pub fn sqrt<T: RealField + Copy>(x: T) -> T {
 pub fn powi<T: RealField + Copy>(x: T, n: i32) -> T {
     ComplexField::powi(x, n)
 }
+
+/// A column vector from its entries (used by generated code).
+#[doc(hidden)]
+#[inline(always)]
+pub fn vector<T: nalgebra::Scalar, const R: usize>(entries: [T; R]) -> nalgebra::SVector<T, R> {
+    nalgebra::SVector::from_array_storage(nalgebra::ArrayStorage([entries]))
+}
+
+/// A matrix from its rows, written as in mathematics (used by generated code).
+#[doc(hidden)]
+#[inline(always)]
+pub fn matrix<T: nalgebra::Scalar, const R: usize, const C: usize>(
+    rows: [[T; C]; R],
+) -> nalgebra::SMatrix<T, R, C> {
+    // Column-major storage of the transpose is row-major storage of the matrix.
+    nalgebra::SMatrix::<T, C, R>::from_array_storage(nalgebra::ArrayStorage(rows)).transpose()
+}

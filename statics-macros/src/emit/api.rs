@@ -1,0 +1,432 @@
+//! The generated API: inherent constants and methods on the robot struct, and the
+//! `ConstrainedStatics` impl that forwards to them.
+
+use super::block::{emit, Block, OpCount, VarNames};
+use crate::model::Model;
+use crate::statics::Symbolic;
+use crate::sym::Id;
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+use std::collections::BTreeSet;
+
+/// Which inputs a generated function takes.
+#[derive(Clone, Copy)]
+struct Inputs {
+    multipliers: bool,
+    wrenches: bool,
+}
+
+struct Ctx<'a> {
+    model: &'a Model,
+    sym: &'a Symbolic,
+    names: VarNames,
+    reserved: BTreeSet<String>,
+    /// Local names of multipliers and wrench sites.
+    multiplier_names: Vec<Ident>,
+    wrench_names: Vec<Ident>,
+    /// Operation counts by function name.
+    pub ops: Vec<(String, OpCount)>,
+}
+
+/// The whole generated impl for the robot `name`.
+pub fn generate(
+    name: &Ident,
+    model: &Model,
+    sym: &Symbolic,
+) -> (TokenStream, Vec<(String, OpCount)>) {
+    let mut reserved: BTreeSet<String> = ["q", "lambda", "wrenches", "self", "f", "__cs"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    reserved.extend(model.params.iter().cloned());
+    reserved.extend(model.coords.iter().cloned());
+    let fresh = |reserved: &mut BTreeSet<String>, base: String| {
+        let mut n = base.clone();
+        let mut k = 2;
+        while reserved.contains(&n) {
+            n = format!("{base}_{k}");
+            k += 1;
+        }
+        reserved.insert(n.clone());
+        Ident::new(&n, Span::call_site())
+    };
+    let multiplier_names: Vec<Ident> = model
+        .constraints
+        .iter()
+        .map(|c| fresh(&mut reserved, format!("lambda_{}", c.name)))
+        .collect();
+    let frame_names = model.frame_names();
+    let wrench_names: Vec<Ident> = model
+        .wrenches
+        .iter()
+        .map(|&f| fresh(&mut reserved, format!("w_{}", frame_names[f])))
+        .collect();
+
+    let v = &sym.vars;
+    let mut tokens = vec![TokenStream::new(); v.count()];
+    let mut short = vec![String::new(); v.count()];
+    for (i, p) in model.params.iter().enumerate() {
+        let id = Ident::new(p, Span::call_site());
+        tokens[v.param(i) as usize] = quote!(#id);
+        short[v.param(i) as usize] = p.clone();
+    }
+    for (i, c) in model.coords.iter().enumerate() {
+        let id = Ident::new(c, Span::call_site());
+        tokens[v.coord(i) as usize] = quote!(#id);
+        short[v.coord(i) as usize] = c.clone();
+    }
+    for (i, m) in multiplier_names.iter().enumerate() {
+        tokens[v.multiplier(i) as usize] = quote!(#m);
+        short[v.multiplier(i) as usize] = m.to_string();
+    }
+    for (s, w) in wrench_names.iter().enumerate() {
+        for (k, part) in [
+            "force.x", "force.y", "force.z", "moment.x", "moment.y", "moment.z",
+        ]
+        .iter()
+        .enumerate()
+        {
+            let (field, axis) = part.split_once('.').unwrap_or(("force", "x"));
+            let (field, axis) = (format_ident!("{}", field), format_ident!("{}", axis));
+            tokens[v.wrench(s, k) as usize] = quote!(#w.#field.#axis);
+            short[v.wrench(s, k) as usize] = format!("{w}_{field}_{axis}");
+        }
+    }
+    let mut cx = Ctx {
+        model,
+        sym,
+        names: VarNames { tokens, short },
+        reserved,
+        multiplier_names,
+        wrench_names,
+        ops: Vec::new(),
+    };
+    let body = cx.impl_tokens(name);
+    (body, cx.ops)
+}
+
+fn usize_lit(n: usize) -> Literal {
+    Literal::usize_unsuffixed(n)
+}
+
+impl Ctx<'_> {
+    /// A function body computing `roots`, wrapped by `finish` into the return value.
+    fn body(
+        &mut self,
+        fname: &str,
+        roots: &[Id],
+        inputs: Inputs,
+        finish: impl FnOnce(&[TokenStream]) -> TokenStream,
+    ) -> TokenStream {
+        let block: Block = emit(&self.sym.graph, roots, &self.names, &self.reserved);
+        match self.ops.iter_mut().find(|(n, _)| n == fname) {
+            Some((_, o)) => o.add(&block.ops),
+            None => self.ops.push((fname.to_string(), block.ops)),
+        }
+        let v = &self.sym.vars;
+        let used = |var: u32| block.used_vars.contains(&var);
+        // Arguments are destructured in one statement, before any user-named local exists.
+        let mut pats = Vec::new();
+        let mut vals = Vec::new();
+        if (0..v.coords).any(|i| used(v.coord(i))) {
+            let names: Vec<TokenStream> = (0..v.coords)
+                .map(|i| {
+                    if used(v.coord(i)) {
+                        let id = Ident::new(&self.model.coords[i], Span::call_site());
+                        quote!(#id)
+                    } else {
+                        quote!(_)
+                    }
+                })
+                .collect();
+            pats.push(quote!([[#(#names),*]]));
+            vals.push(quote!(q.data.0));
+        }
+        if inputs.multipliers && (0..v.constraints).any(|i| used(v.multiplier(i))) {
+            let names: Vec<TokenStream> = (0..v.constraints)
+                .map(|i| {
+                    if used(v.multiplier(i)) {
+                        let id = &self.multiplier_names[i];
+                        quote!(#id)
+                    } else {
+                        quote!(_)
+                    }
+                })
+                .collect();
+            pats.push(quote!([[#(#names),*]]));
+            vals.push(quote!(lambda.data.0));
+        }
+        if inputs.wrenches && !self.wrench_names.is_empty() {
+            let names: Vec<TokenStream> = self
+                .wrench_names
+                .iter()
+                .enumerate()
+                .map(|(s, w)| {
+                    if (0..6).any(|k| used(v.wrench(s, k))) {
+                        quote!(#w)
+                    } else {
+                        quote!(_)
+                    }
+                })
+                .collect();
+            pats.push(quote!([#(#names),*]));
+            vals.push(quote!(wrenches));
+        }
+        let destructure = match pats.len() {
+            0 => quote!(),
+            1 => {
+                let (p, x) = (&pats[0], &vals[0]);
+                quote!(let #p = #x;)
+            }
+            _ => quote!(let (#(#pats),*) = (#(#vals),*);),
+        };
+        let params: Vec<TokenStream> = (0..v.params)
+            .filter(|&i| used(v.param(i)))
+            .map(|i| {
+                let id = Ident::new(&self.model.params[i], Span::call_site());
+                quote!(let #id = self.#id;)
+            })
+            .collect();
+        let statements = &block.statements;
+        let result = finish(&block.roots);
+        quote! {
+            #destructure
+            #(#params)*
+            #(#statements)*
+            #result
+        }
+    }
+
+    fn impl_tokens(&mut self, name: &Ident) -> TokenStream {
+        let model = self.model;
+        let sym = self.sym;
+        let n = sym.vars.coords;
+        let k = sym.vars.constraints;
+        let w = sym.vars.wrench_sites;
+        let (nl, kl, wl) = (usize_lit(n), usize_lit(k), usize_lit(w));
+        let frame_names = model.frame_names();
+        let fl = usize_lit(frame_names.len());
+        let joint_names = &model.coords;
+        let constraint_names: Vec<&String> = model.constraints.iter().map(|c| &c.name).collect();
+        let unilateral: Vec<bool> = model.constraints.iter().map(|c| c.unilateral).collect();
+        let wrench_frames: Vec<&String> = model.wrenches.iter().map(|&f| &frame_names[f]).collect();
+        let frame_arms = frame_names.iter().enumerate().map(|(i, f)| {
+            let i = Literal::u16_unsuffixed(i as u16);
+            quote!(#f => ::core::option::Option::Some(__cs::FrameId::__new(#i)),)
+        });
+        let none = Inputs {
+            multipliers: false,
+            wrenches: false,
+        };
+        let vector = |rows: &[TokenStream]| quote!(__cs::math::vector([#(#rows),*]));
+
+        let potential = self.body("potential", &[sym.potential], none, |r| r[0].clone());
+        let gravity_torque = self.body("gravity_torque", &sym.gravity_torque, none, vector);
+        let gravity_stiffness = self.square("gravity_stiffness", &sym.gravity_stiffness, none);
+        let constraints = { self.body("constraints", &sym.constraints, none, vector) };
+        let constraint_jacobian =
+            self.matrix("constraint_jacobian", &sym.constraint_jacobian, k, n, none);
+        let with_lambda = Inputs {
+            multipliers: true,
+            wrenches: false,
+        };
+        let with_wrenches = Inputs {
+            multipliers: false,
+            wrenches: true,
+        };
+        let all = Inputs {
+            multipliers: true,
+            wrenches: true,
+        };
+        let constraint_curvature = self.square(
+            "constraint_curvature",
+            &sym.constraint_curvature,
+            with_lambda,
+        );
+        let wrench_torque = self.body("wrench_torque", &sym.wrench_torque, with_wrenches, vector);
+        let wrench_stiffness =
+            self.square("wrench_stiffness", &sym.wrench_stiffness, with_wrenches);
+        let actuator_torque = self.body("actuator_torque", &sym.actuator_torque, all, vector);
+
+        let frame_count = frame_names.len();
+        let arms =
+            |this: &mut Self, fname: &str, per_frame: &dyn Fn(&mut Self, usize) -> TokenStream| {
+                let arms: Vec<TokenStream> = (0..frame_count)
+                    .map(|f| {
+                        let body = per_frame(this, f);
+                        if f + 1 == frame_count {
+                            quote!(_ => { #body })
+                        } else {
+                            let i = usize_lit(f);
+                            quote!(#i => { #body })
+                        }
+                    })
+                    .collect();
+                let _ = fname;
+                quote!(match f.index() { #(#arms)* })
+            };
+        let frame_position = arms(self, "frame_position", &|this, f| {
+            this.body(
+                "frame_position",
+                &sym.frames[f].position,
+                none,
+                |r| quote!(__cs::math::vector([#(#r),*])),
+            )
+        });
+        let frame_rotation = arms(self, "frame_rotation", &|this, f| {
+            let roots: Vec<Id> = sym.frames[f].rotation.iter().flatten().copied().collect();
+            this.body("frame_rotation", &roots, none, |r| {
+                let rows = r.chunks(3).map(|row| quote!([#(#row),*]));
+                quote!(__cs::math::matrix([#(#rows),*]))
+            })
+        });
+        let frame_jacobian = arms(self, "frame_jacobian", &|this, f| {
+            this.matrix("frame_jacobian", &sym.frames[f].jacobian, 6, n, none)
+        });
+
+        let q_ty = quote!(&__cs::nalgebra::SVector<f64, #nl>);
+        let l_ty = quote!(&__cs::nalgebra::SVector<f64, #kl>);
+        let w_ty = quote!(&[__cs::Wrench; #wl]);
+        let vec_n = quote!(__cs::nalgebra::SVector<f64, #nl>);
+        let mat_nn = quote!(__cs::nalgebra::SMatrix<f64, #nl, #nl>);
+        let doc_pot = "Gravitational potential energy `V(q)`, joules.";
+        quote! {
+            #[automatically_derived]
+            #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
+            impl #name {
+                /// Number of joint coordinates.
+                pub const DOF: usize = #nl;
+                /// Number of constraint rows.
+                pub const CONSTRAINTS: usize = #kl;
+                /// Joint coordinate names, in the order of `q`.
+                pub const JOINT_NAMES: [&'static str; #nl] = [#(#joint_names),*];
+                /// Frame names: links, then declared frames.
+                pub const FRAME_NAMES: [&'static str; #fl] = [#(#frame_names),*];
+                /// Constraint row names, in the order of `φ` and `λ`.
+                pub const CONSTRAINT_NAMES: [&'static str; #kl] = [#(#constraint_names),*];
+                /// Which constraint rows are unilateral contacts.
+                pub const UNILATERAL: [bool; #kl] = [#(#unilateral),*];
+                /// Frames of the declared wrench sites, in the order of the `wrenches` array.
+                pub const WRENCH_FRAMES: [&'static str; #wl] = [#(#wrench_frames),*];
+
+                /// Looks a frame (link or declared frame) up by name.
+                pub fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> {
+                    match name {
+                        #(#frame_arms)*
+                        _ => ::core::option::Option::None,
+                    }
+                }
+
+                #[doc = #doc_pot]
+                #[inline]
+                pub fn potential(&self, q: #q_ty) -> f64 { #potential }
+
+                /// Gravity torque `g(q) = ∂V/∂q`.
+                #[inline]
+                pub fn gravity_torque(&self, q: #q_ty) -> #vec_n { #gravity_torque }
+
+                /// Gravity stiffness `∂g/∂q = ∇²V`.
+                #[inline]
+                pub fn gravity_stiffness(&self, q: #q_ty) -> #mat_nn { #gravity_stiffness }
+
+                /// Origin of frame `f` in world coordinates.
+                #[inline]
+                pub fn frame_position(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Vector3<f64> { #frame_position }
+
+                /// Orientation of frame `f` (columns are its axes in world coordinates).
+                #[inline]
+                pub fn frame_rotation(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Matrix3<f64> { #frame_rotation }
+
+                /// Geometric Jacobian of frame `f`: rows 0–2 linear, rows 3–5 angular velocity, world axes.
+                #[inline]
+                pub fn frame_jacobian(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 6, #nl> { #frame_jacobian }
+
+                /// Constraint values `φ(q)`.
+                #[inline]
+                pub fn constraints(&self, q: #q_ty) -> __cs::nalgebra::SVector<f64, #kl> { #constraints }
+
+                /// Constraint Jacobian `J_φ = ∂φ/∂q`.
+                #[inline]
+                pub fn constraint_jacobian(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, #kl, #nl> { #constraint_jacobian }
+
+                /// `Σᵢ λᵢ ∇²φᵢ`.
+                #[inline]
+                pub fn constraint_curvature(&self, q: #q_ty, lambda: #l_ty) -> #mat_nn { #constraint_curvature }
+
+                /// `Σᵢ Jᵢᵀ wᵢ` over the declared wrench sites (wrenches exerted by the robot).
+                #[inline]
+                pub fn wrench_torque(&self, q: #q_ty, wrenches: #w_ty) -> #vec_n { #wrench_torque }
+
+                /// `∂(Σᵢ Jᵢᵀ wᵢ)/∂q` for wrenches fixed in world axes.
+                #[inline]
+                pub fn wrench_stiffness(&self, q: #q_ty, wrenches: #w_ty) -> #mat_nn { #wrench_stiffness }
+
+                /// Required actuator torques `τ_a = g(q) + Σᵢ Jᵢᵀ wᵢ + J_φᵀ λ` (wrenches exerted by the robot).
+                #[inline]
+                pub fn actuator_torque(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #actuator_torque }
+            }
+
+            #[automatically_derived]
+            impl __cs::ConstrainedStatics<#nl, #kl, #wl> for #name {
+                const JOINT_NAMES: [&'static str; #nl] = #name::JOINT_NAMES;
+                const FRAME_NAMES: &'static [&'static str] = &#name::FRAME_NAMES;
+                const CONSTRAINT_NAMES: [&'static str; #kl] = #name::CONSTRAINT_NAMES;
+                const UNILATERAL: [bool; #kl] = #name::UNILATERAL;
+                const WRENCH_FRAMES: [&'static str; #wl] = #name::WRENCH_FRAMES;
+                #[inline]
+                fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> { #name::frame(name) }
+                #[inline]
+                fn potential(&self, q: #q_ty) -> f64 { #name::potential(self, q) }
+                #[inline]
+                fn gravity_torque(&self, q: #q_ty) -> #vec_n { #name::gravity_torque(self, q) }
+                #[inline]
+                fn gravity_stiffness(&self, q: #q_ty) -> #mat_nn { #name::gravity_stiffness(self, q) }
+                #[inline]
+                fn frame_position(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Vector3<f64> { #name::frame_position(self, f, q) }
+                #[inline]
+                fn frame_rotation(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Matrix3<f64> { #name::frame_rotation(self, f, q) }
+                #[inline]
+                fn frame_jacobian(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 6, #nl> { #name::frame_jacobian(self, f, q) }
+                #[inline]
+                fn constraints(&self, q: #q_ty) -> __cs::nalgebra::SVector<f64, #kl> { #name::constraints(self, q) }
+                #[inline]
+                fn constraint_jacobian(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, #kl, #nl> { #name::constraint_jacobian(self, q) }
+                #[inline]
+                fn constraint_curvature(&self, q: #q_ty, lambda: #l_ty) -> #mat_nn { #name::constraint_curvature(self, q, lambda) }
+                #[inline]
+                fn wrench_torque(&self, q: #q_ty, wrenches: #w_ty) -> #vec_n { #name::wrench_torque(self, q, wrenches) }
+                #[inline]
+                fn wrench_stiffness(&self, q: #q_ty, wrenches: #w_ty) -> #mat_nn { #name::wrench_stiffness(self, q, wrenches) }
+                #[inline]
+                fn actuator_torque(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #name::actuator_torque(self, q, wrenches, lambda) }
+            }
+        }
+    }
+
+    /// A row-major `rows × cols` matrix of expressions as an `SMatrix`.
+    fn matrix(
+        &mut self,
+        fname: &str,
+        m: &[Vec<Id>],
+        rows: usize,
+        cols: usize,
+        inputs: Inputs,
+    ) -> TokenStream {
+        let roots: Vec<Id> = m.iter().flatten().copied().collect();
+        debug_assert_eq!(roots.len(), rows * cols);
+        self.body(fname, &roots, inputs, |r| {
+            // An empty matrix (no constraints) still needs its shape.
+            if r.is_empty() {
+                let (rl, cl) = (usize_lit(rows), usize_lit(cols));
+                return quote!(__cs::nalgebra::SMatrix::<f64, #rl, #cl>::zeros());
+            }
+            let rows = r.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
+            quote!(__cs::math::matrix([#(#rows),*]))
+        })
+    }
+
+    fn square(&mut self, fname: &str, m: &[Vec<Id>], inputs: Inputs) -> TokenStream {
+        let n = m.len();
+        self.matrix(fname, m, n, n, inputs)
+    }
+}

@@ -1,0 +1,365 @@
+//! Straight-line code for a set of expressions: every node used more than once is bound by a
+//! `let` (in index order, which is topological), `sin` and `cos` of one argument come from one
+//! `sin_cos`, everything else is inlined with the fewest parentheses that keep the evaluation
+//! order of the DAG.
+
+use super::constant;
+use crate::sym::{Graph, Id, Node};
+use proc_macro2::{Ident, Span, TokenStream};
+use quote::quote;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// How variables are named in the emitted code.
+pub struct VarNames {
+    /// Tokens that evaluate to each variable, by variable index.
+    pub tokens: Vec<TokenStream>,
+    /// A short readable name per variable, used to name trigonometric bindings.
+    pub short: Vec<String>,
+}
+
+/// Counts of the arithmetic in emitted code.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCount {
+    pub adds: usize,
+    pub muls: usize,
+    pub divs: usize,
+    pub sqrts: usize,
+    pub sin_cos: usize,
+    pub trig: usize,
+    pub powi: usize,
+    pub negs: usize,
+}
+
+impl OpCount {
+    /// Arithmetic operations (adds, multiplies, divisions, negations, powers), trig excluded.
+    #[allow(dead_code)]
+    pub fn arithmetic(&self) -> usize {
+        self.adds + self.muls + self.divs + self.negs + self.powi + self.sqrts
+    }
+    pub fn add(&mut self, o: &OpCount) {
+        self.adds += o.adds;
+        self.muls += o.muls;
+        self.divs += o.divs;
+        self.sqrts += o.sqrts;
+        self.sin_cos += o.sin_cos;
+        self.trig += o.trig;
+        self.powi += o.powi;
+        self.negs += o.negs;
+    }
+}
+
+/// The emitted statements and one expression per root.
+pub struct Block {
+    pub statements: Vec<TokenStream>,
+    pub roots: Vec<TokenStream>,
+    /// Variables the code reads.
+    pub used_vars: BTreeSet<u32>,
+    pub ops: OpCount,
+}
+
+struct Emitter<'a> {
+    g: &'a Graph,
+    names: &'a VarNames,
+    bound: BTreeMap<Id, TokenStream>,
+    ops: OpCount,
+}
+
+const PREC_SUM: u8 = 1;
+const PREC_PRODUCT: u8 = 2;
+const PREC_FACTOR: u8 = 3;
+
+/// Emits `roots`; `reserved` are names the code must not rebind (arguments, parameters).
+pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<String>) -> Block {
+    let reach = g.reachable(roots);
+    let mut uses = vec![0usize; reach.len()];
+    for &r in roots {
+        uses[r as usize] += 1;
+    }
+    let mut used_vars = BTreeSet::new();
+    let mut sines: BTreeMap<Id, Id> = BTreeMap::new();
+    let mut cosines: BTreeMap<Id, Id> = BTreeMap::new();
+    for (id, _) in reach.iter().enumerate().filter(|(_, r)| **r) {
+        for c in g.children(id as Id) {
+            uses[c as usize] += 1;
+        }
+        match g.node(id as Id) {
+            Node::Var(v) => {
+                used_vars.insert(v);
+            }
+            Node::Sin(a) => {
+                sines.insert(a, id as Id);
+            }
+            Node::Cos(a) => {
+                cosines.insert(a, id as Id);
+            }
+            _ => {}
+        }
+    }
+    // A sine and cosine of one argument read it once, through `sin_cos`.
+    for (a, _) in sines.iter().filter(|(a, _)| cosines.contains_key(a)) {
+        uses[*a as usize] -= 1;
+    }
+    let mut taken: BTreeSet<String> = reserved.clone();
+    let mut em = Emitter {
+        g,
+        names,
+        bound: BTreeMap::new(),
+        ops: OpCount::default(),
+    };
+    let mut statements = Vec::new();
+    let mut temp = 0usize;
+    for (id, _) in reach.iter().enumerate().filter(|(_, r)| **r) {
+        let id = id as Id;
+        let node = g.node(id);
+        let pair = match node {
+            Node::Sin(a) => cosines.get(&a).map(|&c| (a, id, c)),
+            Node::Cos(a) => sines.get(&a).map(|&s| (a, s, id)),
+            _ => None,
+        };
+        if let Some((arg, s, c)) = pair {
+            if em.bound.contains_key(&id) {
+                continue;
+            }
+            let base = trig_name(g, names, arg);
+            let sn = fresh(&mut taken, &format!("s{base}"));
+            let cn = fresh(&mut taken, &format!("c{base}"));
+            let arg_tokens = em.expr(arg, 0);
+            em.ops.sin_cos += 1;
+            let (si, ci) = (ident(&sn), ident(&cn));
+            statements.push(quote!(let (#si, #ci) = __cs::math::sin_cos(#arg_tokens);));
+            em.bound.insert(s, quote!(#si));
+            em.bound.insert(c, quote!(#ci));
+            continue;
+        }
+        let worth_binding = !matches!(node, Node::Const(_) | Node::Var(_));
+        if worth_binding && uses[id as usize] > 1 {
+            let name = fresh(&mut taken, &format!("t{temp}"));
+            temp += 1;
+            let value = em.expr(id, 0);
+            let ni = ident(&name);
+            statements.push(quote!(let #ni = #value;));
+            em.bound.insert(id, quote!(#ni));
+        }
+    }
+    let roots = roots.iter().map(|&r| em.expr(r, 0)).collect();
+    Block {
+        statements,
+        roots,
+        used_vars,
+        ops: em.ops,
+    }
+}
+
+fn ident(name: &str) -> Ident {
+    Ident::new(name, Span::call_site())
+}
+
+fn fresh(taken: &mut BTreeSet<String>, base: &str) -> String {
+    let mut name = base.to_string();
+    let mut k = 2;
+    while taken.contains(&name) {
+        name = format!("{base}_{k}");
+        k += 1;
+    }
+    taken.insert(name.clone());
+    name
+}
+
+/// `1` for `q1`, `12` for `q1 + q2`, `_elbow` for `elbow`, `` for anything else.
+fn trig_name(g: &Graph, names: &VarNames, arg: Id) -> String {
+    let mut vars = Vec::new();
+    let mut stack = vec![arg];
+    while let Some(id) = stack.pop() {
+        match g.node(id) {
+            Node::Add(a, b) => {
+                stack.push(b);
+                stack.push(a);
+            }
+            Node::Var(v) => vars.push(names.short[v as usize].clone()),
+            _ => return String::new(),
+        }
+    }
+    let digits: Option<Vec<&str>> = vars
+        .iter()
+        .map(|v| {
+            v.strip_prefix('q')
+                .filter(|d| !d.is_empty() && d.chars().all(|c| c.is_ascii_digit()))
+        })
+        .collect();
+    match digits {
+        Some(d) if d.iter().all(|s| s.len() == 1) => d.concat(),
+        _ => format!("_{}", vars.join("_")),
+    }
+}
+
+impl Emitter<'_> {
+    fn expr(&mut self, id: Id, ctx: u8) -> TokenStream {
+        if let Some(t) = self.bound.get(&id) {
+            return t.clone();
+        }
+        let g = self.g;
+        match g.node(id) {
+            Node::Const(bits) => {
+                let v = f64::from_bits(bits);
+                if v < 0.0 && ctx > 0 {
+                    constant::signed(v)
+                } else if v < 0.0 {
+                    let m = constant::magnitude(-v);
+                    quote!(-#m)
+                } else {
+                    constant::magnitude(v)
+                }
+            }
+            Node::Var(v) => self.names.tokens[v as usize].clone(),
+            Node::Add(..) => {
+                let mut terms = Vec::new();
+                self.sum_terms(id, &mut terms);
+                // Print a positive term first, so `a - b` rather than `-b + a`.
+                if let Some(k) = terms.iter().position(|(neg, _)| !neg) {
+                    terms[..=k].rotate_right(1);
+                }
+                let mut out = TokenStream::new();
+                for (i, (neg, t)) in terms.iter().enumerate() {
+                    let tok = self.term(*t, *neg);
+                    if i == 0 {
+                        if *neg {
+                            self.ops.negs += 1;
+                            out.extend(quote!(-#tok));
+                        } else {
+                            out.extend(tok);
+                        }
+                    } else {
+                        self.ops.adds += 1;
+                        if *neg {
+                            out.extend(quote!(- #tok));
+                        } else {
+                            out.extend(quote!(+ #tok));
+                        }
+                    }
+                }
+                paren(out, PREC_SUM, ctx)
+            }
+            Node::Mul(a, b) => {
+                if g.as_const(a) == Some(-1.0) {
+                    // `-a * b` is `(-a) * b`, which has the same value as `-(a * b)`.
+                    let inner = if matches!(g.node(b), Node::Mul(..) | Node::Div(..)) {
+                        PREC_PRODUCT
+                    } else {
+                        PREC_FACTOR
+                    };
+                    let t = self.expr(b, inner);
+                    self.ops.negs += 1;
+                    return paren(quote!(-#t), PREC_PRODUCT, ctx);
+                }
+                let mut factors = Vec::new();
+                self.product_factors(id, &mut factors);
+                let mut out = TokenStream::new();
+                let mut first = true;
+                for f in factors {
+                    let tok = match g.as_const(f) {
+                        Some(c) if c < 0.0 => {
+                            let m = constant::magnitude(-c);
+                            if first {
+                                quote!(-#m)
+                            } else {
+                                quote!((-#m))
+                            }
+                        }
+                        _ => self.expr(f, PREC_FACTOR),
+                    };
+                    if !first {
+                        self.ops.muls += 1;
+                        out.extend(quote!(*));
+                    }
+                    out.extend(tok);
+                    first = false;
+                }
+                paren(out, PREC_PRODUCT, ctx)
+            }
+            Node::Div(a, b) => {
+                self.ops.divs += 1;
+                let x = self.expr(a, PREC_PRODUCT);
+                let y = self.expr(b, PREC_FACTOR);
+                paren(quote!(#x / #y), PREC_PRODUCT, ctx)
+            }
+            Node::Sin(a) => {
+                self.ops.trig += 1;
+                let x = self.expr(a, 0);
+                quote!(__cs::math::sin(#x))
+            }
+            Node::Cos(a) => {
+                self.ops.trig += 1;
+                let x = self.expr(a, 0);
+                quote!(__cs::math::cos(#x))
+            }
+            Node::Sqrt(a) => {
+                self.ops.sqrts += 1;
+                let x = self.expr(a, 0);
+                quote!(__cs::math::sqrt(#x))
+            }
+            Node::Powi(a, n) => {
+                self.ops.powi += 1;
+                let x = self.expr(a, 0);
+                let n = proc_macro2::Literal::i32_unsuffixed(n);
+                quote!(__cs::math::powi(#x, #n))
+            }
+        }
+    }
+
+    /// The terms of an unbound sum, each with whether it is subtracted.
+    fn sum_terms(&self, id: Id, out: &mut Vec<(bool, Id)>) {
+        match self.g.node(id) {
+            Node::Add(a, b) if !self.bound.contains_key(&id) => {
+                self.sum_terms(a, out);
+                self.sum_terms(b, out);
+            }
+            Node::Mul(c, _)
+                if self.g.as_const(c).is_some_and(|c| c < 0.0) && !self.bound.contains_key(&id) =>
+            {
+                out.push((true, id))
+            }
+            Node::Const(bits) if f64::from_bits(bits) < 0.0 => out.push((true, id)),
+            _ => out.push((false, id)),
+        }
+    }
+
+    /// A sum's term, with its sign removed when `negated`.
+    fn term(&mut self, id: Id, negated: bool) -> TokenStream {
+        if !negated {
+            return self.expr(id, PREC_SUM + 1);
+        }
+        match self.g.node(id) {
+            Node::Const(bits) => constant::magnitude(-f64::from_bits(bits)),
+            Node::Mul(c, t) => {
+                let c = -self.g.as_const(c).unwrap_or(-1.0);
+                if c == 1.0 {
+                    self.expr(t, PREC_SUM + 1)
+                } else {
+                    self.ops.muls += 1;
+                    let m = constant::magnitude(c);
+                    let rest = self.expr(t, PREC_PRODUCT);
+                    quote!(#m * #rest)
+                }
+            }
+            _ => self.expr(id, PREC_SUM + 1),
+        }
+    }
+
+    fn product_factors(&self, id: Id, out: &mut Vec<Id>) {
+        match self.g.node(id) {
+            Node::Mul(a, b) if !self.bound.contains_key(&id) => {
+                self.product_factors(a, out);
+                self.product_factors(b, out);
+            }
+            _ => out.push(id),
+        }
+    }
+}
+
+fn paren(t: TokenStream, prec: u8, ctx: u8) -> TokenStream {
+    if prec < ctx {
+        quote!((#t))
+    } else {
+        t
+    }
+}

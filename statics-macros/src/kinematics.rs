@@ -1,0 +1,421 @@
+//! Forward kinematics of the validated model as symbolic expressions: world pose of every link
+//! and frame, joint axes in world coordinates, centres of mass.
+//!
+//! Consecutive revolute joints about the same axis (with no rotation between them) are merged
+//! into one rotation by the sum of their angles, so a planar arm reads `sin(q1 + q2)` as in a
+//! hand derivation instead of a product of rotations. Constant rotation entries within
+//! [`SNAP_TOLERANCE`] of 0 or ±1 (the rounding noise of `cos(π/2)` written as
+//! `1.5707963267948966`) are snapped to exact values.
+
+use crate::model::{Expr, JointKind, Model};
+use crate::sym::{Graph, Id};
+
+/// Constant rotation entries closer than this to 0, 1 or −1 are snapped to it. Real angles
+/// smaller than about 1e-14 rad are not distinguishable from rounding noise in `f64`.
+pub const SNAP_TOLERANCE: f64 = 1e-14;
+
+/// A symbolic 3-vector.
+pub type V3 = [Id; 3];
+/// A symbolic 3×3 matrix, row-major.
+pub type M3 = [[Id; 3]; 3];
+
+/// Variable numbering shared by every stage: parameters, then joint coordinates, then
+/// multipliers, then wrench components (six per site).
+#[derive(Clone, Debug)]
+pub struct Vars {
+    pub params: usize,
+    pub coords: usize,
+    pub constraints: usize,
+    pub wrench_sites: usize,
+}
+
+impl Vars {
+    pub fn param(&self, i: usize) -> u32 {
+        i as u32
+    }
+    pub fn coord(&self, i: usize) -> u32 {
+        (self.params + i) as u32
+    }
+    pub fn multiplier(&self, i: usize) -> u32 {
+        (self.params + self.coords + i) as u32
+    }
+    pub fn wrench(&self, site: usize, component: usize) -> u32 {
+        (self.params + self.coords + self.constraints + 6 * site + component) as u32
+    }
+    pub fn coord_vars(&self) -> Vec<u32> {
+        (0..self.coords).map(|i| self.coord(i)).collect()
+    }
+    pub fn count(&self) -> usize {
+        self.params + self.coords + self.constraints + 6 * self.wrench_sites
+    }
+}
+
+/// The world pose of a link: `R = fixed · Rot(axis, angle)`, origin `position`.
+#[derive(Clone, Copy, Debug)]
+struct Pose {
+    fixed: M3,
+    pending: Option<([f64; 3], Id)>,
+    position: V3,
+}
+
+/// Symbolic kinematics of a model.
+pub struct Kinematics {
+    link_pose: Vec<Pose>,
+    /// World rotation and position of each declared frame.
+    frame_pose: Vec<(M3, V3)>,
+    /// For each link, the joints from the root down to it.
+    ancestors: Vec<Vec<usize>>,
+    /// World axis and origin of each joint (after its own motion).
+    joint_axis: Vec<V3>,
+    /// World centre of mass of each link.
+    pub com: Vec<V3>,
+}
+
+fn snap(v: f64) -> f64 {
+    for t in [0.0, 1.0, -1.0] {
+        if (v - t).abs() < SNAP_TOLERANCE {
+            return t;
+        }
+    }
+    v
+}
+
+/// Symbolic form of a model expression; frame coordinates are looked up in `frames`.
+pub fn lower(g: &mut Graph, vars: &Vars, e: &Expr, frames: &dyn Fn(usize) -> V3) -> Id {
+    match e {
+        Expr::Num(v) => g.constant(*v),
+        Expr::Param(i) => g.var(vars.param(*i)),
+        Expr::Coord(i) => g.var(vars.coord(*i)),
+        Expr::FramePos(f, k) => frames(*f)[*k as usize],
+        Expr::Neg(a) => {
+            let a = lower(g, vars, a, frames);
+            g.neg(a)
+        }
+        Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+            let x = lower(g, vars, a, frames);
+            let y = lower(g, vars, b, frames);
+            match e {
+                Expr::Add(..) => g.add(x, y),
+                Expr::Sub(..) => g.sub(x, y),
+                Expr::Mul(..) => g.mul(x, y),
+                _ => g.div(x, y),
+            }
+        }
+        Expr::Sin(a) => {
+            let a = lower(g, vars, a, frames);
+            g.sin(a)
+        }
+        Expr::Cos(a) => {
+            let a = lower(g, vars, a, frames);
+            g.cos(a)
+        }
+        Expr::Sqrt(a) => {
+            let a = lower(g, vars, a, frames);
+            g.sqrt(a)
+        }
+        Expr::Powi(a, n) => {
+            let a = lower(g, vars, a, frames);
+            g.powi(a, *n)
+        }
+    }
+}
+
+fn no_frames(_: usize) -> V3 {
+    [Graph::ZERO; 3]
+}
+
+fn identity() -> M3 {
+    [
+        [Graph::ONE, Graph::ZERO, Graph::ZERO],
+        [Graph::ZERO, Graph::ONE, Graph::ZERO],
+        [Graph::ZERO, Graph::ZERO, Graph::ONE],
+    ]
+}
+
+fn is_identity(m: &M3) -> bool {
+    *m == identity()
+}
+
+pub fn mat_vec(g: &mut Graph, m: &M3, v: &V3) -> V3 {
+    let mut out = [Graph::ZERO; 3];
+    for (i, row) in m.iter().enumerate() {
+        let mut acc = Graph::ZERO;
+        for k in 0..3 {
+            let t = g.mul(row[k], v[k]);
+            acc = g.add(acc, t);
+        }
+        out[i] = acc;
+    }
+    out
+}
+
+fn mat_mat(g: &mut Graph, a: &M3, b: &M3) -> M3 {
+    if is_identity(a) {
+        return *b;
+    }
+    if is_identity(b) {
+        return *a;
+    }
+    let mut out = [[Graph::ZERO; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            let mut acc = Graph::ZERO;
+            for k in 0..3 {
+                let t = g.mul(a[i][k], b[k][j]);
+                acc = g.add(acc, t);
+            }
+            out[i][j] = acc;
+        }
+    }
+    out
+}
+
+pub fn add3(g: &mut Graph, a: &V3, b: &V3) -> V3 {
+    [g.add(a[0], b[0]), g.add(a[1], b[1]), g.add(a[2], b[2])]
+}
+
+/// Rotation about a constant unit `axis` by `angle` (Rodrigues' formula, entry by entry, with
+/// the constant coefficients folded so an axis-aligned rotation has only `c` and `s` entries).
+fn axis_rotation(g: &mut Graph, axis: [f64; 3], angle: Id) -> M3 {
+    let s = g.sin(angle);
+    let c = g.cos(angle);
+    let mut out = [[Graph::ZERO; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            let delta = if i == j { 1.0 } else { 0.0 };
+            let aa = axis[i] * axis[j];
+            // −ε_ijk a_k
+            let cross = match (i, j) {
+                (0, 1) => -axis[2],
+                (1, 0) => axis[2],
+                (0, 2) => axis[1],
+                (2, 0) => -axis[1],
+                (1, 2) => -axis[0],
+                (2, 1) => axis[0],
+                _ => 0.0,
+            };
+            let k0 = g.constant(snap(aa));
+            let k1 = g.constant(snap(delta - aa));
+            let k2 = g.constant(snap(cross));
+            let t1 = g.mul(k1, c);
+            let t2 = g.mul(k2, s);
+            let sum = g.add(k0, t1);
+            out[i][j] = g.add(sum, t2);
+        }
+    }
+    out
+}
+
+/// `Rz(yaw) · Ry(pitch) · Rx(roll)`, numerically (and snapped) when the angles are constants.
+fn rpy_rotation(g: &mut Graph, vars: &Vars, rpy: &[Expr; 3]) -> M3 {
+    if let (Some(r), Some(p), Some(y)) = (
+        rpy[0].as_constant(),
+        rpy[1].as_constant(),
+        rpy[2].as_constant(),
+    ) {
+        if r == 0.0 && p == 0.0 && y == 0.0 {
+            return identity();
+        }
+        let (sr, cr) = r.sin_cos();
+        let (sp, cp) = p.sin_cos();
+        let (sy, cy) = y.sin_cos();
+        let m = [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ];
+        return m.map(|row| row.map(|v| g.constant(snap(v))));
+    }
+    let angles = rpy.clone().map(|e| lower(g, vars, &e, &no_frames));
+    let rx = axis_rotation(g, [1.0, 0.0, 0.0], angles[0]);
+    let ry = axis_rotation(g, [0.0, 1.0, 0.0], angles[1]);
+    let rz = axis_rotation(g, [0.0, 0.0, 1.0], angles[2]);
+    let zy = mat_mat(g, &rz, &ry);
+    mat_mat(g, &zy, &rx)
+}
+
+impl Pose {
+    fn rotation(&self, g: &mut Graph) -> M3 {
+        match self.pending {
+            None => self.fixed,
+            Some((axis, angle)) => {
+                let r = axis_rotation(g, axis, angle);
+                mat_mat(g, &self.fixed, &r)
+            }
+        }
+    }
+
+    /// `R · v` without materialising `R`.
+    fn rotate(&self, g: &mut Graph, v: &V3) -> V3 {
+        let v = match self.pending {
+            None => *v,
+            Some((axis, angle)) => {
+                let r = axis_rotation(g, axis, angle);
+                mat_vec(g, &r, v)
+            }
+        };
+        mat_vec(g, &self.fixed, &v)
+    }
+}
+
+impl Kinematics {
+    /// Builds the symbolic poses of every link and frame.
+    pub fn new(g: &mut Graph, vars: &Vars, model: &Model) -> Kinematics {
+        let n_links = model.links.len();
+        let root = Pose {
+            fixed: identity(),
+            pending: None,
+            position: [Graph::ZERO; 3],
+        };
+        let mut link_pose = vec![root; n_links];
+        let mut ancestors: Vec<Vec<usize>> = vec![Vec::new(); n_links];
+        let mut joint_axis = vec![[Graph::ZERO; 3]; model.joints.len()];
+        for (ji, j) in model.joints.iter().enumerate() {
+            let parent = link_pose[j.parent];
+            let t = j.xyz.clone().map(|e| lower(g, vars, &e, &no_frames));
+            let r_o = rpy_rotation(g, vars, &j.rpy);
+            let offset = parent.rotate(g, &t);
+            let origin = add3(g, &parent.position, &offset);
+            let amount = j.motion.as_ref().map(|m| {
+                let q = g.var(vars.coord(m.coord));
+                let k = g.constant(m.multiplier);
+                let b = g.constant(m.offset);
+                let kq = g.mul(k, q);
+                g.add(kq, b)
+            });
+            let child = match (j.kind, amount) {
+                (JointKind::Revolute, Some(angle)) => {
+                    let mergeable = is_identity(&r_o)
+                        && match parent.pending {
+                            None => true,
+                            Some((axis, _)) => axis == j.axis,
+                        };
+                    if mergeable {
+                        let total = match parent.pending {
+                            Some((_, a)) => g.add(a, angle),
+                            None => angle,
+                        };
+                        Pose {
+                            fixed: parent.fixed,
+                            pending: Some((j.axis, total)),
+                            position: origin,
+                        }
+                    } else {
+                        let rp = parent.rotation(g);
+                        let fixed = mat_mat(g, &rp, &r_o);
+                        Pose {
+                            fixed,
+                            pending: Some((j.axis, angle)),
+                            position: origin,
+                        }
+                    }
+                }
+                (JointKind::Prismatic, Some(d)) => {
+                    let (fixed, pending) = if is_identity(&r_o) {
+                        (parent.fixed, parent.pending)
+                    } else {
+                        let rp = parent.rotation(g);
+                        (mat_mat(g, &rp, &r_o), None)
+                    };
+                    let pose = Pose {
+                        fixed,
+                        pending,
+                        position: origin,
+                    };
+                    let axis = j.axis.map(|a| g.constant(a));
+                    let along = pose.rotate(g, &axis);
+                    let shift = along.map(|a| g.mul(a, d));
+                    Pose {
+                        position: add3(g, &origin, &shift),
+                        ..pose
+                    }
+                }
+                _ => {
+                    if is_identity(&r_o) {
+                        Pose {
+                            position: origin,
+                            ..parent
+                        }
+                    } else {
+                        let rp = parent.rotation(g);
+                        Pose {
+                            fixed: mat_mat(g, &rp, &r_o),
+                            pending: None,
+                            position: origin,
+                        }
+                    }
+                }
+            };
+            if j.kind != JointKind::Fixed {
+                let axis = j.axis.map(|a| g.constant(a));
+                joint_axis[ji] = child.rotate(g, &axis);
+            }
+            link_pose[j.child] = child;
+            let mut chain = ancestors[j.parent].clone();
+            chain.push(ji);
+            ancestors[j.child] = chain;
+        }
+        let com = model
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let c = l.com.clone().map(|e| lower(g, vars, &e, &no_frames));
+                let off = link_pose[i].rotate(g, &c);
+                add3(g, &link_pose[i].position, &off)
+            })
+            .collect();
+        let mut frame_pose = Vec::new();
+        for f in &model.frames {
+            let pose = link_pose[f.link];
+            let t = f.xyz.clone().map(|e| lower(g, vars, &e, &no_frames));
+            let off = pose.rotate(g, &t);
+            let position = add3(g, &pose.position, &off);
+            let r_o = rpy_rotation(g, vars, &f.rpy);
+            let rl = pose.rotation(g);
+            frame_pose.push((mat_mat(g, &rl, &r_o), position));
+        }
+        Kinematics {
+            link_pose,
+            frame_pose,
+            ancestors,
+            joint_axis,
+            com,
+        }
+    }
+
+    /// World position of frame `f` (links first, then declared frames).
+    pub fn position(&self, f: usize) -> V3 {
+        match self.link_pose.get(f) {
+            Some(p) => p.position,
+            None => self.frame_pose[f - self.link_pose.len()].1,
+        }
+    }
+
+    /// World rotation of frame `f` (columns are its axes).
+    pub fn rotation(&self, g: &mut Graph, f: usize) -> M3 {
+        match self.link_pose.get(f) {
+            Some(p) => p.rotation(g),
+            None => self.frame_pose[f - self.link_pose.len()].0,
+        }
+    }
+
+    /// The link a frame is attached to.
+    pub fn link_of(&self, model: &Model, f: usize) -> usize {
+        if f < self.link_pose.len() {
+            f
+        } else {
+            model.frames[f - self.link_pose.len()].link
+        }
+    }
+
+    /// Joints between the root and link `l`.
+    pub fn ancestors(&self, l: usize) -> &[usize] {
+        &self.ancestors[l]
+    }
+
+    /// World axis of joint `j`.
+    pub fn joint_axis(&self, j: usize) -> V3 {
+        self.joint_axis[j]
+    }
+}

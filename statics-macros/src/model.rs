@@ -1,0 +1,158 @@
+//! The validated robot model: every name resolved to an index, every tree property checked.
+//! Built from attributes (`check`) and, later, from URDF; consumed by `kinematics`.
+
+/// A resolved expression over parameters, joint coordinates, numbers and frame coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    /// A number.
+    Num(f64),
+    /// Struct parameter by index.
+    Param(usize),
+    /// Joint coordinate by index in `q`.
+    Coord(usize),
+    /// Coordinate (0 = x, 1 = y, 2 = z) of a frame origin in world axes, frame by index.
+    FramePos(usize, u8),
+    /// `-e`.
+    Neg(Box<Expr>),
+    /// `a + b`.
+    Add(Box<Expr>, Box<Expr>),
+    /// `a - b`.
+    Sub(Box<Expr>, Box<Expr>),
+    /// `a * b`.
+    Mul(Box<Expr>, Box<Expr>),
+    /// `a / b`.
+    Div(Box<Expr>, Box<Expr>),
+    /// `sin e`.
+    Sin(Box<Expr>),
+    /// `cos e`.
+    Cos(Box<Expr>),
+    /// `√e`.
+    Sqrt(Box<Expr>),
+    /// `eⁿ`.
+    Powi(Box<Expr>, i32),
+}
+
+impl Expr {
+    /// The value when the expression is made of numbers only.
+    pub fn as_constant(&self) -> Option<f64> {
+        let un = |e: &Expr, f: fn(f64) -> f64| e.as_constant().map(f);
+        let bin = |a: &Expr, b: &Expr, f: fn(f64, f64) -> f64| {
+            Some(f(a.as_constant()?, b.as_constant()?))
+        };
+        match self {
+            Expr::Num(v) => Some(*v),
+            Expr::Param(_) | Expr::Coord(_) | Expr::FramePos(..) => None,
+            Expr::Neg(e) => un(e, |x| -x),
+            Expr::Add(a, b) => bin(a, b, |x, y| x + y),
+            Expr::Sub(a, b) => bin(a, b, |x, y| x - y),
+            Expr::Mul(a, b) => bin(a, b, |x, y| x * y),
+            Expr::Div(a, b) => bin(a, b, |x, y| x / y),
+            Expr::Sin(e) => un(e, f64::sin),
+            Expr::Cos(e) => un(e, f64::cos),
+            Expr::Sqrt(e) => un(e, f64::sqrt),
+            Expr::Powi(e, n) => e.as_constant().map(|x| x.powi(*n)),
+        }
+    }
+
+    /// `[x, y, z]` of numbers.
+    pub fn vec3(v: [f64; 3]) -> [Expr; 3] {
+        v.map(Expr::Num)
+    }
+}
+
+/// How a joint moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the axis by the coordinate (radians).
+    Revolute,
+    /// Translation along the axis by the coordinate (metres).
+    Prismatic,
+    /// No motion.
+    Fixed,
+}
+
+/// A rigid body.
+#[derive(Clone, Debug)]
+pub struct Link {
+    pub name: String,
+    pub mass: Expr,
+    /// Centre of mass in the link frame.
+    pub com: [Expr; 3],
+}
+
+/// The motion of a non-fixed joint: `angle = multiplier · q[coord] + offset`.
+#[derive(Clone, Debug)]
+pub struct Motion {
+    pub coord: usize,
+    pub multiplier: f64,
+    pub offset: f64,
+}
+
+/// A joint between a parent and a child link.
+#[derive(Clone, Debug)]
+pub struct Joint {
+    /// Used in diagnostics and symbolic output.
+    #[allow(dead_code)]
+    pub name: String,
+    pub kind: JointKind,
+    pub parent: usize,
+    pub child: usize,
+    /// Unit axis in the joint frame (unused for fixed joints).
+    pub axis: [f64; 3],
+    /// Origin of the joint frame in the parent link frame.
+    pub xyz: [Expr; 3],
+    /// Roll-pitch-yaw of the joint frame relative to the parent (R = Rz(y)·Ry(p)·Rx(r)).
+    pub rpy: [Expr; 3],
+    /// `None` for fixed joints.
+    pub motion: Option<Motion>,
+}
+
+/// A frame rigidly attached to a link.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    pub name: String,
+    pub link: usize,
+    pub xyz: [Expr; 3],
+    pub rpy: [Expr; 3],
+}
+
+/// A named constraint row `φᵢ(q) = 0`.
+#[derive(Clone, Debug)]
+pub struct Constraint {
+    pub name: String,
+    pub expr: Expr,
+    /// A contact that can only push.
+    pub unilateral: bool,
+}
+
+/// A validated robot.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// Struct field names, in declaration order.
+    pub params: Vec<String>,
+    /// Names of the joint coordinates, in `q` order.
+    pub coords: Vec<String>,
+    pub links: Vec<Link>,
+    /// Joints in an order where every parent link is placed before its child.
+    pub joints: Vec<Joint>,
+    /// The root link.
+    #[allow(dead_code)]
+    pub root: usize,
+    /// Declared frames (frame index `links.len() + i`).
+    pub frames: Vec<Frame>,
+    pub gravity: [Expr; 3],
+    /// Frame index of each wrench site.
+    pub wrenches: Vec<usize>,
+    pub constraints: Vec<Constraint>,
+}
+
+impl Model {
+    /// Names of all frames: links, then declared frames.
+    pub fn frame_names(&self) -> Vec<String> {
+        self.links
+            .iter()
+            .map(|l| l.name.clone())
+            .chain(self.frames.iter().map(|f| f.name.clone()))
+            .collect()
+    }
+}

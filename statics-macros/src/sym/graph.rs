@@ -1,0 +1,371 @@
+//! The arena of expression nodes and its simplifying constructors.
+//!
+//! Every constructor returns the canonical node for its value: constants are folded, the usual
+//! identities applied (`0·x`, `1·x`, `x+0`, `x−x`, like terms `a·x + b·x`), commutative
+//! arguments ordered, and structurally equal nodes shared (hash-consing). Children always have
+//! smaller indices than their parents, so index order is a topological order.
+
+use std::collections::HashMap;
+
+/// Index of a node in the [`Graph`].
+pub type Id = u32;
+
+/// Index of a variable (joint coordinate, parameter, multiplier, wrench component).
+pub type VarId = u32;
+
+/// One node of the expression DAG. Subtraction is `a + (−1)·b`; negation is `(−1)·x`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Node {
+    /// A finite constant, stored by its bits so that nodes can be hashed.
+    Const(u64),
+    /// A variable.
+    Var(VarId),
+    /// `a + b`.
+    Add(Id, Id),
+    /// `a · b`; a constant factor always comes first.
+    Mul(Id, Id),
+    /// `a / b` with `b` not a constant.
+    Div(Id, Id),
+    /// `sin a`.
+    Sin(Id),
+    /// `cos a`.
+    Cos(Id),
+    /// `√a`.
+    Sqrt(Id),
+    /// `aⁿ`, `n ∉ {0, 1}`.
+    Powi(Id, i32),
+}
+
+/// Sums with more terms than this are not re-collected on every addition (the cost would be
+/// quadratic in the length of the sum), only extended.
+const MAX_COLLECTED_TERMS: usize = 24;
+
+/// The arena. Node 0 is the constant 0 and node 1 the constant 1.
+pub struct Graph {
+    nodes: Vec<Node>,
+    memo: HashMap<Node, Id>,
+}
+
+impl Default for Graph {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Graph {
+    /// The constant zero.
+    pub const ZERO: Id = 0;
+    /// The constant one.
+    pub const ONE: Id = 1;
+
+    /// An arena holding only the constants 0 and 1.
+    pub fn new() -> Self {
+        let mut g = Graph {
+            nodes: Vec::new(),
+            memo: HashMap::new(),
+        };
+        g.intern(Node::Const(0f64.to_bits()));
+        g.intern(Node::Const(1f64.to_bits()));
+        g
+    }
+
+    /// Number of nodes stored.
+    #[allow(dead_code)]
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// The node at `id`.
+    pub fn node(&self, id: Id) -> Node {
+        self.nodes[id as usize]
+    }
+
+    fn intern(&mut self, node: Node) -> Id {
+        if let Some(&id) = self.memo.get(&node) {
+            return id;
+        }
+        let id = self.nodes.len() as Id;
+        self.nodes.push(node);
+        self.memo.insert(node, id);
+        id
+    }
+
+    /// The value of `id` if it is a constant.
+    pub fn as_const(&self, id: Id) -> Option<f64> {
+        match self.node(id) {
+            Node::Const(bits) => Some(f64::from_bits(bits)),
+            _ => None,
+        }
+    }
+
+    /// A constant. Non-finite values are not representable (they are reported by the callers
+    /// before any algebra), and `-0.0` is stored as `0.0`.
+    pub fn constant(&mut self, v: f64) -> Id {
+        debug_assert!(v.is_finite(), "non-finite constant {v}");
+        let v = if v == 0.0 { 0.0 } else { v };
+        self.intern(Node::Const(v.to_bits()))
+    }
+
+    /// A variable.
+    pub fn var(&mut self, v: VarId) -> Id {
+        self.intern(Node::Var(v))
+    }
+
+    /// Splits `id` into a constant coefficient and the rest: `c·t ↦ (c, t)`, `t ↦ (1, t)`.
+    fn split_coefficient(&self, id: Id) -> (f64, Id) {
+        if let Node::Mul(a, b) = self.node(id) {
+            if let Some(c) = self.as_const(a) {
+                return (c, b);
+            }
+        }
+        (1.0, id)
+    }
+
+    /// The terms of a sum, each as (coefficient, term), appended to `out`.
+    fn collect_terms(&self, id: Id, out: &mut Vec<(f64, Id)>) {
+        match self.node(id) {
+            Node::Add(a, b) => {
+                self.collect_terms(a, out);
+                self.collect_terms(b, out);
+            }
+            _ => out.push(self.split_coefficient(id)),
+        }
+    }
+
+    fn count_terms(&self, id: Id, limit: usize) -> usize {
+        match self.node(id) {
+            Node::Add(a, b) => {
+                let n = self.count_terms(a, limit);
+                if n >= limit {
+                    n
+                } else {
+                    n + self.count_terms(b, limit - n)
+                }
+            }
+            _ => 1,
+        }
+    }
+
+    /// `a + b`, with like terms collected and constants summed.
+    pub fn add(&mut self, a: Id, b: Id) -> Id {
+        if a == Self::ZERO {
+            return b;
+        }
+        if b == Self::ZERO {
+            return a;
+        }
+        if let (Some(x), Some(y)) = (self.as_const(a), self.as_const(b)) {
+            return self.constant(x + y);
+        }
+        let limit = MAX_COLLECTED_TERMS;
+        if self.count_terms(a, limit) + self.count_terms(b, limit) > limit {
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            return self.intern(Node::Add(a, b));
+        }
+        let mut terms = Vec::new();
+        self.collect_terms(a, &mut terms);
+        self.collect_terms(b, &mut terms);
+        // Collect like terms (a constant is the term `1` with its value as coefficient).
+        let mut merged: Vec<(Id, f64)> = Vec::with_capacity(terms.len());
+        for (c, t) in terms {
+            let (c, t) = match self.as_const(t) {
+                Some(v) => (c * v, Self::ONE),
+                None => (c, t),
+            };
+            match merged.iter_mut().find(|(u, _)| *u == t) {
+                Some(entry) => entry.1 += c,
+                None => merged.push((t, c)),
+            }
+        }
+        merged.retain(|&(_, c)| c != 0.0);
+        // Canonical order: by term index, the constant (index 1) first.
+        merged.sort_by_key(|&(t, _)| t);
+        let mut acc = Self::ZERO;
+        for (t, c) in merged {
+            let term = if t == Self::ONE {
+                self.constant(c)
+            } else {
+                self.scale(c, t)
+            };
+            acc = if acc == Self::ZERO {
+                term
+            } else {
+                self.intern(Node::Add(acc, term))
+            };
+        }
+        acc
+    }
+
+    /// `c · t` for a constant `c` and a non-constant `t` that carries no coefficient.
+    fn scale(&mut self, c: f64, t: Id) -> Id {
+        if c == 0.0 {
+            Self::ZERO
+        } else if c == 1.0 {
+            t
+        } else {
+            let c = self.constant(c);
+            self.intern(Node::Mul(c, t))
+        }
+    }
+
+    /// `a − b`.
+    pub fn sub(&mut self, a: Id, b: Id) -> Id {
+        let nb = self.neg(b);
+        self.add(a, nb)
+    }
+
+    /// `−a`.
+    pub fn neg(&mut self, a: Id) -> Id {
+        let m1 = self.constant(-1.0);
+        self.mul(m1, a)
+    }
+
+    /// `a · b`, with constants folded and pulled to the front.
+    pub fn mul(&mut self, a: Id, b: Id) -> Id {
+        if a == Self::ZERO || b == Self::ZERO {
+            return Self::ZERO;
+        }
+        if a == Self::ONE {
+            return b;
+        }
+        if b == Self::ONE {
+            return a;
+        }
+        let (ca, ta) = self.split_coefficient(a);
+        let (cb, tb) = self.split_coefficient(b);
+        let (ca, ta) = match self.as_const(ta) {
+            Some(v) => (ca * v, Self::ONE),
+            None => (ca, ta),
+        };
+        let (cb, tb) = match self.as_const(tb) {
+            Some(v) => (cb * v, Self::ONE),
+            None => (cb, tb),
+        };
+        let c = ca * cb;
+        let t = match (ta, tb) {
+            (Self::ONE, t) | (t, Self::ONE) => t,
+            (x, y) => {
+                let (x, y) = if x <= y { (x, y) } else { (y, x) };
+                self.intern(Node::Mul(x, y))
+            }
+        };
+        if t == Self::ONE {
+            return self.constant(c);
+        }
+        // A coefficient inside a sum is distributed only when the sum is a single term, so
+        // `−(a + b)` stays one negation rather than two.
+        self.scale(c, t)
+    }
+
+    /// `a / b`. Division by a constant becomes multiplication by its reciprocal.
+    pub fn div(&mut self, a: Id, b: Id) -> Id {
+        if a == Self::ZERO {
+            return Self::ZERO;
+        }
+        if a == b {
+            return Self::ONE;
+        }
+        if let Some(y) = self.as_const(b) {
+            let r = 1.0 / y;
+            if r.is_finite() && y != 0.0 {
+                let r = self.constant(r);
+                return self.mul(r, a);
+            }
+        }
+        let (ca, ta) = self.split_coefficient(a);
+        let (cb, tb) = self.split_coefficient(b);
+        let (ca, ta) = match self.as_const(ta) {
+            Some(v) => (ca * v, Self::ONE),
+            None => (ca, ta),
+        };
+        let q = if ta == tb {
+            Self::ONE
+        } else {
+            self.intern(Node::Div(ta, tb))
+        };
+        let c = self.constant(ca / cb);
+        self.mul(c, q)
+    }
+
+    /// `sin a`.
+    pub fn sin(&mut self, a: Id) -> Id {
+        if let Some(x) = self.as_const(a) {
+            return self.constant(x.sin());
+        }
+        let (c, t) = self.split_coefficient(a);
+        if c < 0.0 {
+            let pos = self.scale(-c, t);
+            let s = self.intern(Node::Sin(pos));
+            return self.neg(s);
+        }
+        self.intern(Node::Sin(a))
+    }
+
+    /// `cos a`.
+    pub fn cos(&mut self, a: Id) -> Id {
+        if let Some(x) = self.as_const(a) {
+            return self.constant(x.cos());
+        }
+        let (c, t) = self.split_coefficient(a);
+        if c < 0.0 {
+            let pos = self.scale(-c, t);
+            return self.intern(Node::Cos(pos));
+        }
+        self.intern(Node::Cos(a))
+    }
+
+    /// `√a`.
+    pub fn sqrt(&mut self, a: Id) -> Id {
+        if let Some(x) = self.as_const(a) {
+            if x >= 0.0 {
+                return self.constant(x.sqrt());
+            }
+        }
+        self.intern(Node::Sqrt(a))
+    }
+
+    /// `aⁿ`.
+    pub fn powi(&mut self, a: Id, n: i32) -> Id {
+        match n {
+            0 => Self::ONE,
+            1 => a,
+            _ => {
+                if let Some(x) = self.as_const(a) {
+                    let v = x.powi(n);
+                    if v.is_finite() {
+                        return self.constant(v);
+                    }
+                }
+                if let Node::Powi(b, m) = self.node(a) {
+                    if let Some(k) = m.checked_mul(n) {
+                        return self.powi(b, k);
+                    }
+                }
+                self.intern(Node::Powi(a, n))
+            }
+        }
+    }
+
+    /// The children of a node.
+    pub fn children(&self, id: Id) -> impl Iterator<Item = Id> {
+        let (a, b) = match self.node(id) {
+            Node::Const(_) | Node::Var(_) => (None, None),
+            Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
+            Node::Sin(a) | Node::Cos(a) | Node::Sqrt(a) | Node::Powi(a, _) => (Some(a), None),
+        };
+        a.into_iter().chain(b)
+    }
+
+    /// Marks every node reachable from `roots` (indexable by node id).
+    pub fn reachable(&self, roots: &[Id]) -> Vec<bool> {
+        let mut seen = vec![false; self.nodes.len()];
+        let mut stack: Vec<Id> = roots.to_vec();
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut seen[id as usize], true) {
+                continue;
+            }
+            stack.extend(self.children(id));
+        }
+        seen
+    }
+}

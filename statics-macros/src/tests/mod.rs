@@ -1,0 +1,13 @@
+//! Unit tests of the macro's internals (they can call `expand` and the symbolic engine).
+
+mod snapshots;
+
+/// Expands a derive input and formats the result like `cargo expand` would.
+pub fn expand_pretty(input: &str) -> String {
+    let input: syn::DeriveInput = syn::parse_str(input).expect("test input parses");
+    let tokens = crate::expand(&input, None);
+    match syn::parse2::<syn::File>(tokens.clone()) {
+        Ok(file) => prettyplease::unparse(&file),
+        Err(e) => panic!("generated code does not parse: {e}\n{tokens}"),
+    }
+}

@@ -1,0 +1,36 @@
+//! Snapshots of the generated code: any change to emission shows up as a reviewed diff.
+
+use super::expand_pretty;
+
+pub const PLANAR_2R: &str = r#"
+#[statics(gravity = [0.0, -g, 0.0])]
+#[statics(
+    link(base),
+    link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+    link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0])
+)]
+#[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+#[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+#[statics(frame(ee, link = fore, xyz = [l2, 0.0, 0.0]), wrench(ee))]
+#[statics(constraint(wall = ee.x - x0))]
+struct Planar2R { l1: f64, l2: f64, m1: f64, m2: f64, g: f64, x0: f64 }
+"#;
+
+pub const PENDULUM: &str = r#"
+#[statics(gravity = [0.0, -g, 0.0])]
+#[statics(link(base), link(bob, mass = m, com = [l, 0.0, 0.0]))]
+#[statics(joint(q, revolute, parent = base, child = bob, axis = z))]
+#[statics(frame(tip, link = bob, xyz = [l, 0.0, 0.0]))]
+#[statics(constraint(rail = tip.x - x0))]
+struct Pendulum { l: f64, m: f64, g: f64, x0: f64 }
+"#;
+
+#[test]
+fn planar_2r_generated_code() {
+    insta::assert_snapshot!(expand_pretty(PLANAR_2R));
+}
+
+#[test]
+fn pendulum_generated_code() {
+    insta::assert_snapshot!(expand_pretty(PENDULUM));
+}

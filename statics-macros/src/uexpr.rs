@@ -1,0 +1,259 @@
+//! The user's expressions (in masses, offsets, gravity, constraints), parsed from Rust syntax
+//! into a small AST that keeps spans for error messages.
+//!
+//! Grammar: numbers, names (parameters and joint coordinates), frame coordinates `frame.x`
+//! (`.y`, `.z`), `+ - * /`, unary `-`, parentheses, `sin(e) cos(e) sqrt(e)` (or the method
+//! forms `e.sin()`), and integer powers `powi(e, n)` / `e.powi(n)`.
+
+use crate::ctxt::Ctxt;
+use proc_macro2::Span;
+use syn::spanned::Spanned;
+
+/// A binary operator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BinOp {
+    /// `+`
+    Add,
+    /// `-`
+    Sub,
+    /// `*`
+    Mul,
+    /// `/`
+    Div,
+}
+
+/// A one-argument function.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Func {
+    /// `sin`
+    Sin,
+    /// `cos`
+    Cos,
+    /// `sqrt`
+    Sqrt,
+}
+
+/// A user expression, with spans.
+#[derive(Clone, Debug)]
+pub enum UExpr {
+    /// A numeric literal.
+    Num(f64, Span),
+    /// A parameter or joint coordinate name.
+    Name(syn::Ident),
+    /// A coordinate (0 = x, 1 = y, 2 = z) of a frame's origin in world axes.
+    Coord(syn::Ident, u8, Span),
+    /// `-e`.
+    Neg(Box<UExpr>, Span),
+    /// `a op b`.
+    Bin(BinOp, Box<UExpr>, Box<UExpr>, Span),
+    /// `f(e)`.
+    Call(Func, Box<UExpr>, Span),
+    /// `eⁿ`.
+    Powi(Box<UExpr>, i32, Span),
+}
+
+impl UExpr {
+    /// The span of the whole expression.
+    pub fn span(&self) -> Span {
+        match self {
+            UExpr::Num(_, s)
+            | UExpr::Coord(_, _, s)
+            | UExpr::Neg(_, s)
+            | UExpr::Bin(_, _, _, s)
+            | UExpr::Call(_, _, s)
+            | UExpr::Powi(_, _, s) => *s,
+            UExpr::Name(i) => i.span(),
+        }
+    }
+}
+
+const FUNCTIONS: [&str; 4] = ["sin", "cos", "sqrt", "powi"];
+
+/// Parses a Rust expression as a user expression; reports what it cannot accept.
+pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<UExpr> {
+    let span = e.span();
+    match e {
+        syn::Expr::Lit(lit) => match &lit.lit {
+            syn::Lit::Float(f) => number(cx, f.base10_parse::<f64>(), f.suffix(), span),
+            syn::Lit::Int(i) => number(cx, i.base10_parse::<f64>(), i.suffix(), span),
+            other => {
+                cx.error_spanned(
+                    other,
+                    "expected a number, a parameter name or an expression",
+                );
+                None
+            }
+        },
+        syn::Expr::Path(p) => match p.path.get_ident() {
+            Some(id) if p.qself.is_none() => Some(UExpr::Name(id.clone())),
+            _ => {
+                cx.error_spanned(p, "expected a plain name (a struct field or a joint)");
+                None
+            }
+        },
+        syn::Expr::Paren(p) => parse(cx, &p.expr),
+        syn::Expr::Group(g) => parse(cx, &g.expr),
+        syn::Expr::Unary(u) => match u.op {
+            syn::UnOp::Neg(_) => Some(UExpr::Neg(Box::new(parse(cx, &u.expr)?), span)),
+            _ => {
+                cx.error_spanned(&u.op, "only `-` is supported as a unary operator");
+                None
+            }
+        },
+        syn::Expr::Binary(b) => {
+            let op = match b.op {
+                syn::BinOp::Add(_) => BinOp::Add,
+                syn::BinOp::Sub(_) => BinOp::Sub,
+                syn::BinOp::Mul(_) => BinOp::Mul,
+                syn::BinOp::Div(_) => BinOp::Div,
+                syn::BinOp::BitXor(_) => {
+                    cx.error_spanned(
+                        &b.op,
+                        "`^` is not a power in Rust syntax; write `powi(x, 2)` or `x.powi(2)`",
+                    );
+                    return None;
+                }
+                _ => {
+                    cx.error_spanned(&b.op, "only `+ - * /` are supported in expressions");
+                    return None;
+                }
+            };
+            let l = parse(cx, &b.left);
+            let r = parse(cx, &b.right);
+            Some(UExpr::Bin(op, Box::new(l?), Box::new(r?), span))
+        }
+        syn::Expr::Field(f) => {
+            let frame = match &*f.base {
+                syn::Expr::Path(p) if p.path.get_ident().is_some() => p
+                    .path
+                    .get_ident()
+                    .cloned()
+                    .unwrap_or_else(|| syn::Ident::new("_", span)),
+                other => {
+                    cx.error_spanned(other, "expected a frame name before `.x`, `.y` or `.z`");
+                    return None;
+                }
+            };
+            let axis = match &f.member {
+                syn::Member::Named(m) if m == "x" => 0,
+                syn::Member::Named(m) if m == "y" => 1,
+                syn::Member::Named(m) if m == "z" => 2,
+                m => {
+                    cx.error_spanned(m, "a frame coordinate is `.x`, `.y` or `.z`");
+                    return None;
+                }
+            };
+            Some(UExpr::Coord(frame, axis, span))
+        }
+        syn::Expr::Call(c) => {
+            let name = match &*c.func {
+                syn::Expr::Path(p) => p.path.get_ident().cloned(),
+                _ => None,
+            };
+            let Some(name) = name else {
+                cx.error_spanned(&c.func, "expected a function name: sin, cos, sqrt or powi");
+                return None;
+            };
+            let args: Vec<&syn::Expr> = c.args.iter().collect();
+            call(cx, &name, args, span)
+        }
+        syn::Expr::MethodCall(m) => {
+            let mut args: Vec<&syn::Expr> = vec![&m.receiver];
+            args.extend(m.args.iter());
+            call(cx, &m.method, args, span)
+        }
+        other => {
+            cx.error_spanned(
+                other,
+                "unsupported expression: use numbers, names, `frame.x`, `+ - * /`, sin, cos, sqrt, powi",
+            );
+            None
+        }
+    }
+}
+
+fn number(cx: &mut Ctxt, v: syn::Result<f64>, suffix: &str, span: Span) -> Option<UExpr> {
+    if !suffix.is_empty() && suffix != "f64" && suffix != "f32" {
+        cx.error(
+            span,
+            format!("a `{suffix}` literal is not a real number; write it without the suffix"),
+        );
+        return None;
+    }
+    match v {
+        Ok(v) if v.is_finite() => Some(UExpr::Num(v, span)),
+        Ok(_) => {
+            cx.error(span, "this number is too large to be represented as an f64");
+            None
+        }
+        Err(e) => {
+            cx.syn_error(e);
+            None
+        }
+    }
+}
+
+fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> Option<UExpr> {
+    let fname = name.to_string();
+    let func = match fname.as_str() {
+        "sin" => Some(Func::Sin),
+        "cos" => Some(Func::Cos),
+        "sqrt" => Some(Func::Sqrt),
+        "powi" | "pow" => None,
+        _ => {
+            cx.error(
+                name.span(),
+                format!(
+                    "unknown function `{fname}`: expressions may use sin, cos, sqrt and powi{}",
+                    crate::ctxt::suggestion(&fname, FUNCTIONS)
+                ),
+            );
+            return None;
+        }
+    };
+    match func {
+        Some(func) => {
+            if args.len() != 1 {
+                cx.error(span, format!("`{fname}` takes one argument"));
+                return None;
+            }
+            Some(UExpr::Call(func, Box::new(parse(cx, args[0])?), span))
+        }
+        None => {
+            if args.len() != 2 {
+                cx.error(
+                    span,
+                    format!("`{fname}` takes a base and an integer exponent: `powi(x, 2)`"),
+                );
+                return None;
+            }
+            let base = parse(cx, args[0]);
+            let exp = match args[1] {
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Int(i),
+                    ..
+                }) => i.base10_parse::<i32>().ok(),
+                syn::Expr::Unary(syn::ExprUnary {
+                    op: syn::UnOp::Neg(_),
+                    expr,
+                    ..
+                }) => match &**expr {
+                    syn::Expr::Lit(syn::ExprLit {
+                        lit: syn::Lit::Int(i),
+                        ..
+                    }) => i.base10_parse::<i32>().ok().map(|n| -n),
+                    _ => None,
+                },
+                _ => None,
+            };
+            let Some(exp) = exp else {
+                cx.error_spanned(
+                    args[1],
+                    "the exponent must be an integer literal such as `2` or `-1`",
+                );
+                return None;
+            };
+            Some(UExpr::Powi(Box::new(base?), exp, span))
+        }
+    }
+}

@@ -1,0 +1,209 @@
+//! Shared checks: every generated function against central finite differences of the generated
+//! lower-order function, and against the independent numeric reference (`statics-reference`).
+#![allow(dead_code)]
+
+use constrained_statics::nalgebra::{DMatrix, SMatrix, SVector, Vector3};
+use constrained_statics::{ConstrainedStatics, Wrench};
+use statics_reference::{RefRobot, SplitMix64};
+
+/// Central-difference step.
+pub const STEP: f64 = 1e-6;
+/// Agreement required with the reference implementation (relative to the size of the values).
+pub const REFERENCE_TOLERANCE: f64 = 1e-10;
+/// Agreement required with central differences.
+pub const FD_TOLERANCE: f64 = 1e-6;
+
+/// `|a − b| ≤ tol · max(1, |a|, |b|)` entry by entry, with a message naming the quantity.
+pub fn assert_close(what: &str, a: &[f64], b: &[f64], tol: f64) {
+    assert_eq!(a.len(), b.len(), "{what}: sizes differ");
+    let scale = a.iter().chain(b).fold(1.0f64, |m, x| m.max(x.abs()));
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        assert!(
+            (x - y).abs() <= tol * scale,
+            "{what}[{i}]: {x} vs {y} (difference {:e}, allowed {:e})",
+            (x - y).abs(),
+            tol * scale
+        );
+    }
+}
+
+/// Central differences of a vector function of `q`, as columns.
+pub fn fd_columns<const N: usize, const M: usize>(
+    q: &SVector<f64, N>,
+    f: impl Fn(&SVector<f64, N>) -> SVector<f64, M>,
+) -> SMatrix<f64, M, N> {
+    let mut out = SMatrix::<f64, M, N>::zeros();
+    for j in 0..N {
+        let mut qp = *q;
+        let mut qm = *q;
+        qp[j] += STEP;
+        qm[j] -= STEP;
+        out.set_column(j, &((f(&qp) - f(&qm)) / (2.0 * STEP)));
+    }
+    out
+}
+
+/// A random configuration of `reference`, within its joint limits.
+pub fn random_q<const N: usize>(reference: &RefRobot, rng: &mut SplitMix64) -> SVector<f64, N> {
+    SVector::from_column_slice(&reference.random_configuration(rng))
+}
+
+fn dm(m: &DMatrix<f64>) -> Vec<f64> {
+    m.iter().copied().collect()
+}
+
+/// Checks every generated function of `robot` on `configs` random configurations: against the
+/// reference for potential, gravity torque, frame poses and Jacobians (every frame in
+/// `R::FRAME_NAMES`), and against finite differences for every derivative.
+pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
+    robot: &R,
+    reference: &RefRobot,
+    configs: usize,
+    seed: u64,
+) where
+    R: ConstrainedStatics<N, K, W>,
+{
+    assert_eq!(
+        R::JOINT_NAMES.to_vec(),
+        reference.coordinate_names(),
+        "joint order"
+    );
+    let mut rng = SplitMix64::new(seed);
+    for _ in 0..configs {
+        let q: SVector<f64, N> = random_q(reference, &mut rng);
+        let qs = q.as_slice();
+        // Reference: potential, gravity, poses, Jacobians.
+        assert_close(
+            "potential",
+            &[robot.potential(&q)],
+            &[reference.potential(qs)],
+            REFERENCE_TOLERANCE,
+        );
+        let g = robot.gravity_torque(&q);
+        assert_close(
+            "gravity_torque",
+            g.as_slice(),
+            reference.gravity_torque(qs).as_slice(),
+            REFERENCE_TOLERANCE,
+        );
+        for name in R::FRAME_NAMES {
+            let f = R::frame(name).expect("every listed frame resolves");
+            let pose = reference
+                .frame_pose(name, qs)
+                .expect("reference knows the frame");
+            let p = robot.frame_position(f, &q);
+            assert_close(
+                &format!("frame_position({name})"),
+                p.as_slice(),
+                pose.translation.vector.as_slice(),
+                REFERENCE_TOLERANCE,
+            );
+            let rot = robot.frame_rotation(f, &q);
+            let rref = pose.rotation.to_rotation_matrix();
+            assert_close(
+                &format!("frame_rotation({name})"),
+                rot.as_slice(),
+                rref.matrix().as_slice(),
+                REFERENCE_TOLERANCE,
+            );
+            let jac = robot.frame_jacobian(f, &q);
+            let jref = reference
+                .frame_jacobian(name, qs)
+                .expect("reference Jacobian");
+            assert_close(
+                &format!("frame_jacobian({name})"),
+                jac.as_slice(),
+                &dm(&jref),
+                REFERENCE_TOLERANCE,
+            );
+            // The linear rows are the derivative of the generated position.
+            let fd = fd_columns(&q, |q| robot.frame_position(f, q));
+            assert_close(
+                &format!("frame_jacobian({name}) vs FD"),
+                jac.fixed_rows::<3>(0).clone_owned().as_slice(),
+                fd.as_slice(),
+                FD_TOLERANCE,
+            );
+        }
+        // Derivatives against finite differences of the generated lower-order functions.
+        let fd_g = fd_columns(&q, |q| SVector::<f64, 1>::new(robot.potential(q)));
+        assert_close(
+            "gravity_torque vs FD of potential",
+            g.as_slice(),
+            fd_g.as_slice(),
+            FD_TOLERANCE,
+        );
+        let h = robot.gravity_stiffness(&q);
+        assert_close(
+            "gravity_stiffness symmetric",
+            h.as_slice(),
+            h.transpose().as_slice(),
+            0.0,
+        );
+        let fd_h = fd_columns(&q, |q| robot.gravity_torque(q));
+        assert_close(
+            "gravity_stiffness vs FD",
+            h.as_slice(),
+            fd_h.as_slice(),
+            FD_TOLERANCE,
+        );
+        let jphi = robot.constraint_jacobian(&q);
+        let fd_jphi = fd_columns(&q, |q| robot.constraints(q));
+        assert_close(
+            "constraint_jacobian vs FD",
+            jphi.as_slice(),
+            fd_jphi.as_slice(),
+            FD_TOLERANCE,
+        );
+        let lambda = SVector::<f64, K>::from_fn(|_, _| rng.uniform(-50.0, 50.0));
+        let curv = robot.constraint_curvature(&q, &lambda);
+        let fd_curv = fd_columns(&q, |q| robot.constraint_jacobian(q).transpose() * lambda);
+        assert_close(
+            "constraint_curvature vs FD",
+            curv.as_slice(),
+            fd_curv.as_slice(),
+            FD_TOLERANCE,
+        );
+        let wrenches: [Wrench; W] = core::array::from_fn(|_| {
+            let mut r = || rng.uniform(-20.0, 20.0);
+            Wrench::exerted_by_robot(Vector3::new(r(), r(), r()), Vector3::new(r(), r(), r()))
+        });
+        let tw = robot.wrench_torque(&q, &wrenches);
+        let mut tw_ref = SVector::<f64, N>::zeros();
+        for (site, w) in R::WRENCH_FRAMES.iter().zip(&wrenches) {
+            let jref = reference.frame_jacobian(site, qs).expect("wrench frame");
+            let jref = SMatrix::<f64, 6, N>::from_column_slice(jref.as_slice());
+            tw_ref += jref.transpose() * w.to_vector();
+            let f = R::frame(site).expect("wrench frame resolves");
+            let generic = robot.frame_wrench_torque(f, &q, w);
+            assert_close(
+                "frame_wrench_torque",
+                generic.as_slice(),
+                (jref.transpose() * w.to_vector()).as_slice(),
+                REFERENCE_TOLERANCE,
+            );
+        }
+        assert_close(
+            "wrench_torque vs reference",
+            tw.as_slice(),
+            tw_ref.as_slice(),
+            REFERENCE_TOLERANCE,
+        );
+        let ws = robot.wrench_stiffness(&q, &wrenches);
+        let fd_ws = fd_columns(&q, |q| robot.wrench_torque(q, &wrenches));
+        assert_close(
+            "wrench_stiffness vs FD",
+            ws.as_slice(),
+            fd_ws.as_slice(),
+            FD_TOLERANCE,
+        );
+        let tau = robot.actuator_torque(&q, &wrenches, &lambda);
+        let expected = g + tw + jphi.transpose() * lambda;
+        assert_close(
+            "actuator_torque = g + Σ Jᵀw + J_φᵀλ",
+            tau.as_slice(),
+            expected.as_slice(),
+            1e-12,
+        );
+    }
+}
