@@ -1,0 +1,163 @@
+//! Validation of the raw description as a whole, before any algebra: names resolved, the links
+//! form one tree, expressions name only what exists. Every problem is reported with a span and
+//! a hint, and as many problems as can be found are reported at once.
+
+mod resolve;
+mod tree;
+
+pub use resolve::{Names, Scope};
+
+use crate::attr::RawRobot;
+use crate::ctxt::{suggestion, Ctxt};
+use crate::model::{Constraint, Expr, Frame, Joint, Link, Model};
+use proc_macro2::Span;
+use resolve::{declare, expr, frame_ref, vec_expr};
+use std::collections::BTreeMap;
+
+/// The kinematic tree of a robot, from attributes or from a URDF file.
+pub struct Tree {
+    pub links: Vec<Link>,
+    /// Parent-first order.
+    pub joints: Vec<Joint>,
+    pub root: usize,
+    /// Joint coordinate names, in `q` order.
+    pub coords: Vec<String>,
+}
+
+/// Turns the raw description into a validated [`Model`]; `None` when errors were reported.
+pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
+    let mut names = Names::default();
+    for (i, p) in raw.params.iter().enumerate() {
+        names.params.insert(p.name.to_string(), i);
+    }
+    let tree = tree::attribute_tree(cx, raw, &mut names, span)?;
+    let Tree {
+        links,
+        joints,
+        root,
+        coords,
+    } = tree;
+    let link_names: Vec<String> = links.iter().map(|l| l.name.clone()).collect();
+    let link_index: BTreeMap<String, usize> = link_names
+        .iter()
+        .enumerate()
+        .map(|(i, l)| (l.clone(), i))
+        .collect();
+    // Declared frames share the namespace of links.
+    let mut frame_decl: BTreeMap<String, Span> = BTreeMap::new();
+    for (i, f) in raw.frames.iter().enumerate() {
+        if link_index.contains_key(&f.name.to_string()) {
+            cx.error(
+                f.name.span(),
+                format!(
+                    "`{}` is already the name of a link; frame names must differ from link names",
+                    f.name
+                ),
+            );
+            continue;
+        }
+        declare(cx, &mut frame_decl, &f.name, "frame");
+        names
+            .frames
+            .entry(f.name.to_string())
+            .or_insert(links.len() + i);
+    }
+    let mut frames = Vec::new();
+    for f in &raw.frames {
+        let link = match &f.link {
+            Some(id) => match link_index.get(&id.to_string()) {
+                Some(&i) => Some(i),
+                None => {
+                    let s = id.to_string();
+                    cx.error(
+                        id.span(),
+                        format!(
+                            "unknown link `{s}` for frame `{}`{}",
+                            f.name,
+                            suggestion(&s, link_names.iter().map(String::as_str))
+                        ),
+                    );
+                    None
+                }
+            },
+            None => {
+                cx.error(
+                    f.name.span(),
+                    format!(
+                        "frame `{}` must be attached to a link: add `link = <link>`",
+                        f.name
+                    ),
+                );
+                None
+            }
+        };
+        let xyz = f
+            .xyz
+            .as_ref()
+            .map(|v| vec_expr(cx, v, &names, Scope::Parameters))
+            .unwrap_or_else(|| Some(Expr::vec3([0.0; 3])));
+        let rpy = f
+            .rpy
+            .as_ref()
+            .map(|v| vec_expr(cx, v, &names, Scope::Parameters))
+            .unwrap_or_else(|| Some(Expr::vec3([0.0; 3])));
+        if let (Some(link), Some(xyz), Some(rpy)) = (link, xyz, rpy) {
+            frames.push(Frame {
+                name: f.name.to_string(),
+                link,
+                xyz,
+                rpy,
+            });
+        }
+    }
+    let gravity = match &raw.gravity {
+        Some(v) => {
+            vec_expr(cx, v, &names, Scope::Parameters).unwrap_or_else(|| Expr::vec3([0.0; 3]))
+        }
+        None => Expr::vec3([0.0, 0.0, -9.81]),
+    };
+    let mut wrenches = Vec::new();
+    for w in &raw.wrenches {
+        if let Some(f) = frame_ref(cx, w, &names) {
+            if wrenches.contains(&f) {
+                cx.error(
+                    w.span(),
+                    format!("a wrench site at `{w}` is declared twice"),
+                );
+            }
+            wrenches.push(f);
+        }
+    }
+    let mut constraint_decl = BTreeMap::new();
+    let mut constraints = Vec::new();
+    for c in &raw.constraints {
+        declare(cx, &mut constraint_decl, &c.name, "constraint");
+        if let Some(e) = expr(cx, &c.expr, &names, Scope::Configuration) {
+            constraints.push(Constraint {
+                name: c.name.to_string(),
+                expr: e,
+                unilateral: false,
+            });
+        }
+    }
+    if coords.is_empty() && !cx.has_errors() {
+        cx.error(
+            span,
+            "the robot has no moving joint: add a revolute or prismatic joint",
+        );
+    }
+    if cx.has_errors() {
+        return None;
+    }
+    Some(Model {
+        params: raw.params.iter().map(|p| p.name.to_string()).collect(),
+        coords,
+        links,
+        joints,
+        root,
+        frames,
+        gravity,
+        wrenches,
+        constraints,
+    })
+}

@@ -1,0 +1,172 @@
+//! Name resolution shared by the checks: what an expression may refer to, and the lowering of
+//! user expressions into model expressions.
+
+use crate::attr::{AxisSpec, Vec3};
+use crate::ctxt::{suggestion, Ctxt};
+use crate::model::Expr;
+use crate::uexpr::{BinOp, Func, UExpr};
+use proc_macro2::Span;
+use std::collections::BTreeMap;
+use syn::Ident;
+
+/// What an expression may refer to.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Scope {
+    /// Parameters and numbers (masses, offsets, gravity).
+    Parameters,
+    /// Also joint coordinates and frame coordinates (constraints).
+    Configuration,
+}
+
+/// The names visible to expressions.
+#[derive(Default)]
+pub struct Names {
+    pub params: BTreeMap<String, usize>,
+    pub coords: BTreeMap<String, usize>,
+    pub fixed_joints: Vec<String>,
+    pub frames: BTreeMap<String, usize>,
+}
+
+pub fn declare(cx: &mut Ctxt, seen: &mut BTreeMap<String, Span>, name: &Ident, what: &str) {
+    let s = name.to_string();
+    if let std::collections::btree_map::Entry::Vacant(e) = seen.entry(s.clone()) {
+        e.insert(name.span());
+    } else {
+        cx.error(
+            name.span(),
+            format!("duplicate {what} name `{s}`; names must be unique"),
+        );
+    }
+}
+
+pub fn axis_span(ax: &AxisSpec) -> Span {
+    match ax {
+        AxisSpec::Named(_, _, s) => *s,
+        AxisSpec::Vector(v) => v.span,
+    }
+}
+
+pub fn constant_axis(cx: &mut Ctxt, ax: &AxisSpec, names: &Names) -> Option<[f64; 3]> {
+    match ax {
+        AxisSpec::Named(k, sign, _) => {
+            let mut a = [0.0; 3];
+            a[*k] = *sign;
+            Some(a)
+        }
+        AxisSpec::Vector(v) => {
+            let e = vec_expr(cx, v, names, Scope::Parameters)?;
+            let vals: Option<Vec<f64>> = e.iter().map(Expr::as_constant).collect();
+            let Some(vals) = vals else {
+                cx.error(v.span, "a joint axis must be a constant direction made of numbers, e.g. `[0.0, 1.0, 1.0]`");
+                return None;
+            };
+            let norm = (vals[0] * vals[0] + vals[1] * vals[1] + vals[2] * vals[2]).sqrt();
+            if !(norm.is_finite() && norm > 1e-12) {
+                cx.error(
+                    v.span,
+                    "a joint axis cannot be zero: give a direction such as `[0.0, 0.0, 1.0]`",
+                );
+                return None;
+            }
+            Some([vals[0] / norm, vals[1] / norm, vals[2] / norm])
+        }
+    }
+}
+
+pub fn vec_expr(cx: &mut Ctxt, v: &Vec3, names: &Names, scope: Scope) -> Option<[Expr; 3]> {
+    let a = expr(cx, &v.items[0], names, scope);
+    let b = expr(cx, &v.items[1], names, scope);
+    let c = expr(cx, &v.items[2], names, scope);
+    Some([a?, b?, c?])
+}
+
+pub fn frame_ref(cx: &mut Ctxt, id: &Ident, names: &Names) -> Option<usize> {
+    let s = id.to_string();
+    match names.frames.get(&s) {
+        Some(&f) => Some(f),
+        None => {
+            let all: Vec<&str> = names.frames.keys().map(String::as_str).collect();
+            cx.error(id.span(), format!("unknown frame `{s}`: declare it with `frame({s}, link = ...)` or name a link{}", suggestion(&s, all)));
+            None
+        }
+    }
+}
+
+pub fn expr(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Expr> {
+    let bx = |x: Option<Expr>| x.map(Box::new);
+    Some(match e {
+        UExpr::Num(v, _) => Expr::Num(*v),
+        UExpr::Name(id) => {
+            let s = id.to_string();
+            if let Some(&p) = names.params.get(&s) {
+                Expr::Param(p)
+            } else if let Some(&c) = names.coords.get(&s) {
+                if scope == Scope::Parameters {
+                    cx.error(id.span(), format!("`{s}` is a joint coordinate; masses, offsets, axes and gravity may use only parameters (struct fields) and numbers"));
+                    return None;
+                }
+                Expr::Coord(c)
+            } else if names.fixed_joints.contains(&s) {
+                cx.error(
+                    id.span(),
+                    format!("`{s}` is a fixed joint and has no coordinate"),
+                );
+                return None;
+            } else if names.frames.contains_key(&s) {
+                cx.error(
+                    id.span(),
+                    format!(
+                        "`{s}` is a frame; use one of its coordinates: `{s}.x`, `{s}.y` or `{s}.z`"
+                    ),
+                );
+                return None;
+            } else {
+                let mut candidates: Vec<&str> = names.params.keys().map(String::as_str).collect();
+                if scope == Scope::Configuration {
+                    candidates.extend(names.coords.keys().map(String::as_str));
+                }
+                let what = if scope == Scope::Configuration {
+                    "a struct field (parameter) or a joint"
+                } else {
+                    "a struct field (parameter)"
+                };
+                cx.error(
+                    id.span(),
+                    format!(
+                        "unknown name `{s}`: expected {what}{}",
+                        suggestion(&s, candidates)
+                    ),
+                );
+                return None;
+            }
+        }
+        UExpr::Coord(frame, axis, span) => {
+            if scope == Scope::Parameters {
+                cx.error(*span, "frame coordinates can only be used in constraints");
+                return None;
+            }
+            Expr::FramePos(frame_ref(cx, frame, names)?, *axis)
+        }
+        UExpr::Neg(a, _) => Expr::Neg(bx(expr(cx, a, names, scope))?),
+        UExpr::Bin(op, a, b, _) => {
+            let a = expr(cx, a, names, scope);
+            let b = expr(cx, b, names, scope);
+            let (a, b) = (Box::new(a?), Box::new(b?));
+            match op {
+                BinOp::Add => Expr::Add(a, b),
+                BinOp::Sub => Expr::Sub(a, b),
+                BinOp::Mul => Expr::Mul(a, b),
+                BinOp::Div => Expr::Div(a, b),
+            }
+        }
+        UExpr::Call(f, a, _) => {
+            let a = bx(expr(cx, a, names, scope))?;
+            match f {
+                Func::Sin => Expr::Sin(a),
+                Func::Cos => Expr::Cos(a),
+                Func::Sqrt => Expr::Sqrt(a),
+            }
+        }
+        UExpr::Powi(a, n, _) => Expr::Powi(bx(expr(cx, a, names, scope))?, *n),
+    })
+}
