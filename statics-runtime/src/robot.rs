@@ -69,8 +69,7 @@ pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize>: Si
     fn wrench_torque(&self, q: &SVector<f64, N>, wrenches: &[Wrench; W]) -> SVector<f64, N>;
 
     /// `∂(Σᵢ Jᵢᵀ wᵢ)/∂q` for wrenches fixed in world axes.
-    fn wrench_stiffness(&self, q: &SVector<f64, N>, wrenches: &[Wrench; W])
-        -> SMatrix<f64, N, N>;
+    fn wrench_stiffness(&self, q: &SVector<f64, N>, wrenches: &[Wrench; W]) -> SMatrix<f64, N, N>;
 
     /// Required actuator torques `τ_a = g(q) + Σᵢ Jᵢᵀ wᵢ + J_φᵀ λ`.
     fn actuator_torque(

@@ -74,7 +74,10 @@ impl Wrench {
 
     /// `true` when every component is finite.
     pub fn is_finite(&self) -> bool {
-        self.force.iter().chain(self.moment.iter()).all(|x| x.is_finite())
+        self.force
+            .iter()
+            .chain(self.moment.iter())
+            .all(|x| x.is_finite())
     }
 }
 
