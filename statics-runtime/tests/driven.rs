@@ -10,9 +10,13 @@ use support::*;
 
 fn closed_four_bar() -> (FourBar, SVector<f64, 3>) {
     let fb = FourBar::crank_rocker();
-    let q = project(&fb, &SVector::from([1.0, 0.8, 2.0]), &ProjectionOptions::default())
-        .unwrap()
-        .q;
+    let q = project(
+        &fb,
+        &SVector::from([1.0, 0.8, 2.0]),
+        &ProjectionOptions::default(),
+    )
+    .unwrap()
+    .q;
     (fb, q)
 }
 
@@ -27,7 +31,11 @@ fn crank_torque_holds_the_four_bar_with_free_passive_joints() {
     assert_eq!((sol.rank, sol.unknowns), (3, 3));
     assert_eq!((sol.torques[1], sol.torques[2]), (0.0, 0.0));
     let tau = fb.actuator_torque(&q, &w, &sol.lambda);
-    assert!((tau - sol.torques).amax() < 1e-11, "{tau} vs {}", sol.torques);
+    assert!(
+        (tau - sol.torques).amax() < 1e-11,
+        "{tau} vs {}",
+        sol.torques
+    );
     assert!(sol.residual_norm < 1e-11);
 }
 

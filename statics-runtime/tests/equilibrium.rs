@@ -4,7 +4,9 @@
 mod support;
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector3};
-use statics_runtime::solve::{equilibrium, kkt_step, project, EquilibriumOptions, ProjectionOptions};
+use statics_runtime::solve::{
+    equilibrium, kkt_step, project, EquilibriumOptions, ProjectionOptions,
+};
 use statics_runtime::{ConstrainedStatics, Wrench};
 use support::*;
 
@@ -19,11 +21,22 @@ fn rail_pendulum_both_roots_from_two_guesses() {
     let opts = EquilibriumOptions::default();
     let root = (0.5_f64).acos();
     for (guess, expected) in [(0.8, root), (-0.8, -root)] {
-        let rep = equilibrium(&p, &tau, &[], &SVector::from([guess]), &SVector::zeros(), &opts)
-            .unwrap();
+        let rep = equilibrium(
+            &p,
+            &tau,
+            &[],
+            &SVector::from([guess]),
+            &SVector::zeros(),
+            &opts,
+        )
+        .unwrap();
         assert!((rep.q[0] - expected).abs() < 1e-12, "q = {}", rep.q[0]);
         let lambda = (3.0 - G * expected.cos()) / (-expected.sin());
-        assert!((rep.lambda[0] - lambda).abs() < 1e-10, "λ = {}", rep.lambda[0]);
+        assert!(
+            (rep.lambda[0] - lambda).abs() < 1e-10,
+            "λ = {}",
+            rep.lambda[0]
+        );
         assert!(rep.residual_norm <= opts.tolerance);
         assert!(rep.iterations > 0 && rep.iterations < 15);
     }
@@ -60,8 +73,15 @@ fn arm_against_wall_recovers_the_reference_pose() {
     let w = [Wrench::force(Vector3::new(0.0, -20.0, 0.0))];
     let tau = SVector::from([-68.93367494466963, -36.50319757195747]);
     let q0 = SVector::from([deg(43.0), deg(26.0)]);
-    let rep = equilibrium(&arm, &tau, &w, &q0, &SVector::zeros(), &EquilibriumOptions::default())
-        .unwrap();
+    let rep = equilibrium(
+        &arm,
+        &tau,
+        &w,
+        &q0,
+        &SVector::zeros(),
+        &EquilibriumOptions::default(),
+    )
+    .unwrap();
     assert!((rep.q - q_star).amax() < 1e-10, "q = {}", rep.q);
     assert!((rep.lambda[0] - 50.0).abs() < 1e-8, "λ = {}", rep.lambda[0]);
 }
@@ -70,14 +90,28 @@ fn arm_against_wall_recovers_the_reference_pose() {
 fn four_bar_equilibrium_from_a_perturbed_guess() {
     let fb = FourBar::crank_rocker();
     let start = SVector::from([1.0, 0.8, 2.0]);
-    let q_star = project(&fb, &start, &ProjectionOptions::default()).unwrap().q;
+    let q_star = project(&fb, &start, &ProjectionOptions::default())
+        .unwrap()
+        .q;
     let lambda_star = SVector::from([4.0, -6.0]);
     let w = [Wrench::force(Vector3::new(2.0, -5.0, 0.0))];
     let tau = fb.actuator_torque(&q_star, &w, &lambda_star);
     let q0 = q_star + SVector::from([0.03, -0.02, 0.04]);
-    let rep =
-        equilibrium(&fb, &tau, &w, &q0, &SVector::zeros(), &EquilibriumOptions::default()).unwrap();
-    assert!((rep.q - q_star).amax() < 1e-9, "q = {} vs {}", rep.q, q_star);
+    let rep = equilibrium(
+        &fb,
+        &tau,
+        &w,
+        &q0,
+        &SVector::zeros(),
+        &EquilibriumOptions::default(),
+    )
+    .unwrap();
+    assert!(
+        (rep.q - q_star).amax() < 1e-9,
+        "q = {} vs {}",
+        rep.q,
+        q_star
+    );
     assert!((rep.lambda - lambda_star).amax() < 1e-8);
     assert!(rep.constraint_residual.amax() < 1e-10);
 }

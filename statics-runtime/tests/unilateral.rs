@@ -60,8 +60,8 @@ fn violated_rows_are_flagged() {
     let tau = arm.actuator_torque(&q, &w, &SVector::from([-5.0, 1.0, 1.0]));
     let sol = multipliers(&arm, &q, &tau, &w).unwrap();
     let flags = check_unilateral(&sol);
-    for i in 0..3 {
-        assert_eq!(flags[i], sol.lambda[i] < 0.0);
+    for (i, &flag) in flags.iter().enumerate() {
+        assert_eq!(flag, sol.lambda[i] < 0.0);
     }
     assert!(flags.iter().any(|&f| f));
 }

@@ -107,11 +107,8 @@ pub(crate) fn max_margin<const K: usize>(
     let rhs_scale = 1.0 + (0..n_rows).fold(0.0_f64, |a, r| a.max(tab.get(r, rhs_col)));
     let max_pivots = 50 * (n_rows + rhs_col + 1);
     let mut pivots = 0;
-    loop {
-        // Bland: the lowest-index column with a negative reduced cost enters.
-        let Some(enter) = (0..rhs_col).find(|&c| tab.get(obj, c) < -EPS) else {
-            break;
-        };
+    // Bland: the lowest-index column with a negative reduced cost enters.
+    while let Some(enter) = (0..rhs_col).find(|&c| tab.get(obj, c) < -EPS) {
         // Ratio test; ties go to the lowest-index basic variable (Bland).
         let mut leave: Option<(usize, f64)> = None;
         for r in 0..n_rows {
