@@ -11,7 +11,7 @@
 //! The columns `E_D` (unit vectors of the driven rows) decouple: the passive rows alone say
 //! `S_P J_φᵀ λ = S_P (τ_P − g − ΣJᵀw)` (`S_P` selects passive rows), and the driven rows then
 //! give `τ_D = S_D (g + ΣJᵀw + J_φᵀλ)`. So the `n × (n_d + k)` system has rank `n_d + p`, with
-//! `p` the rank of the passive rows of `J_φᵀ`, which is computed by the fixed-size [`svd`] of
+//! `p` the rank of the passive rows of `J_φᵀ`, which is computed by the fixed-size [`svd()`] of
 //! `J_φᵀ` with its driven rows zeroed. The solution is unique iff `p = k`, and exists iff the
 //! passive rows are balanced: residual within `ρ · Σ_{i∈P} (|τᵢ| + |gᵢ| + |(ΣJᵀw)ᵢ|)`, `ρ` the
 //! `balance_tolerance` of [`MultiplierOptions`].

@@ -18,7 +18,7 @@ use super::num::{check_eval, check_input, check_wrenches, finite, norm_inf, sqrt
 use crate::{ConstrainedStatics, Wrench};
 use nalgebra::SVector;
 
-/// Options of [`equilibrium`] (and its defaults).
+/// Options of [`equilibrium()`] (and its defaults).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EquilibriumOptions {
     /// Newton iteration budget (default 50).

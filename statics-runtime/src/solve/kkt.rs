@@ -10,7 +10,7 @@
 //! An `(n+k) × (n+k)` matrix cannot be sized with const generics on stable Rust, so the system is
 //! solved by block elimination with fixed-size pieces:
 //!
-//! 1. Full SVD `J_φᵀ = U Σ Vᵀ` ([`svd`]); `J_φ` must have full row rank `k` (else the step is not
+//! 1. Full SVD `J_φᵀ = U Σ Vᵀ` ([`svd()`]); `J_φ` must have full row rank `k` (else the step is not
 //!    unique and [`SolveError::Singular`] is returned with `σ_{k−1}`). Split `U = [U₁ | U₂]` at
 //!    column `k`: `U₂` is an orthonormal basis of the tangent space `ker J_φ`.
 //! 2. With `δq = U y`: the constraint rows give `y₁ = −Σ₁⁻¹ Vᵀ φ`.

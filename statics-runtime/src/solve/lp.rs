@@ -18,7 +18,7 @@
 //! Bland's rule, which cannot cycle, so the method finds the exact optimum (up to rounding) in a
 //! finite number of pivots. The tableau has `u + m + 1 ≤ 2k + 1` rows and `2m + u + 2 ≤ 3k + 2`
 //! columns; const generics cannot size it by `k` on stable Rust, so it lives in a nested array of
-//! `3k × 5k` cells indexed block-wise.
+//! `3k × 5k` cells indexed block-wise (`120 k²` bytes on the stack: 3 KB for `k = 5`).
 
 use super::error::SolveError;
 use super::num::abs;

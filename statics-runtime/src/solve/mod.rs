@@ -7,28 +7,31 @@
 //!
 //! | question | function |
 //! |---|---|
-//! | which `λ` balance `τ_a` at `q`? (`J_φᵀλ = τ_a − g − ΣJᵀw`) | [`multipliers`], [`multipliers_least_squares`] |
+//! | which `λ` balance `τ_a` at `q`? (`J_φᵀλ = τ_a − g − ΣJᵀw`) | [`multipliers()`], [`multipliers_least_squares`] |
 //! | torque of each constraint row | [`reaction_torques`] |
 //! | do unilateral contacts pull? | [`check_unilateral`] |
 //! | which internal force keeps them pushing? | [`feasible_internal_force`] |
-//! | where does the robot settle under `τ_a`? | [`equilibrium`] |
-//! | nearest admissible configuration | [`project`] |
+//! | where does the robot settle under `τ_a`? | [`equilibrium()`] |
+//! | nearest admissible configuration | [`project()`] |
 //! | torques of the driven joints of a mechanism | [`driven_torques`] |
-//! | SVD of any const-size matrix | [`svd`] |
+//! | SVD of any const-size matrix | [`svd()`] |
+//!
+//! Each submodule documents its method (the mathematics, tolerances and failure modes); the
+//! items are re-exported here.
 //!
 //! The equilibrium relation throughout is `τ_a = g(q) + Σᵢ Jᵢᵀwᵢ + J_φᵀλ` (wrenches exerted by
 //! the robot).
 
-mod driven;
-mod equilibrium;
-mod error;
-mod kkt;
+pub mod driven;
+pub mod equilibrium;
+pub mod error;
+pub mod kkt;
 mod lp;
-mod multipliers;
+pub mod multipliers;
 mod num;
-mod project;
-mod svd;
-mod unilateral;
+pub mod project;
+pub mod svd;
+pub mod unilateral;
 
 pub use driven::{driven_torques, driven_torques_with_options, DrivenSolution};
 pub use equilibrium::{equilibrium, EquilibriumOptions, EquilibriumReport};

@@ -13,7 +13,7 @@
 //! produce no joint torque. Every solution is `λ = λ₀ + N η`.
 //!
 //! A residual above the balance tolerance means no `λ` reproduces `τ_a` (it is not statically
-//! admissible): [`multipliers`] reports [`SolveError::Unbalanceable`], while
+//! admissible): [`multipliers()`] reports [`SolveError::Unbalanceable`], while
 //! [`multipliers_least_squares`] returns the least-squares fit with its residual.
 
 use super::error::SolveError;
@@ -124,10 +124,10 @@ where
     multipliers_with_options(robot, q, tau_a, wrenches, &MultiplierOptions::default())
 }
 
-/// [`multipliers`] with an explicit singular-value (rank) tolerance.
+/// [`multipliers()`] with an explicit singular-value (rank) tolerance.
 ///
 /// # Errors
-/// As [`multipliers`], plus [`SolveError::InvalidOption`] for a negative or non-finite tolerance.
+/// As [`multipliers()`], plus [`SolveError::InvalidOption`] for a negative or non-finite tolerance.
 pub fn multipliers_with_tolerance<R, const N: usize, const K: usize, const W: usize>(
     robot: &R,
     q: &SVector<f64, N>,
@@ -145,10 +145,10 @@ where
     multipliers_with_options(robot, q, tau_a, wrenches, &options)
 }
 
-/// [`multipliers`] with explicit tolerances.
+/// [`multipliers()`] with explicit tolerances.
 ///
 /// # Errors
-/// As [`multipliers`], plus [`SolveError::InvalidOption`] for out-of-range options.
+/// As [`multipliers()`], plus [`SolveError::InvalidOption`] for out-of-range options.
 pub fn multipliers_with_options<R, const N: usize, const K: usize, const W: usize>(
     robot: &R,
     q: &SVector<f64, N>,

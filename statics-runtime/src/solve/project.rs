@@ -17,7 +17,7 @@ use super::svd::svd;
 use crate::ConstrainedStatics;
 use nalgebra::SVector;
 
-/// Options of [`project`].
+/// Options of [`project()`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ProjectionOptions {
     /// Iteration budget (default 100).

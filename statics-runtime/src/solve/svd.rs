@@ -1,7 +1,7 @@
 //! Fixed-size singular value decomposition by one-sided (Hestenes) Jacobi rotations.
 //!
 //! nalgebra's SVD needs `DimMin` bounds that generic const-size code cannot state, and it is thin
-//! (it omits the nullspace). [`svd`] works for any `R × C` matrix of const size, allocates
+//! (it omits the nullspace). [`svd()`] works for any `R × C` matrix of const size, allocates
 //! nothing, and returns **full** orthogonal factors, so the trailing columns of `U` and `V` are
 //! orthonormal bases of the left nullspace and the nullspace.
 //!

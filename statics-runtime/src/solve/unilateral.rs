@@ -62,14 +62,15 @@ pub fn unilateral_violations<const K: usize>(
 /// # Errors
 /// [`SolveError::Infeasible`] when the best margin is below `−τ` with
 /// `τ = 64 ε (‖λ₀‖∞ + bound)`; [`SolveError::InvalidOption`] for a bound that is not positive
-/// and finite; [`SolveError::NonFiniteInput`] for non-finite `λ₀`.
+/// and at most `1e100` (the tableau must not overflow); [`SolveError::NonFiniteInput`] for
+/// non-finite `λ₀`.
 pub fn feasible_internal_force<const N: usize, const K: usize>(
     sol: &MultiplierSolution<N, K>,
     bound: f64,
 ) -> Result<InternalForce<K>, SolveError> {
-    if !(bound.is_finite() && bound > 0.0) {
+    if !(bound > 0.0 && bound <= 1e100) {
         return Err(SolveError::InvalidOption {
-            what: "bound must be positive and finite",
+            what: "bound must be positive and at most 1e100",
         });
     }
     check_input(&sol.lambda, "lambda")?;
