@@ -64,12 +64,6 @@ pub struct RawFrame {
     pub rpy: Option<Vec3>,
 }
 
-#[derive(Clone, Debug)]
-pub struct RawConstraint {
-    pub name: Ident,
-    pub expr: UExpr,
-}
-
 /// A struct field used as a parameter.
 #[derive(Clone, Debug)]
 pub struct RawParam {
@@ -85,11 +79,12 @@ pub struct RawRobot {
     pub joints: Vec<RawJoint>,
     pub frames: Vec<RawFrame>,
     pub wrenches: Vec<Ident>,
-    pub constraints: Vec<RawConstraint>,
+    /// Contacts, loop closures, distances and couplings, in declaration order.
+    pub constraint_kinds: Vec<crate::constraint_attr::RawKind>,
 }
 
 /// One argument inside `item(...)`.
-enum Arg {
+pub(crate) enum Arg {
     /// A bare name: `base`, `revolute`.
     Flag(Ident),
     /// `key = value`.
@@ -100,8 +95,17 @@ enum Arg {
 
 impl Parse for Arg {
     fn parse(input: ParseStream) -> syn::Result<Self> {
-        if input.peek(Ident) && input.peek2(Token![=]) && !input.peek2(Token![==]) {
-            let key: Ident = input.parse()?;
+        use syn::ext::IdentExt;
+        if input.peek(Ident::peek_any) {
+            // A bare name may be a Rust keyword (`loop`, `type`): names are not expressions.
+            let fork = input.fork();
+            fork.call(Ident::parse_any)?;
+            if fork.is_empty() || fork.peek(Token![,]) {
+                return Ok(Arg::Flag(input.call(Ident::parse_any)?));
+            }
+        }
+        if input.peek(Ident::peek_any) && input.peek2(Token![=]) && !input.peek2(Token![==]) {
+            let key: Ident = input.call(Ident::parse_any)?;
             input.parse::<Token![=]>()?;
             let value: Expr = input.parse()?;
             return Ok(Arg::KeyValue(key, value));
@@ -153,7 +157,18 @@ impl Parse for Item {
     }
 }
 
-const ITEMS: [&str; 6] = ["gravity", "link", "joint", "frame", "wrench", "constraint"];
+const ITEMS: [&str; 10] = [
+    "gravity",
+    "link",
+    "joint",
+    "frame",
+    "wrench",
+    "constraint",
+    "contact",
+    "closure",
+    "distance",
+    "coupling",
+];
 
 /// Reads the struct's fields and every `#[statics(...)]` attribute.
 pub fn parse_input(cx: &mut Ctxt, input: &syn::DeriveInput) -> RawRobot {
@@ -247,7 +262,7 @@ fn parse_item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
                 match a {
                     Arg::KeyValue(name, e) => {
                         if let Some(expr) = uexpr::parse(cx, &e) {
-                            raw.constraints.push(RawConstraint { name, expr });
+                            raw.constraint_kinds.push(crate::constraint_attr::RawKind::Plain { name, expr });
                         }
                     }
                     other => cx.error(
@@ -257,22 +272,26 @@ fn parse_item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
                 }
             }
         }
+        ("contact" | "closure" | "distance" | "coupling", None, Some(args)) => {
+            crate::constraint_attr::parse(cx, &item.key, args, raw)
+        }
         ("gravity", _, _) => cx.error(item.key.span(), "write gravity as `gravity = [gx, gy, gz]`"),
-        ("link" | "joint" | "frame" | "wrench" | "constraint", _, _) => cx.error(
+        ("link" | "joint" | "frame" | "wrench" | "constraint" | "contact" | "closure"
+        | "distance" | "coupling", _, _) => cx.error(
             item.key.span(),
             format!("`{key}` takes its settings in parentheses: `{key}(...)`"),
         ),
         _ => cx.error(
             item.key.span(),
             format!(
-                "unknown item `{key}`: expected one of gravity, link, joint, frame, wrench, constraint{}",
+                "unknown item `{key}`: expected one of gravity, link, joint, frame, wrench, constraint, contact, closure, distance, coupling{}",
                 suggestion(&key, ITEMS)
             ),
         ),
     }
 }
 
-fn arg_span(a: &Arg) -> Span {
+pub(crate) fn arg_span(a: &Arg) -> Span {
     match a {
         Arg::Flag(i) => i.span(),
         Arg::KeyValue(k, _) => k.span(),
@@ -281,7 +300,7 @@ fn arg_span(a: &Arg) -> Span {
 }
 
 /// Splits `item(NAME, ...)` into its name and the remaining arguments.
-fn leading_name(
+pub(crate) fn leading_name(
     cx: &mut Ctxt,
     item: &Ident,
     args: Vec<Arg>,
@@ -304,7 +323,7 @@ fn leading_name(
     }
 }
 
-fn unknown_key(cx: &mut Ctxt, item: &str, key: &Ident, allowed: &[&str]) {
+pub(crate) fn unknown_key(cx: &mut Ctxt, item: &str, key: &Ident, allowed: &[&str]) {
     let k = key.to_string();
     cx.error(
         key.span(),
@@ -316,7 +335,7 @@ fn unknown_key(cx: &mut Ctxt, item: &str, key: &Ident, allowed: &[&str]) {
     );
 }
 
-fn set_once<T>(cx: &mut Ctxt, slot: &mut Option<T>, value: Option<T>, key: &Ident) {
+pub(crate) fn set_once<T>(cx: &mut Ctxt, slot: &mut Option<T>, value: Option<T>, key: &Ident) {
     if slot.is_some() {
         cx.error(key.span(), format!("`{key}` is given twice"));
     }
@@ -445,7 +464,7 @@ fn parse_frame(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) 
     raw.frames.push(frame);
 }
 
-fn ident_value(cx: &mut Ctxt, v: &Expr, what: &str) -> Option<Ident> {
+pub(crate) fn ident_value(cx: &mut Ctxt, v: &Expr, what: &str) -> Option<Ident> {
     if let Expr::Path(p) = v {
         if let Some(id) = p.path.get_ident() {
             return Some(id.clone());

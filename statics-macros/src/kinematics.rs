@@ -80,13 +80,38 @@ fn snap(v: f64) -> f64 {
     v
 }
 
-/// Symbolic form of a model expression; frame coordinates are looked up in `frames`.
-pub fn lower(g: &mut Graph, vars: &Vars, e: &Expr, frames: &dyn Fn(usize) -> V3) -> Id {
+/// What frame coordinates and surface points stand for while lowering an expression.
+pub struct Env<'a> {
+    /// World position and rotation of every frame (empty before kinematics exist).
+    pub frames: &'a [(V3, M3)],
+    /// The contact point of a surface expression.
+    pub point: V3,
+}
+
+impl Env<'static> {
+    /// For expressions that name no frame (masses, offsets, gravity).
+    pub const EMPTY: Env<'static> = Env {
+        frames: &[],
+        point: [Graph::ZERO; 3],
+    };
+}
+
+/// Symbolic form of a model expression.
+pub fn lower(g: &mut Graph, vars: &Vars, e: &Expr, env: &Env) -> Id {
+    let frames = env;
     match e {
         Expr::Num(v) => g.constant(*v),
         Expr::Param(i) => g.var(vars.param(*i)),
         Expr::Coord(i) => g.var(vars.coord(*i)),
-        Expr::FramePos(f, k) => frames(*f)[*k as usize],
+        Expr::FramePos(f, k) => env
+            .frames
+            .get(*f)
+            .map_or(Graph::ZERO, |fr| fr.0[*k as usize]),
+        Expr::FrameRot(f, i, j) => env
+            .frames
+            .get(*f)
+            .map_or(Graph::ZERO, |fr| fr.1[*i as usize][*j as usize]),
+        Expr::Point(k) => env.point[*k as usize],
         Expr::Neg(a) => {
             let a = lower(g, vars, a, frames);
             g.neg(a)
@@ -118,10 +143,6 @@ pub fn lower(g: &mut Graph, vars: &Vars, e: &Expr, frames: &dyn Fn(usize) -> V3)
             g.powi(a, *n)
         }
     }
-}
-
-fn no_frames(_: usize) -> V3 {
-    [Graph::ZERO; 3]
 }
 
 fn identity() -> M3 {
@@ -226,7 +247,7 @@ fn rpy_rotation(g: &mut Graph, vars: &Vars, rpy: &[Expr; 3]) -> M3 {
         ];
         return m.map(|row| row.map(|v| g.constant(snap(v))));
     }
-    let angles = rpy.clone().map(|e| lower(g, vars, &e, &no_frames));
+    let angles = rpy.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
     let rx = axis_rotation(g, [1.0, 0.0, 0.0], angles[0]);
     let ry = axis_rotation(g, [0.0, 1.0, 0.0], angles[1]);
     let rz = axis_rotation(g, [0.0, 0.0, 1.0], angles[2]);
@@ -272,7 +293,7 @@ impl Kinematics {
         let mut joint_axis = vec![[Graph::ZERO; 3]; model.joints.len()];
         for (ji, j) in model.joints.iter().enumerate() {
             let parent = link_pose[j.parent];
-            let t = j.xyz.clone().map(|e| lower(g, vars, &e, &no_frames));
+            let t = j.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
             let r_o = rpy_rotation(g, vars, &j.rpy);
             let offset = parent.rotate(g, &t);
             let origin = add3(g, &parent.position, &offset);
@@ -360,7 +381,7 @@ impl Kinematics {
             .iter()
             .enumerate()
             .map(|(i, l)| {
-                let c = l.com.clone().map(|e| lower(g, vars, &e, &no_frames));
+                let c = l.com.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
                 let off = link_pose[i].rotate(g, &c);
                 add3(g, &link_pose[i].position, &off)
             })
@@ -368,7 +389,7 @@ impl Kinematics {
         let mut frame_pose = Vec::new();
         for f in &model.frames {
             let pose = link_pose[f.link];
-            let t = f.xyz.clone().map(|e| lower(g, vars, &e, &no_frames));
+            let t = f.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
             let off = pose.rotate(g, &t);
             let position = add3(g, &pose.position, &off);
             let r_o = rpy_rotation(g, vars, &f.rpy);

@@ -6,6 +6,7 @@
 
 mod attr;
 mod check;
+mod constraint_attr;
 mod ctxt;
 mod emit;
 mod kinematics;

@@ -12,6 +12,10 @@ pub enum Expr {
     Coord(usize),
     /// Coordinate (0 = x, 1 = y, 2 = z) of a frame origin in world axes, frame by index.
     FramePos(usize, u8),
+    /// Entry `(row, column)` of a frame's world rotation matrix.
+    FrameRot(usize, u8, u8),
+    /// Coordinate of the contact point inside a surface expression `ψ(x, y, z)`.
+    Point(u8),
     /// `-e`.
     Neg(Box<Expr>),
     /// `a + b`.
@@ -41,7 +45,11 @@ impl Expr {
         };
         match self {
             Expr::Num(v) => Some(*v),
-            Expr::Param(_) | Expr::Coord(_) | Expr::FramePos(..) => None,
+            Expr::Param(_)
+            | Expr::Coord(_)
+            | Expr::FramePos(..)
+            | Expr::FrameRot(..)
+            | Expr::Point(_) => None,
             Expr::Neg(e) => un(e, |x| -x),
             Expr::Add(a, b) => bin(a, b, |x, y| x + y),
             Expr::Sub(a, b) => bin(a, b, |x, y| x - y),
@@ -116,13 +124,28 @@ pub struct Frame {
     pub rpy: [Expr; 3],
 }
 
+/// How a constraint row is formed.
+#[derive(Clone, Debug)]
+pub enum ConstraintKind {
+    /// `φ = expr`.
+    Plain,
+    /// A contact at a frame whose outward unit normal is known in closed form; `φ = expr` is the
+    /// penetration depth.
+    Contact { normal: [Expr; 3] },
+    /// A contact on the general surface `ψ(x, y, z) = 0` (`ψ > 0` on the robot's side) at frame
+    /// `frame`: `φ = −ψ/|∇ψ|`, normal `∇ψ/|∇ψ|`, derived symbolically.
+    Surface { frame: usize, psi: Expr },
+}
+
 /// A named constraint row `φᵢ(q) = 0`.
 #[derive(Clone, Debug)]
 pub struct Constraint {
     pub name: String,
+    /// `φ` (unused for [`ConstraintKind::Surface`]).
     pub expr: Expr,
-    /// A contact that can only push.
+    /// A contact that can only push (`λ ≥ 0`).
     pub unilateral: bool,
+    pub kind: ConstraintKind,
 }
 
 /// A validated robot.

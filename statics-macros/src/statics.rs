@@ -2,9 +2,10 @@
 //! stiffness, frame poses and Jacobians, constraints, their Jacobian and curvature, wrench
 //! torques and the actuator torque.
 
-use crate::kinematics::{lower, Kinematics, Vars, M3, V3};
-use crate::model::{JointKind, Model};
-use crate::sym::{gradient, hessian, Graph, Id};
+use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
+use crate::model::{ConstraintKind, JointKind, Model};
+use crate::sym::{gradient, hessian, substitute, Graph, Id};
+use std::collections::BTreeMap;
 
 /// Pose and Jacobian of one frame.
 pub struct FrameSym {
@@ -23,6 +24,8 @@ pub struct Symbolic {
     pub gravity_stiffness: Vec<Vec<Id>>,
     pub frames: Vec<FrameSym>,
     pub constraints: Vec<Id>,
+    /// Outward unit normal of each contact row (zero for other rows).
+    pub contact_normals: Vec<V3>,
     pub constraint_jacobian: Vec<Vec<Id>>,
     pub constraint_curvature: Vec<Vec<Id>>,
     pub wrench_torque: Vec<Id>,
@@ -86,16 +89,15 @@ pub fn build(model: &Model) -> Symbolic {
         g.var(v as u32);
     }
     let kin = Kinematics::new(&mut g, &vars, model);
-    let no_frames = |_: usize| [Graph::ZERO; 3];
 
     // V = −Σ mᵢ gravity · cᵢ
     let gravity: V3 = model
         .gravity
         .clone()
-        .map(|e| lower(&mut g, &vars, &e, &no_frames));
+        .map(|e| lower(&mut g, &vars, &e, &Env::EMPTY));
     let mut potential = Graph::ZERO;
     for (i, link) in model.links.iter().enumerate() {
-        let m = lower(&mut g, &vars, &link.mass, &no_frames);
+        let m = lower(&mut g, &vars, &link.mass, &Env::EMPTY);
         if m == Graph::ZERO {
             continue;
         }
@@ -115,12 +117,7 @@ pub fn build(model: &Model) -> Symbolic {
         })
         .collect();
 
-    let frame_pos = |f: usize| frames[f].position;
-    let constraints: Vec<Id> = model
-        .constraints
-        .iter()
-        .map(|c| lower(&mut g, &vars, &c.expr, &frame_pos))
-        .collect();
+    let (constraints, contact_normals) = constraint_rows(&mut g, &vars, model, &frames);
     let constraint_jacobian: Vec<Vec<Id>> = constraints
         .iter()
         .map(|&c| gradient(&mut g, c, &coords))
@@ -169,10 +166,67 @@ pub fn build(model: &Model) -> Symbolic {
         gravity_stiffness,
         frames,
         constraints,
+        contact_normals,
         constraint_jacobian,
         constraint_curvature,
         wrench_torque,
         wrench_stiffness,
         actuator_torque,
     }
+}
+
+/// `φ` and the contact normal of every constraint row.
+fn constraint_rows(
+    g: &mut Graph,
+    vars: &Vars,
+    model: &Model,
+    frames: &[FrameSym],
+) -> (Vec<Id>, Vec<V3>) {
+    let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
+    let env = Env {
+        frames: &poses,
+        point: [Graph::ZERO; 3],
+    };
+    let mut rows = Vec::new();
+    let mut normals = Vec::new();
+    for c in &model.constraints {
+        match &c.kind {
+            ConstraintKind::Plain => {
+                rows.push(lower(g, vars, &c.expr, &env));
+                normals.push([Graph::ZERO; 3]);
+            }
+            ConstraintKind::Contact { normal } => {
+                rows.push(lower(g, vars, &c.expr, &env));
+                normals.push(normal.clone().map(|e| lower(g, vars, &e, &env)));
+            }
+            ConstraintKind::Surface { frame, psi } => {
+                // ψ over placeholder point variables, its gradient there, then the point
+                // substituted by the frame origin: φ = −ψ/|∇ψ|, n̂ = ∇ψ/|∇ψ|.
+                let first = vars.count() as u32;
+                let placeholders = [first, first + 1, first + 2];
+                let point = placeholders.map(|v| g.var(v));
+                let local = Env {
+                    frames: &poses,
+                    point,
+                };
+                let psi = lower(g, vars, psi, &local);
+                let grad = gradient(g, psi, &placeholders);
+                let mut n2 = Graph::ZERO;
+                for &d in &grad {
+                    let t = g.mul(d, d);
+                    n2 = g.add(n2, t);
+                }
+                let length = g.sqrt(n2);
+                let ratio = g.div(psi, length);
+                let phi = g.neg(ratio);
+                let n: Vec<Id> = grad.iter().map(|&d| g.div(d, length)).collect();
+                let map: BTreeMap<u32, Id> =
+                    placeholders.iter().copied().zip(poses[*frame].0).collect();
+                let out = substitute(g, &[phi, n[0], n[1], n[2]], &map);
+                rows.push(out[0]);
+                normals.push([out[1], out[2], out[3]]);
+            }
+        }
+    }
+    (rows, normals)
 }

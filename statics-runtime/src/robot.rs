@@ -54,6 +54,11 @@ pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize>: Si
     /// Constraint values `φ(q)`; zero on admissible configurations.
     fn constraints(&self, q: &SVector<f64, N>) -> SVector<f64, K>;
 
+    /// Outward unit normal of each contact row at `q`, as columns (the normal points to the
+    /// robot's side of the surface; a multiplier `λᵢ ≥ 0` pushes into it along `−n̂ᵢ`). Columns
+    /// of rows that are not contacts are zero.
+    fn contact_normals(&self, q: &SVector<f64, N>) -> SMatrix<f64, 3, K>;
+
     /// Constraint Jacobian `J_φ = ∂φ/∂q`.
     fn constraint_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, K, N>;
 

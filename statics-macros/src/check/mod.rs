@@ -2,6 +2,7 @@
 //! form one tree, expressions name only what exists. Every problem is reported with a span and
 //! a hint, and as many problems as can be found are reported at once.
 
+mod constraints;
 mod resolve;
 mod tree;
 
@@ -9,9 +10,9 @@ pub use resolve::{Names, Scope};
 
 use crate::attr::RawRobot;
 use crate::ctxt::{suggestion, Ctxt};
-use crate::model::{Constraint, Expr, Frame, Joint, Link, Model};
+use crate::model::{Expr, Frame, Joint, Link, Model};
 use proc_macro2::Span;
-use resolve::{declare, expr, frame_ref, vec_expr};
+use resolve::{declare, frame_ref, vec_expr};
 use std::collections::BTreeMap;
 
 /// The kinematic tree of a robot, from attributes or from a URDF file.
@@ -128,18 +129,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
             wrenches.push(f);
         }
     }
-    let mut constraint_decl = BTreeMap::new();
-    let mut constraints = Vec::new();
-    for c in &raw.constraints {
-        declare(cx, &mut constraint_decl, &c.name, "constraint");
-        if let Some(e) = expr(cx, &c.expr, &names, Scope::Configuration) {
-            constraints.push(Constraint {
-                name: c.name.to_string(),
-                expr: e,
-                unilateral: false,
-            });
-        }
-    }
+    let constraints = constraints::resolve(cx, &raw.constraint_kinds, &names);
     if coords.is_empty() && !cx.has_errors() {
         cx.error(
             span,

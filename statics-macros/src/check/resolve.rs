@@ -16,6 +16,8 @@ pub enum Scope {
     Parameters,
     /// Also joint coordinates and frame coordinates (constraints).
     Configuration,
+    /// Parameters, numbers and the point coordinates `x`, `y`, `z` (contact surfaces).
+    Surface,
 }
 
 /// The names visible to expressions.
@@ -98,10 +100,13 @@ pub fn expr(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Exp
         UExpr::Num(v, _) => Expr::Num(*v),
         UExpr::Name(id) => {
             let s = id.to_string();
-            if let Some(&p) = names.params.get(&s) {
+            let point = ["x", "y", "z"].iter().position(|c| *c == s);
+            if let (Scope::Surface, Some(k)) = (scope, point) {
+                Expr::Point(k as u8)
+            } else if let Some(&p) = names.params.get(&s) {
                 Expr::Param(p)
             } else if let Some(&c) = names.coords.get(&s) {
-                if scope == Scope::Parameters {
+                if scope != Scope::Configuration {
                     cx.error(id.span(), format!("`{s}` is a joint coordinate; masses, offsets, axes and gravity may use only parameters (struct fields) and numbers"));
                     return None;
                 }
@@ -127,6 +132,8 @@ pub fn expr(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Exp
                 }
                 let what = if scope == Scope::Configuration {
                     "a struct field (parameter) or a joint"
+                } else if scope == Scope::Surface {
+                    "a struct field (parameter) or a point coordinate `x`, `y`, `z`"
                 } else {
                     "a struct field (parameter)"
                 };
@@ -141,7 +148,7 @@ pub fn expr(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Exp
             }
         }
         UExpr::Coord(frame, axis, span) => {
-            if scope == Scope::Parameters {
+            if scope != Scope::Configuration {
                 cx.error(*span, "frame coordinates can only be used in constraints");
                 return None;
             }

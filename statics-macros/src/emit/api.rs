@@ -224,6 +224,10 @@ impl Ctx<'_> {
         let gravity_torque = self.body("gravity_torque", &sym.gravity_torque, none, vector);
         let gravity_stiffness = self.square("gravity_stiffness", &sym.gravity_stiffness, none);
         let constraints = { self.body("constraints", &sym.constraints, none, vector) };
+        let normal_rows: Vec<Vec<Id>> = (0..3)
+            .map(|r| sym.contact_normals.iter().map(|n| n[r]).collect())
+            .collect();
+        let contact_normals = self.matrix("contact_normals", &normal_rows, 3, k, none);
         let constraint_jacobian =
             self.matrix("constraint_jacobian", &sym.constraint_jacobian, k, n, none);
         let with_lambda = Inputs {
@@ -345,6 +349,10 @@ impl Ctx<'_> {
                 #[inline]
                 pub fn constraints(&self, q: #q_ty) -> __cs::nalgebra::SVector<f64, #kl> { #constraints }
 
+                /// Outward unit normal of each contact row (columns; zero for other rows).
+                #[inline]
+                pub fn contact_normals(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 3, #kl> { #contact_normals }
+
                 /// Constraint Jacobian `J_φ = ∂φ/∂q`.
                 #[inline]
                 pub fn constraint_jacobian(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, #kl, #nl> { #constraint_jacobian }
@@ -389,6 +397,8 @@ impl Ctx<'_> {
                 fn frame_jacobian(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 6, #nl> { #name::frame_jacobian(self, f, q) }
                 #[inline]
                 fn constraints(&self, q: #q_ty) -> __cs::nalgebra::SVector<f64, #kl> { #name::constraints(self, q) }
+                #[inline]
+                fn contact_normals(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 3, #kl> { #name::contact_normals(self, q) }
                 #[inline]
                 fn constraint_jacobian(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, #kl, #nl> { #name::constraint_jacobian(self, q) }
                 #[inline]

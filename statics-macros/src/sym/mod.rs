@@ -7,6 +7,7 @@
 mod diff;
 mod eval;
 mod graph;
+mod subst;
 
 pub use diff::{gradient, hessian};
 #[allow(unused_imports)]
@@ -14,3 +15,4 @@ pub use eval::{eval, eval_many};
 #[allow(unused_imports)]
 pub use graph::VarId;
 pub use graph::{Graph, Id, Node};
+pub use subst::substitute;

@@ -55,6 +55,10 @@ impl ConstrainedStatics<1, 1, 0> for RailPendulum {
     fn constraint_jacobian(&self, q: &SVector<f64, 1>) -> SMatrix<f64, 1, 1> {
         SMatrix::<f64, 1, 1>::new(-self.l * q[0].sin())
     }
+    fn contact_normals(&self, _q: &SVector<f64, 1>) -> SMatrix<f64, 3, 1> {
+        SMatrix::zeros()
+    }
+
     fn constraint_curvature(
         &self,
         q: &SVector<f64, 1>,
@@ -181,6 +185,10 @@ impl<const K: usize> ConstrainedStatics<2, K, 1> for Arm2R<K> {
             n[0] * p.jac[j][0] + n[1] * p.jac[j][1]
         })
     }
+    fn contact_normals(&self, _q: &SVector<f64, 2>) -> SMatrix<f64, 3, K> {
+        SMatrix::zeros()
+    }
+
     fn constraint_curvature(
         &self,
         q: &SVector<f64, 2>,
@@ -294,6 +302,10 @@ impl ConstrainedStatics<3, 2, 1> for FourBar {
         let p = self.tip(q);
         SMatrix::<f64, 2, 3>::from_fn(|i, j| p.jac[j][i])
     }
+    fn contact_normals(&self, _q: &SVector<f64, 3>) -> SMatrix<f64, 3, 2> {
+        SMatrix::zeros()
+    }
+
     fn constraint_curvature(
         &self,
         q: &SVector<f64, 3>,
