@@ -10,6 +10,7 @@
 //! frame(NAME, link = LINK, xyz = [x, y, z], rpy = [r, p, y])
 //! wrench(FRAME, ...)
 //! constraint(NAME = e, ...)
+//! urdf = "robot.urdf", urdf_mass(LINK = e, ...), urdf_mimic = substitute | constraint
 //! ```
 //!
 //! Nothing is resolved here; names are checked in `check`.
@@ -81,6 +82,8 @@ pub struct RawRobot {
     pub wrenches: Vec<Ident>,
     /// Contacts, loop closures, distances and couplings, in declaration order.
     pub constraint_kinds: Vec<crate::constraint_attr::RawKind>,
+    /// `urdf = "..."`, `urdf_mass(...)`, `urdf_mimic = ...`: the robot read from a URDF file.
+    pub urdf: crate::urdf::RawUrdf,
 }
 
 /// One argument inside `item(...)`.
@@ -274,6 +277,9 @@ fn parse_item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
         }
         ("contact" | "closure" | "distance" | "coupling", None, Some(args)) => {
             crate::constraint_attr::parse(cx, &item.key, args, raw)
+        }
+        ("urdf" | "urdf_mass" | "urdf_mimic", value, args) => {
+            crate::urdf::parse_item(cx, &item.key, value, args, &mut raw.urdf)
         }
         ("gravity", _, _) => cx.error(item.key.span(), "write gravity as `gravity = [gx, gy, gz]`"),
         ("link" | "joint" | "frame" | "wrench" | "constraint" | "contact" | "closure"

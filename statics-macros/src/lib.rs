@@ -14,6 +14,7 @@ mod model;
 mod statics;
 mod sym;
 mod uexpr;
+mod urdf;
 
 #[cfg(test)]
 mod tests;
@@ -32,12 +33,15 @@ pub fn derive_constrained_statics(input: proc_macro::TokenStream) -> proc_macro:
 }
 
 /// The generated code, or `compile_error!`s. Never panics on any input.
-pub(crate) fn expand(input: &syn::DeriveInput, _base_dir: Option<&std::path::Path>) -> TokenStream {
+pub(crate) fn expand(input: &syn::DeriveInput, base_dir: Option<&std::path::Path>) -> TokenStream {
     let mut cx = ctxt::Ctxt::new();
-    let raw = attr::parse_input(&mut cx, input);
+    let mut raw = attr::parse_input(&mut cx, input);
+    urdf::resolve(&mut raw.urdf, base_dir);
+    // Makes Cargo rebuild when the URDF file changes (also after an error in it).
+    let track = urdf::tracking(&raw.urdf);
     let model = check::check(&mut cx, &raw, input.ident.span());
     if let Some(errors) = cx.into_compile_errors() {
-        return errors;
+        return quote!(#errors #track);
     }
     let Some(model) = model else {
         return quote!(::core::compile_error!("constrained-statics: the robot description is invalid"););
@@ -45,6 +49,7 @@ pub(crate) fn expand(input: &syn::DeriveInput, _base_dir: Option<&std::path::Pat
     let sym = statics::build(&model);
     let (tokens, _ops) = emit::api::generate(&input.ident, &model, &sym);
     quote! {
+        #track
         const _: () = {
             #[allow(unused_imports)]
             use ::constrained_statics::__private as __cs;

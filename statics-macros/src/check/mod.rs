@@ -6,7 +6,7 @@ mod constraints;
 mod resolve;
 mod tree;
 
-pub use resolve::{Names, Scope};
+pub use resolve::{expr, Names, Scope};
 
 use crate::attr::RawRobot;
 use crate::ctxt::{suggestion, Ctxt};
@@ -31,7 +31,12 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
     for (i, p) in raw.params.iter().enumerate() {
         names.params.insert(p.name.to_string(), i);
     }
-    let tree = tree::attribute_tree(cx, raw, &mut names, span)?;
+    let mut urdf_rows = Vec::new();
+    let tree = if raw.urdf.is_used() {
+        crate::urdf::tree(cx, raw, &mut names, span, &mut urdf_rows)?
+    } else {
+        tree::attribute_tree(cx, raw, &mut names, span)?
+    };
     let Tree {
         links,
         joints,
@@ -129,7 +134,8 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
             wrenches.push(f);
         }
     }
-    let constraints = constraints::resolve(cx, &raw.constraint_kinds, &names);
+    let mut constraints = constraints::resolve(cx, &raw.constraint_kinds, &names);
+    crate::urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
     if coords.is_empty() && !cx.has_errors() {
         cx.error(
             span,

@@ -1,0 +1,91 @@
+//! The plain description a URDF file is read into, with the position of everything in it,
+//! and the collector of positioned error messages.
+
+/// A position in the file, 1-based.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Pos {
+    pub row: u32,
+    pub col: u32,
+}
+
+/// A name with the position of the element that gave it.
+#[derive(Clone, Debug)]
+pub struct Named {
+    pub name: String,
+    pub pos: Pos,
+}
+
+/// `<inertial>`: mass and centre of mass (its `rpy` is parsed and checked, but does not move
+/// the centre of mass of a point mass).
+#[derive(Clone, Debug)]
+pub struct Inertial {
+    pub mass: f64,
+    pub xyz: [f64; 3],
+    #[allow(dead_code)]
+    pub rpy: [f64; 3],
+}
+
+#[derive(Clone, Debug)]
+pub struct ULink {
+    pub name: String,
+    pub pos: Pos,
+    pub inertial: Option<Inertial>,
+}
+
+/// The joint types read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UKind {
+    Revolute,
+    Continuous,
+    Prismatic,
+    Fixed,
+}
+
+#[derive(Clone, Debug)]
+pub struct UMimic {
+    pub joint: String,
+    pub pos: Pos,
+    pub multiplier: f64,
+    pub offset: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct UJoint {
+    pub name: String,
+    pub pos: Pos,
+    pub kind: UKind,
+    pub parent: Named,
+    pub child: Named,
+    pub xyz: [f64; 3],
+    pub rpy: [f64; 3],
+    /// Unit axis (`1 0 0` when `<axis>` is absent; unused for fixed joints).
+    pub axis: [f64; 3],
+    pub mimic: Option<UMimic>,
+}
+
+/// The links and joints of a URDF file, in document order.
+#[derive(Clone, Debug, Default)]
+pub struct Description {
+    pub links: Vec<ULink>,
+    pub joints: Vec<UJoint>,
+}
+
+/// Error messages, each `file:line:col: message`.
+pub struct Diag {
+    pub file: String,
+    pub errors: Vec<String>,
+}
+
+impl Diag {
+    pub fn new(file: String) -> Diag {
+        Diag {
+            file,
+            errors: Vec::new(),
+        }
+    }
+
+    pub fn error(&mut self, pos: Pos, message: impl std::fmt::Display) {
+        self.errors
+            .push(format!("{}:{}:{}: {message}", self.file, pos.row, pos.col));
+    }
+}

@@ -1,0 +1,142 @@
+//! Merging of masses across fixed joints, at compile time.
+//!
+//! A *rigid group* is a link reached by a moving joint (or the root) together with every link
+//! below it through fixed joints only. Every link with a constant mass in a group is merged
+//! into one body: mass `M = Σ mᵢ` at the centre of mass `Σ mᵢ cᵢ / M`, expressed in the frame
+//! of the group's first constant-mass link in depth-first order (its top link unless that
+//! one's mass is symbolic, see `urdf_mass`). The potential then has one term per group instead
+//! of one per link. Links with a symbolic mass keep their own term; all links stay frames.
+
+use crate::kinematics::SNAP_TOLERANCE;
+use crate::model::{Expr, Joint, JointKind, Link};
+
+/// A constant rigid transform: `x ↦ r·x + t`.
+#[derive(Clone, Copy, Debug)]
+struct Iso {
+    r: [[f64; 3]; 3],
+    t: [f64; 3],
+}
+
+const IDENTITY: Iso = Iso {
+    r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    t: [0.0; 3],
+};
+
+fn snap(v: f64) -> f64 {
+    for t in [0.0, 1.0, -1.0] {
+        if (v - t).abs() < SNAP_TOLERANCE {
+            return t;
+        }
+    }
+    v
+}
+
+/// `Rz(y)·Ry(p)·Rx(r)`, snapped like the kinematics' constant rotations.
+fn rpy_matrix([r, p, y]: [f64; 3]) -> [[f64; 3]; 3] {
+    let (sr, cr) = r.sin_cos();
+    let (sp, cp) = p.sin_cos();
+    let (sy, cy) = y.sin_cos();
+    [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
+    .map(|row| row.map(snap))
+}
+
+impl Iso {
+    fn apply(&self, v: [f64; 3]) -> [f64; 3] {
+        let mut out = self.t;
+        for (i, o) in out.iter_mut().enumerate() {
+            *o += (0..3).map(|k| self.r[i][k] * v[k]).sum::<f64>();
+        }
+        out
+    }
+
+    fn then(&self, inner: &Iso) -> Iso {
+        let mut r = [[0.0; 3]; 3];
+        for (i, row) in r.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x = (0..3).map(|k| self.r[i][k] * inner.r[k][j]).sum();
+            }
+        }
+        Iso {
+            r,
+            t: self.apply(inner.t),
+        }
+    }
+
+    /// `rᵀ (v − t)`.
+    fn apply_inverse(&self, v: [f64; 3]) -> [f64; 3] {
+        let d = [v[0] - self.t[0], v[1] - self.t[1], v[2] - self.t[2]];
+        [0, 1, 2].map(|j| (0..3).map(|k| self.r[k][j] * d[k]).sum())
+    }
+}
+
+fn constants(v: &[Expr; 3]) -> Option<[f64; 3]> {
+    Some([
+        v[0].as_constant()?,
+        v[1].as_constant()?,
+        v[2].as_constant()?,
+    ])
+}
+
+/// Merges constant masses within rigid groups. `joints` are in parent-first order, with
+/// constant origins (as read from URDF).
+pub fn merge_fixed(links: &mut [Link], joints: &[Joint], root: usize) {
+    let n = links.len();
+    // Top link of each link's group, and the link's pose in the top link's frame.
+    let mut top: Vec<usize> = (0..n).collect();
+    let mut in_top = vec![IDENTITY; n];
+    let mut order = vec![root];
+    for j in joints {
+        order.push(j.child);
+        if j.kind == JointKind::Fixed {
+            let (Some(xyz), Some(rpy)) = (constants(&j.xyz), constants(&j.rpy)) else {
+                continue;
+            };
+            let origin = Iso {
+                r: rpy_matrix(rpy),
+                t: xyz,
+            };
+            top[j.child] = top[j.parent];
+            in_top[j.child] = in_top[j.parent].then(&origin);
+        }
+    }
+    for &group in order.iter().filter(|&&l| top[l] == l) {
+        let members: Vec<usize> = order
+            .iter()
+            .copied()
+            .filter(|&l| top[l] == group)
+            .filter(|&l| {
+                links[l].mass.as_constant().is_some() && constants(&links[l].com).is_some()
+            })
+            .collect();
+        let Some(&carrier) = members.first() else {
+            continue;
+        };
+        if members.len() < 2 {
+            continue;
+        }
+        let mut total = 0.0;
+        let mut moment = [0.0; 3];
+        for &l in &members {
+            let m = links[l].mass.as_constant().unwrap_or(0.0);
+            let c = constants(&links[l].com).unwrap_or([0.0; 3]);
+            let c = in_top[l].apply(c);
+            total += m;
+            for k in 0..3 {
+                moment[k] += m * c[k];
+            }
+        }
+        for &l in &members {
+            links[l].mass = Expr::Num(0.0);
+            links[l].com = Expr::vec3([0.0; 3]);
+        }
+        if total > 0.0 {
+            let com_top = moment.map(|x| x / total);
+            links[carrier].mass = Expr::Num(total);
+            links[carrier].com = Expr::vec3(in_top[carrier].apply_inverse(com_top));
+        }
+    }
+}
