@@ -74,6 +74,8 @@ pub struct RawParam {
 /// Everything the attributes and the struct say, unresolved.
 #[derive(Default)]
 pub struct RawRobot {
+    /// The struct's scalar type parameter, if it is generic (`struct Arm<T>`).
+    pub scalar: Option<Ident>,
     pub params: Vec<RawParam>,
     pub gravity: Option<Vec3>,
     pub links: Vec<RawLink>,
@@ -195,10 +197,22 @@ pub fn parse_input(cx: &mut Ctxt, input: &syn::DeriveInput) -> RawRobot {
 }
 
 fn parse_fields(cx: &mut Ctxt, input: &syn::DeriveInput, raw: &mut RawRobot) {
-    if !input.generics.params.is_empty() {
+    // Either `f64` fields, or one scalar type parameter `T` that every field has.
+    let params = &input.generics.params;
+    match params.iter().collect::<Vec<_>>().as_slice() {
+        [] => {}
+        [syn::GenericParam::Type(t)] if t.bounds.is_empty() && t.default.is_none() => {
+            raw.scalar = Some(t.ident.clone());
+        }
+        _ => cx.error_spanned(
+            params,
+            "a robot struct has either `f64` fields, or one scalar type parameter that all its fields share (`struct Arm<T> { l1: T }`), with no bounds: the derive adds `T: Real`",
+        ),
+    }
+    if let Some(w) = &input.generics.where_clause {
         cx.error_spanned(
-            &input.generics,
-            "a robot struct cannot have generic parameters; its parameters are `f64` fields",
+            w,
+            "a robot struct takes no `where` clause: the derive adds `T: Real` itself",
         );
     }
     let fields = match &input.data {
@@ -219,10 +233,15 @@ fn parse_fields(cx: &mut Ctxt, input: &syn::DeriveInput, raw: &mut RawRobot) {
         syn::Fields::Named(named) => {
             for f in &named.named {
                 let Some(name) = f.ident.clone() else { continue };
-                if !is_f64(&f.ty) {
+                let ok = match &raw.scalar {
+                    Some(t) => matches!(&f.ty, syn::Type::Path(p) if p.qself.is_none() && p.path.is_ident(t)),
+                    None => is_f64(&f.ty),
+                };
+                if !ok {
+                    let want = raw.scalar.as_ref().map_or("f64".to_string(), |t| t.to_string());
                     cx.error_spanned(
                         &f.ty,
-                        format!("parameter `{name}` must be an `f64` (every field of a robot struct is a parameter)"),
+                        format!("parameter `{name}` must be an `{want}` (every field of a robot struct is a parameter)"),
                     );
                 }
                 raw.params.push(RawParam { name });

@@ -47,7 +47,7 @@ pub(crate) fn expand(input: &syn::DeriveInput, base_dir: Option<&std::path::Path
         return quote!(::core::compile_error!("constrained-statics: the robot description is invalid"););
     };
     let sym = statics::build(&model);
-    let (tokens, _ops) = emit::api::generate(&input.ident, &model, &sym);
+    let (tokens, _ops) = emit::api::generate(&input.ident, raw.scalar.as_ref(), &model, &sym);
     quote! {
         #track
         const _: () = {

@@ -35,6 +35,7 @@ pub mod solve;
 mod wrench;
 
 pub use frame::FrameId;
+pub use math::Real;
 pub use robot::ConstrainedStatics;
 pub use solve::SolveError;
 pub use wrench::Wrench;

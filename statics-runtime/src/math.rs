@@ -6,33 +6,45 @@
 
 use nalgebra::{ComplexField, RealField};
 
+/// The scalars generated code works with: any [`RealField`] that is `Copy` — `f32`, `f64`,
+/// forward-mode dual numbers such as num-dual's `Dual64`.
+pub trait Real: RealField + Copy {}
+
+impl<T: RealField + Copy> Real for T {}
+
+/// A constant or an `f64` parameter as a `T` (the one conversion point of generated code).
+#[inline(always)]
+pub fn num<T: Real>(x: f64) -> T {
+    nalgebra::convert(x)
+}
+
 /// `(sin x, cos x)` in one call.
 #[inline(always)]
-pub fn sin_cos<T: RealField + Copy>(x: T) -> (T, T) {
+pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     ComplexField::sin_cos(x)
 }
 
 /// `sin x`.
 #[inline(always)]
-pub fn sin<T: RealField + Copy>(x: T) -> T {
+pub fn sin<T: Real>(x: T) -> T {
     ComplexField::sin(x)
 }
 
 /// `cos x`.
 #[inline(always)]
-pub fn cos<T: RealField + Copy>(x: T) -> T {
+pub fn cos<T: Real>(x: T) -> T {
     ComplexField::cos(x)
 }
 
 /// `√x`.
 #[inline(always)]
-pub fn sqrt<T: RealField + Copy>(x: T) -> T {
+pub fn sqrt<T: Real>(x: T) -> T {
     ComplexField::sqrt(x)
 }
 
 /// `xⁿ` for an integer `n`.
 #[inline(always)]
-pub fn powi<T: RealField + Copy>(x: T, n: i32) -> T {
+pub fn powi<T: Real>(x: T, n: i32) -> T {
     ComplexField::powi(x, n)
 }
 

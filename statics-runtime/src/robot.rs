@@ -1,6 +1,6 @@
 //! The trait every derived robot implements.
 
-use crate::{FrameId, Wrench};
+use crate::{FrameId, Real, Wrench};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 /// The closed-form statics of a robot with `N` joint coordinates, `K` holonomic constraints and
@@ -12,7 +12,14 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 ///
 /// The equilibrium relation is `τ_a = g(q) + Σ Jᵢᵀ wᵢ + J_φᵀ λ`, with each wrench **exerted by
 /// the robot** (see [`Wrench`]).
-pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize>: Sized {
+///
+/// `T` is the scalar: `f64` by default (the solvers use it), or any [`Real`] type — `f32` on a
+/// microcontroller, a dual number for exact sensitivities. A robot struct with `f64` fields
+/// implements the trait for every `T` (its parameters are converted); a struct generic over its
+/// scalar, `struct Arm<T> { l1: T, .. }`, implements it for its own `T`.
+pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize, T: Real = f64>:
+    Sized
+{
     /// Number of joint coordinates `n`.
     const DOF: usize = N;
     /// Number of scalar constraints `k` (rows of `φ`).
@@ -33,64 +40,60 @@ pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize>: Si
     fn frame(name: &str) -> Option<FrameId<Self>>;
 
     /// Gravitational potential energy `V(q)`, joules.
-    fn potential(&self, q: &SVector<f64, N>) -> f64;
+    fn potential(&self, q: &SVector<T, N>) -> T;
 
     /// Gravity torque `g(q) = ∂V/∂q`: the actuator torque that holds the robot against gravity.
-    fn gravity_torque(&self, q: &SVector<f64, N>) -> SVector<f64, N>;
+    fn gravity_torque(&self, q: &SVector<T, N>) -> SVector<T, N>;
 
     /// Gravity stiffness `∂g/∂q = ∇²V` (symmetric `n × n`).
-    fn gravity_stiffness(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N>;
+    fn gravity_stiffness(&self, q: &SVector<T, N>) -> SMatrix<T, N, N>;
 
     /// Origin of frame `f` in world coordinates.
-    fn frame_position(&self, f: FrameId<Self>, q: &SVector<f64, N>) -> Vector3<f64>;
+    fn frame_position(&self, f: FrameId<Self>, q: &SVector<T, N>) -> Vector3<T>;
 
     /// Orientation of frame `f`: columns are the frame's axes in world coordinates.
-    fn frame_rotation(&self, f: FrameId<Self>, q: &SVector<f64, N>) -> Matrix3<f64>;
+    fn frame_rotation(&self, f: FrameId<Self>, q: &SVector<T, N>) -> Matrix3<T>;
 
     /// Geometric Jacobian of frame `f`: rows 0–2 the linear velocity of its origin, rows 3–5 its
     /// angular velocity, both in world axes.
-    fn frame_jacobian(&self, f: FrameId<Self>, q: &SVector<f64, N>) -> SMatrix<f64, 6, N>;
+    fn frame_jacobian(&self, f: FrameId<Self>, q: &SVector<T, N>) -> SMatrix<T, 6, N>;
 
     /// Constraint values `φ(q)`; zero on admissible configurations.
-    fn constraints(&self, q: &SVector<f64, N>) -> SVector<f64, K>;
+    fn constraints(&self, q: &SVector<T, N>) -> SVector<T, K>;
 
     /// Outward unit normal of each contact row at `q`, as columns (the normal points to the
     /// robot's side of the surface; a multiplier `λᵢ ≥ 0` pushes into it along `−n̂ᵢ`). Columns
     /// of rows that are not contacts are zero.
-    fn contact_normals(&self, q: &SVector<f64, N>) -> SMatrix<f64, 3, K>;
+    fn contact_normals(&self, q: &SVector<T, N>) -> SMatrix<T, 3, K>;
 
     /// Constraint Jacobian `J_φ = ∂φ/∂q`.
-    fn constraint_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, K, N>;
+    fn constraint_jacobian(&self, q: &SVector<T, N>) -> SMatrix<T, K, N>;
 
     /// Curvature of the constraints weighted by multipliers: `Σᵢ λᵢ ∇²φᵢ` (symmetric `n × n`),
     /// i.e. `∂(J_φᵀ λ)/∂q` at fixed `λ`.
-    fn constraint_curvature(
-        &self,
-        q: &SVector<f64, N>,
-        lambda: &SVector<f64, K>,
-    ) -> SMatrix<f64, N, N>;
+    fn constraint_curvature(&self, q: &SVector<T, N>, lambda: &SVector<T, K>) -> SMatrix<T, N, N>;
 
     /// Joint torque produced by the declared wrench sites: `Σᵢ Jᵢᵀ wᵢ`.
-    fn wrench_torque(&self, q: &SVector<f64, N>, wrenches: &[Wrench; W]) -> SVector<f64, N>;
+    fn wrench_torque(&self, q: &SVector<T, N>, wrenches: &[Wrench<T>; W]) -> SVector<T, N>;
 
     /// `∂(Σᵢ Jᵢᵀ wᵢ)/∂q` for wrenches fixed in world axes.
-    fn wrench_stiffness(&self, q: &SVector<f64, N>, wrenches: &[Wrench; W]) -> SMatrix<f64, N, N>;
+    fn wrench_stiffness(&self, q: &SVector<T, N>, wrenches: &[Wrench<T>; W]) -> SMatrix<T, N, N>;
 
     /// Required actuator torques `τ_a = g(q) + Σᵢ Jᵢᵀ wᵢ + J_φᵀ λ`.
     fn actuator_torque(
         &self,
-        q: &SVector<f64, N>,
-        wrenches: &[Wrench; W],
-        lambda: &SVector<f64, K>,
-    ) -> SVector<f64, N>;
+        q: &SVector<T, N>,
+        wrenches: &[Wrench<T>; W],
+        lambda: &SVector<T, K>,
+    ) -> SVector<T, N>;
 
     /// Joint torque `Jᵀ w` of a wrench exerted by the robot at the origin of any frame `f`.
     fn frame_wrench_torque(
         &self,
         f: FrameId<Self>,
-        q: &SVector<f64, N>,
-        wrench: &Wrench,
-    ) -> SVector<f64, N> {
+        q: &SVector<T, N>,
+        wrench: &Wrench<T>,
+    ) -> SVector<T, N> {
         self.frame_jacobian(f, q).transpose() * wrench.to_vector()
     }
 

@@ -1,5 +1,6 @@
 //! Wrenches (force and moment pairs) and their sign convention.
 
+use crate::Real;
 use nalgebra::{SVector, Vector3};
 
 /// A wrench `[force; moment]` at a frame origin, in world axes, **exerted by the robot on its
@@ -17,14 +18,14 @@ use nalgebra::{SVector, Vector3};
 /// assert_eq!(push, load);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Wrench {
+pub struct Wrench<T: nalgebra::Scalar = f64> {
     /// Force exerted by the robot, newtons, world axes.
-    pub force: Vector3<f64>,
+    pub force: Vector3<T>,
     /// Moment exerted by the robot about the frame origin, newton-metres, world axes.
-    pub moment: Vector3<f64>,
+    pub moment: Vector3<T>,
 }
 
-impl Wrench {
+impl<T: Real> Wrench<T> {
     /// No force, no moment.
     pub fn zero() -> Self {
         Wrench {
@@ -34,18 +35,18 @@ impl Wrench {
     }
 
     /// A wrench the robot exerts on its environment (the library's convention).
-    pub fn exerted_by_robot(force: Vector3<f64>, moment: Vector3<f64>) -> Self {
+    pub fn exerted_by_robot(force: Vector3<T>, moment: Vector3<T>) -> Self {
         Wrench { force, moment }
     }
 
     /// A pure force the robot exerts on its environment.
-    pub fn force(force: Vector3<f64>) -> Self {
+    pub fn force(force: Vector3<T>) -> Self {
         Wrench::exerted_by_robot(force, Vector3::zeros())
     }
 
     /// A wrench the environment applies to the robot (a payload, a push): stored negated, since
     /// the robot then exerts the opposite wrench.
-    pub fn applied_to_robot(force: Vector3<f64>, moment: Vector3<f64>) -> Self {
+    pub fn applied_to_robot(force: Vector3<T>, moment: Vector3<T>) -> Self {
         Wrench {
             force: -force,
             moment: -moment,
@@ -53,8 +54,8 @@ impl Wrench {
     }
 
     /// The six components `[fx, fy, fz, mx, my, mz]`, the order of a frame Jacobian's rows.
-    pub fn to_vector(&self) -> SVector<f64, 6> {
-        SVector::<f64, 6>::new(
+    pub fn to_vector(&self) -> SVector<T, 6> {
+        SVector::<T, 6>::new(
             self.force.x,
             self.force.y,
             self.force.z,
@@ -65,7 +66,7 @@ impl Wrench {
     }
 
     /// Builds a wrench from `[fx, fy, fz, mx, my, mz]` in the robot-exerts convention.
-    pub fn from_vector(v: &SVector<f64, 6>) -> Self {
+    pub fn from_vector(v: &SVector<T, 6>) -> Self {
         Wrench {
             force: Vector3::new(v[0], v[1], v[2]),
             moment: Vector3::new(v[3], v[4], v[5]),
@@ -81,7 +82,7 @@ impl Wrench {
     }
 }
 
-impl Default for Wrench {
+impl<T: Real> Default for Wrench<T> {
     fn default() -> Self {
         Wrench::zero()
     }

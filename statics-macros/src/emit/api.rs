@@ -26,15 +26,20 @@ struct Ctx<'a> {
     wrench_names: Vec<Ident>,
     /// Operation counts by function name.
     pub ops: Vec<(String, OpCount)>,
+    /// The scalar type: the struct's own parameter, or `T` on each method of an `f64` struct.
+    scalar: Ident,
+    /// Whether the struct is generic over its scalar.
+    generic_struct: bool,
 }
 
 /// The whole generated impl for the robot `name`.
 pub fn generate(
     name: &Ident,
+    scalar: Option<&Ident>,
     model: &Model,
     sym: &Symbolic,
 ) -> (TokenStream, Vec<(String, OpCount)>) {
-    let mut reserved: BTreeSet<String> = ["q", "lambda", "wrenches", "self", "f", "__cs"]
+    let mut reserved: BTreeSet<String> = ["q", "lambda", "wrenches", "self", "f", "__cs", "T"]
         .iter()
         .map(|s| s.to_string())
         .collect();
@@ -62,6 +67,7 @@ pub fn generate(
         .map(|&f| fresh(&mut reserved, format!("w_{}", frame_names[f])))
         .collect();
 
+    let num = fresh(&mut reserved, "num".to_string());
     let v = &sym.vars;
     let mut tokens = vec![TokenStream::new(); v.count()];
     let mut short = vec![String::new(); v.count()];
@@ -95,11 +101,15 @@ pub fn generate(
     let mut cx = Ctx {
         model,
         sym,
-        names: VarNames { tokens, short },
+        names: VarNames { tokens, short, num },
         reserved,
         multiplier_names,
         wrench_names,
         ops: Vec::new(),
+        scalar: scalar
+            .cloned()
+            .unwrap_or_else(|| Ident::new("T", Span::call_site())),
+        generic_struct: scalar.is_some(),
     };
     let body = cx.impl_tokens(name);
     (body, cx.ops)
@@ -184,14 +194,26 @@ impl Ctx<'_> {
             .filter(|&i| used(v.param(i)))
             .map(|i| {
                 let id = Ident::new(&self.model.params[i], Span::call_site());
-                quote!(let #id = self.#id;)
+                if self.generic_struct {
+                    quote!(let #id = self.#id;)
+                } else {
+                    let t = &self.scalar;
+                    quote!(let #id = __cs::math::num::<#t>(self.#id);)
+                }
             })
             .collect();
         let statements = &block.statements;
         let result = finish(&block.roots);
+        let convert = if block.uses_constants {
+            let (num, t) = (&self.names.num, &self.scalar);
+            quote!(let #num = __cs::math::num::<#t>;)
+        } else {
+            quote!()
+        };
         quote! {
             #destructure
             #(#params)*
+            #convert
             #(#statements)*
             #result
         }
@@ -288,16 +310,28 @@ impl Ctx<'_> {
             this.matrix("frame_jacobian", &sym.frames[f].jacobian, 6, n, none)
         });
 
-        let q_ty = quote!(&__cs::nalgebra::SVector<f64, #nl>);
-        let l_ty = quote!(&__cs::nalgebra::SVector<f64, #kl>);
-        let w_ty = quote!(&[__cs::Wrench; #wl]);
-        let vec_n = quote!(__cs::nalgebra::SVector<f64, #nl>);
-        let mat_nn = quote!(__cs::nalgebra::SMatrix<f64, #nl, #nl>);
+        let t = &self.scalar;
+        let q_ty = quote!(&__cs::nalgebra::SVector<#t, #nl>);
+        let l_ty = quote!(&__cs::nalgebra::SVector<#t, #kl>);
+        let w_ty = quote!(&[__cs::Wrench<#t>; #wl]);
+        let vec_n = quote!(__cs::nalgebra::SVector<#t, #nl>);
+        let mat_nn = quote!(__cs::nalgebra::SMatrix<#t, #nl, #nl>);
+        // An `#t` struct has generic methods; a generic struct a generic impl.
+        let (impl_generics, self_ty, method_generics) = if self.generic_struct {
+            (quote!(<#t: __cs::Real>), quote!(#name<#t>), quote!())
+        } else {
+            (quote!(), quote!(#name), quote!(<#t: __cs::Real>))
+        };
+        let path = if self.generic_struct {
+            quote!(#name::<#t>)
+        } else {
+            quote!(#name)
+        };
         let doc_pot = "Gravitational potential energy `V(q)`, joules.";
         quote! {
             #[automatically_derived]
             #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
-            impl #name {
+            impl #impl_generics #self_ty {
                 /// Number of joint coordinates.
                 pub const DOF: usize = #nl;
                 /// Number of constraint rows.
@@ -323,92 +357,92 @@ impl Ctx<'_> {
 
                 #[doc = #doc_pot]
                 #[inline]
-                pub fn potential(&self, q: #q_ty) -> f64 { #potential }
+                pub fn potential #method_generics(&self, q: #q_ty) -> #t { #potential }
 
                 /// Gravity torque `g(q) = ∂V/∂q`.
                 #[inline]
-                pub fn gravity_torque(&self, q: #q_ty) -> #vec_n { #gravity_torque }
+                pub fn gravity_torque #method_generics(&self, q: #q_ty) -> #vec_n { #gravity_torque }
 
                 /// Gravity stiffness `∂g/∂q = ∇²V`.
                 #[inline]
-                pub fn gravity_stiffness(&self, q: #q_ty) -> #mat_nn { #gravity_stiffness }
+                pub fn gravity_stiffness #method_generics(&self, q: #q_ty) -> #mat_nn { #gravity_stiffness }
 
                 /// Origin of frame `f` in world coordinates.
                 #[inline]
-                pub fn frame_position(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Vector3<f64> { #frame_position }
+                pub fn frame_position #method_generics(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Vector3<#t> { #frame_position }
 
                 /// Orientation of frame `f` (columns are its axes in world coordinates).
                 #[inline]
-                pub fn frame_rotation(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Matrix3<f64> { #frame_rotation }
+                pub fn frame_rotation #method_generics(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Matrix3<#t> { #frame_rotation }
 
                 /// Geometric Jacobian of frame `f`: rows 0–2 linear, rows 3–5 angular velocity, world axes.
                 #[inline]
-                pub fn frame_jacobian(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 6, #nl> { #frame_jacobian }
+                pub fn frame_jacobian #method_generics(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::SMatrix<#t, 6, #nl> { #frame_jacobian }
 
                 /// Constraint values `φ(q)`.
                 #[inline]
-                pub fn constraints(&self, q: #q_ty) -> __cs::nalgebra::SVector<f64, #kl> { #constraints }
+                pub fn constraints #method_generics(&self, q: #q_ty) -> __cs::nalgebra::SVector<#t, #kl> { #constraints }
 
                 /// Outward unit normal of each contact row (columns; zero for other rows).
                 #[inline]
-                pub fn contact_normals(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 3, #kl> { #contact_normals }
+                pub fn contact_normals #method_generics(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<#t, 3, #kl> { #contact_normals }
 
                 /// Constraint Jacobian `J_φ = ∂φ/∂q`.
                 #[inline]
-                pub fn constraint_jacobian(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, #kl, #nl> { #constraint_jacobian }
+                pub fn constraint_jacobian #method_generics(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<#t, #kl, #nl> { #constraint_jacobian }
 
                 /// `Σᵢ λᵢ ∇²φᵢ`.
                 #[inline]
-                pub fn constraint_curvature(&self, q: #q_ty, lambda: #l_ty) -> #mat_nn { #constraint_curvature }
+                pub fn constraint_curvature #method_generics(&self, q: #q_ty, lambda: #l_ty) -> #mat_nn { #constraint_curvature }
 
                 /// `Σᵢ Jᵢᵀ wᵢ` over the declared wrench sites (wrenches exerted by the robot).
                 #[inline]
-                pub fn wrench_torque(&self, q: #q_ty, wrenches: #w_ty) -> #vec_n { #wrench_torque }
+                pub fn wrench_torque #method_generics(&self, q: #q_ty, wrenches: #w_ty) -> #vec_n { #wrench_torque }
 
                 /// `∂(Σᵢ Jᵢᵀ wᵢ)/∂q` for wrenches fixed in world axes.
                 #[inline]
-                pub fn wrench_stiffness(&self, q: #q_ty, wrenches: #w_ty) -> #mat_nn { #wrench_stiffness }
+                pub fn wrench_stiffness #method_generics(&self, q: #q_ty, wrenches: #w_ty) -> #mat_nn { #wrench_stiffness }
 
                 /// Required actuator torques `τ_a = g(q) + Σᵢ Jᵢᵀ wᵢ + J_φᵀ λ` (wrenches exerted by the robot).
                 #[inline]
-                pub fn actuator_torque(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #actuator_torque }
+                pub fn actuator_torque #method_generics(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #actuator_torque }
             }
 
             #[automatically_derived]
-            impl __cs::ConstrainedStatics<#nl, #kl, #wl> for #name {
-                const JOINT_NAMES: [&'static str; #nl] = #name::JOINT_NAMES;
-                const FRAME_NAMES: &'static [&'static str] = &#name::FRAME_NAMES;
-                const CONSTRAINT_NAMES: [&'static str; #kl] = #name::CONSTRAINT_NAMES;
-                const UNILATERAL: [bool; #kl] = #name::UNILATERAL;
-                const WRENCH_FRAMES: [&'static str; #wl] = #name::WRENCH_FRAMES;
+            impl<#t: __cs::Real> __cs::ConstrainedStatics<#nl, #kl, #wl, #t> for #self_ty {
+                const JOINT_NAMES: [&'static str; #nl] = #path::JOINT_NAMES;
+                const FRAME_NAMES: &'static [&'static str] = &#path::FRAME_NAMES;
+                const CONSTRAINT_NAMES: [&'static str; #kl] = #path::CONSTRAINT_NAMES;
+                const UNILATERAL: [bool; #kl] = #path::UNILATERAL;
+                const WRENCH_FRAMES: [&'static str; #wl] = #path::WRENCH_FRAMES;
                 #[inline]
-                fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> { #name::frame(name) }
+                fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> { #path::frame(name) }
                 #[inline]
-                fn potential(&self, q: #q_ty) -> f64 { #name::potential(self, q) }
+                fn potential(&self, q: #q_ty) -> #t { #path::potential(self, q) }
                 #[inline]
-                fn gravity_torque(&self, q: #q_ty) -> #vec_n { #name::gravity_torque(self, q) }
+                fn gravity_torque(&self, q: #q_ty) -> #vec_n { #path::gravity_torque(self, q) }
                 #[inline]
-                fn gravity_stiffness(&self, q: #q_ty) -> #mat_nn { #name::gravity_stiffness(self, q) }
+                fn gravity_stiffness(&self, q: #q_ty) -> #mat_nn { #path::gravity_stiffness(self, q) }
                 #[inline]
-                fn frame_position(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Vector3<f64> { #name::frame_position(self, f, q) }
+                fn frame_position(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Vector3<#t> { #path::frame_position(self, f, q) }
                 #[inline]
-                fn frame_rotation(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Matrix3<f64> { #name::frame_rotation(self, f, q) }
+                fn frame_rotation(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::Matrix3<#t> { #path::frame_rotation(self, f, q) }
                 #[inline]
-                fn frame_jacobian(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 6, #nl> { #name::frame_jacobian(self, f, q) }
+                fn frame_jacobian(&self, f: __cs::FrameId<Self>, q: #q_ty) -> __cs::nalgebra::SMatrix<#t, 6, #nl> { #path::frame_jacobian(self, f, q) }
                 #[inline]
-                fn constraints(&self, q: #q_ty) -> __cs::nalgebra::SVector<f64, #kl> { #name::constraints(self, q) }
+                fn constraints(&self, q: #q_ty) -> __cs::nalgebra::SVector<#t, #kl> { #path::constraints(self, q) }
                 #[inline]
-                fn contact_normals(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, 3, #kl> { #name::contact_normals(self, q) }
+                fn contact_normals(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<#t, 3, #kl> { #path::contact_normals(self, q) }
                 #[inline]
-                fn constraint_jacobian(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<f64, #kl, #nl> { #name::constraint_jacobian(self, q) }
+                fn constraint_jacobian(&self, q: #q_ty) -> __cs::nalgebra::SMatrix<#t, #kl, #nl> { #path::constraint_jacobian(self, q) }
                 #[inline]
-                fn constraint_curvature(&self, q: #q_ty, lambda: #l_ty) -> #mat_nn { #name::constraint_curvature(self, q, lambda) }
+                fn constraint_curvature(&self, q: #q_ty, lambda: #l_ty) -> #mat_nn { #path::constraint_curvature(self, q, lambda) }
                 #[inline]
-                fn wrench_torque(&self, q: #q_ty, wrenches: #w_ty) -> #vec_n { #name::wrench_torque(self, q, wrenches) }
+                fn wrench_torque(&self, q: #q_ty, wrenches: #w_ty) -> #vec_n { #path::wrench_torque(self, q, wrenches) }
                 #[inline]
-                fn wrench_stiffness(&self, q: #q_ty, wrenches: #w_ty) -> #mat_nn { #name::wrench_stiffness(self, q, wrenches) }
+                fn wrench_stiffness(&self, q: #q_ty, wrenches: #w_ty) -> #mat_nn { #path::wrench_stiffness(self, q, wrenches) }
                 #[inline]
-                fn actuator_torque(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #name::actuator_torque(self, q, wrenches, lambda) }
+                fn actuator_torque(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #path::actuator_torque(self, q, wrenches, lambda) }
             }
         }
     }
@@ -424,11 +458,12 @@ impl Ctx<'_> {
     ) -> TokenStream {
         let roots: Vec<Id> = m.iter().flatten().copied().collect();
         debug_assert_eq!(roots.len(), rows * cols);
-        self.body(fname, &roots, inputs, |r| {
+        let t = self.scalar.clone();
+        self.body(fname, &roots, inputs, move |r| {
             // An empty matrix (no constraints) still needs its shape.
             if r.is_empty() {
                 let (rl, cl) = (usize_lit(rows), usize_lit(cols));
-                return quote!(__cs::nalgebra::SMatrix::<f64, #rl, #cl>::zeros());
+                return quote!(__cs::nalgebra::SMatrix::<#t, #rl, #cl>::zeros());
             }
             let rows = r.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
             quote!(__cs::math::matrix([#(#rows),*]))

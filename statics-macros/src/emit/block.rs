@@ -15,6 +15,8 @@ pub struct VarNames {
     pub tokens: Vec<TokenStream>,
     /// A short readable name per variable, used to name trigonometric bindings.
     pub short: Vec<String>,
+    /// The local name of the constant conversion function.
+    pub num: Ident,
 }
 
 /// Counts of the arithmetic in emitted code.
@@ -55,6 +57,8 @@ pub struct Block {
     /// Variables the code reads.
     pub used_vars: BTreeSet<u32>,
     pub ops: OpCount,
+    /// Whether the code converts constants (and needs `num` bound).
+    pub uses_constants: bool,
 }
 
 struct Emitter<'a> {
@@ -62,6 +66,7 @@ struct Emitter<'a> {
     names: &'a VarNames,
     bound: BTreeMap<Id, TokenStream>,
     ops: OpCount,
+    uses_constants: bool,
 }
 
 const PREC_SUM: u8 = 1;
@@ -105,6 +110,7 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
         names,
         bound: BTreeMap::new(),
         ops: OpCount::default(),
+        uses_constants: false,
     };
     let mut statements = Vec::new();
     let mut temp = 0usize;
@@ -147,6 +153,7 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
         roots,
         used_vars,
         ops: em.ops,
+        uses_constants: em.uses_constants,
     }
 }
 
@@ -201,13 +208,12 @@ impl Emitter<'_> {
         match g.node(id) {
             Node::Const(bits) => {
                 let v = f64::from_bits(bits);
-                if v < 0.0 && ctx > 0 {
-                    constant::signed(v)
-                } else if v < 0.0 {
-                    let m = constant::magnitude(-v);
-                    quote!(-#m)
+                self.uses_constants = true;
+                let t = constant::signed(&self.names.num, v);
+                if v < 0.0 && ctx > PREC_PRODUCT {
+                    quote!((#t))
                 } else {
-                    constant::magnitude(v)
+                    t
                 }
             }
             Node::Var(v) => self.names.tokens[v as usize].clone(),
@@ -258,7 +264,8 @@ impl Emitter<'_> {
                 for f in factors {
                     let tok = match g.as_const(f) {
                         Some(c) if c < 0.0 => {
-                            let m = constant::magnitude(-c);
+                            self.uses_constants = true;
+                            let m = constant::magnitude(&self.names.num, -c);
                             if first {
                                 quote!(-#m)
                             } else {
@@ -329,14 +336,18 @@ impl Emitter<'_> {
             return self.expr(id, PREC_SUM + 1);
         }
         match self.g.node(id) {
-            Node::Const(bits) => constant::magnitude(-f64::from_bits(bits)),
+            Node::Const(bits) => {
+                self.uses_constants = true;
+                constant::magnitude(&self.names.num, -f64::from_bits(bits))
+            }
             Node::Mul(c, t) => {
                 let c = -self.g.as_const(c).unwrap_or(-1.0);
                 if c == 1.0 {
                     self.expr(t, PREC_SUM + 1)
                 } else {
                     self.ops.muls += 1;
-                    let m = constant::magnitude(c);
+                    self.uses_constants = true;
+                    let m = constant::magnitude(&self.names.num, c);
                     let rest = self.expr(t, PREC_PRODUCT);
                     quote!(#m * #rest)
                 }

@@ -1,31 +1,32 @@
 //! The one place where numbers become tokens.
 //!
-//! Constants are emitted as unsuffixed literals (so they take the scalar type of the expression
-//! they appear in) and negative values are never emitted bare: callers print the sign as an
-//! operator, so `-1.5f64.cos()`-style precedence traps cannot arise.
+//! Constants pass through the scalar conversion `num(v)` (bound in each function to
+//! `__cs::math::num::<T>`), so generated code works for any scalar and never carries a suffixed
+//! literal. Negative values are never emitted bare: callers print the sign as an operator, so
+//! `-1.5f64.cos()`-style precedence traps cannot arise.
 
-use proc_macro2::{Literal, TokenStream};
-use quote::ToTokens;
+use proc_macro2::{Ident, Literal, TokenStream};
+use quote::quote;
 
-/// Tokens for the non-negative finite constant `v`.
-pub fn magnitude(v: f64) -> TokenStream {
+/// Tokens for the non-negative finite constant `v`, converted by the function `num`.
+pub fn magnitude(num: &Ident, v: f64) -> TokenStream {
     debug_assert!(v.is_finite() && v >= 0.0);
     let mut text = format!("{v:?}");
     if !text.contains('.') && !text.contains('e') {
         text.push_str(".0");
     }
-    match text.parse::<Literal>() {
-        Ok(lit) => lit.into_token_stream(),
-        Err(_) => Literal::f64_unsuffixed(v).into_token_stream(),
-    }
+    let lit = text
+        .parse::<Literal>()
+        .unwrap_or_else(|_| Literal::f64_unsuffixed(v));
+    quote!(#num(#lit))
 }
 
-/// Tokens for any finite constant, parenthesised when negative.
-pub fn signed(v: f64) -> TokenStream {
+/// Tokens for any finite constant; a negative one is `-num(v)`.
+pub fn signed(num: &Ident, v: f64) -> TokenStream {
+    let m = magnitude(num, v.abs());
     if v < 0.0 {
-        let m = magnitude(-v);
-        quote::quote!((-#m))
+        quote!(-#m)
     } else {
-        magnitude(v)
+        m
     }
 }
