@@ -77,5 +77,5 @@ pub use statics_runtime::*;
 pub mod __private {
     pub use statics_runtime::math;
     pub use statics_runtime::nalgebra;
-    pub use statics_runtime::{ConstrainedStatics, FrameId, Real, Wrench};
+    pub use statics_runtime::{ConstrainedStatics, FrameId, Notation, Real, Wrench};
 }

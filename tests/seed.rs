@@ -218,3 +218,17 @@ fn problem_4_pendulum_potential_constraint_and_equilibrium_equation() {
     assert_eq!(Pendulum::FRAME_NAMES, ["base", "bob", "tip"]);
     assert!(Pendulum::frame("nope").is_none());
 }
+
+#[test]
+fn formulas_are_available_in_both_notations() {
+    use constrained_statics::Notation;
+    assert_eq!(Planar2R::formulas(Notation::Text), Planar2R::FORMULAS_TEXT);
+    assert_eq!(
+        Planar2R::formulas(Notation::Latex),
+        Planar2R::FORMULAS_LATEX
+    );
+    assert!(Planar2R::FORMULAS_TEXT.contains("g_q2 = "));
+    assert!(Planar2R::FORMULAS_TEXT.contains("phi_wall = "));
+    assert!(Pendulum::FORMULAS_LATEX
+        .contains(r"\phi_{\mathrm{rail}} &= l \, \cos\left(q\right) - x_{0}"));
+}

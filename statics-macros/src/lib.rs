@@ -34,6 +34,28 @@ pub fn derive_constrained_statics(input: proc_macro::TokenStream) -> proc_macro:
 
 /// The generated code, or `compile_error!`s. Never panics on any input.
 pub(crate) fn expand(input: &syn::DeriveInput, base_dir: Option<&std::path::Path>) -> TokenStream {
+    match generate(input, base_dir) {
+        Ok((generated, track)) => {
+            let tokens = generated.tokens;
+            quote! {
+                #track
+                const _: () = {
+                    #[allow(unused_imports)]
+                    use ::constrained_statics::__private as __cs;
+                    #tokens
+                };
+            }
+        }
+        Err(errors) => errors,
+    }
+}
+
+/// Every stage up to the generated items (and the tokens that track the URDF file), or the
+/// `compile_error!`s.
+pub(crate) fn generate(
+    input: &syn::DeriveInput,
+    base_dir: Option<&std::path::Path>,
+) -> Result<(emit::api::Generated, TokenStream), TokenStream> {
     let mut cx = ctxt::Ctxt::new();
     let mut raw = attr::parse_input(&mut cx, input);
     urdf::resolve(&mut raw.urdf, base_dir);
@@ -41,19 +63,14 @@ pub(crate) fn expand(input: &syn::DeriveInput, base_dir: Option<&std::path::Path
     let track = urdf::tracking(&raw.urdf);
     let model = check::check(&mut cx, &raw, input.ident.span());
     if let Some(errors) = cx.into_compile_errors() {
-        return quote!(#errors #track);
+        return Err(quote!(#errors #track));
     }
     let Some(model) = model else {
-        return quote!(::core::compile_error!("constrained-statics: the robot description is invalid"););
+        return Err(
+            quote!(::core::compile_error!("constrained-statics: the robot description is invalid");),
+        );
     };
     let sym = statics::build(&model);
-    let (tokens, _ops) = emit::api::generate(&input.ident, raw.scalar.as_ref(), &model, &sym);
-    quote! {
-        #track
-        const _: () = {
-            #[allow(unused_imports)]
-            use ::constrained_statics::__private as __cs;
-            #tokens
-        };
-    }
+    let generated = emit::api::generate(&input.ident, raw.scalar.as_ref(), &model, &sym);
+    Ok((generated, track))
 }

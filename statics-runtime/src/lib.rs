@@ -30,12 +30,14 @@ pub use nalgebra;
 
 mod frame;
 pub mod math;
+mod notation;
 mod robot;
 pub mod solve;
 mod wrench;
 
 pub use frame::FrameId;
 pub use math::Real;
+pub use notation::Notation;
 pub use robot::ConstrainedStatics;
 pub use solve::SolveError;
 pub use wrench::Wrench;

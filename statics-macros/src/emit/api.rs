@@ -30,15 +30,24 @@ struct Ctx<'a> {
     scalar: Ident,
     /// Whether the struct is generic over its scalar.
     generic_struct: bool,
+    /// The formulas as plain text and as LaTeX.
+    formulas: (String, String),
+}
+
+/// What the derive writes for one robot.
+pub struct Generated {
+    /// The impls.
+    pub tokens: TokenStream,
+    /// Operation counts of each generated function (summed over match arms).
+    #[allow(dead_code)]
+    pub ops: Vec<(String, OpCount)>,
+    /// The formulas as plain text and LaTeX.
+    #[allow(dead_code)]
+    pub formulas: (String, String),
 }
 
 /// The whole generated impl for the robot `name`.
-pub fn generate(
-    name: &Ident,
-    scalar: Option<&Ident>,
-    model: &Model,
-    sym: &Symbolic,
-) -> (TokenStream, Vec<(String, OpCount)>) {
+pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbolic) -> Generated {
     let mut reserved: BTreeSet<String> = ["q", "lambda", "wrenches", "self", "f", "__cs", "T"]
         .iter()
         .map(|s| s.to_string())
@@ -101,7 +110,11 @@ pub fn generate(
     let mut cx = Ctx {
         model,
         sym,
-        names: VarNames { tokens, short, num },
+        names: VarNames {
+            tokens,
+            short: short.clone(),
+            num,
+        },
         reserved,
         multiplier_names,
         wrench_names,
@@ -110,9 +123,29 @@ pub fn generate(
             .cloned()
             .unwrap_or_else(|| Ident::new("T", Span::call_site())),
         generic_struct: scalar.is_some(),
+        formulas: (String::new(), String::new()),
     };
-    let body = cx.impl_tokens(name);
-    (body, cx.ops)
+    let text = super::formulas::document(
+        &name.to_string(),
+        model,
+        sym,
+        &short,
+        super::formulas::Notation::Text,
+    );
+    let latex = super::formulas::document(
+        &name.to_string(),
+        model,
+        sym,
+        &short,
+        super::formulas::Notation::Latex,
+    );
+    cx.formulas = (text, latex);
+    let tokens = cx.impl_tokens(name);
+    Generated {
+        tokens,
+        ops: cx.ops,
+        formulas: cx.formulas,
+    }
 }
 
 fn usize_lit(n: usize) -> Literal {
@@ -310,6 +343,7 @@ impl Ctx<'_> {
             this.matrix("frame_jacobian", &sym.frames[f].jacobian, 6, n, none)
         });
 
+        let (formulas_text, formulas_latex) = (&self.formulas.0, &self.formulas.1);
         let t = &self.scalar;
         let q_ty = quote!(&__cs::nalgebra::SVector<#t, #nl>);
         let l_ty = quote!(&__cs::nalgebra::SVector<#t, #kl>);
@@ -346,6 +380,20 @@ impl Ctx<'_> {
                 pub const UNILATERAL: [bool; #kl] = [#(#unilateral),*];
                 /// Frames of the declared wrench sites, in the order of the `wrenches` array.
                 pub const WRENCH_FRAMES: [&'static str; #wl] = [#(#wrench_frames),*];
+
+                /// The robot's formulas — `V`, `g(q)`, `φ`, `J_φ` and the frame origins — as plain
+                /// text, with common subexpressions named (what the generated code computes).
+                pub const FORMULAS_TEXT: &'static str = #formulas_text;
+                /// The same formulas as LaTeX (`aligned` environments).
+                pub const FORMULAS_LATEX: &'static str = #formulas_latex;
+
+                /// The robot's formulas in the chosen notation.
+                pub fn formulas(notation: __cs::Notation) -> &'static str {
+                    match notation {
+                        __cs::Notation::Text => Self::FORMULAS_TEXT,
+                        __cs::Notation::Latex => Self::FORMULAS_LATEX,
+                    }
+                }
 
                 /// Looks a frame (link or declared frame) up by name.
                 pub fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> {

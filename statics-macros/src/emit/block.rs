@@ -1,9 +1,9 @@
-//! Straight-line code for a set of expressions: every node used more than once is bound by a
-//! `let` (in index order, which is topological), `sin` and `cos` of one argument come from one
-//! `sin_cos`, everything else is inlined with the fewest parentheses that keep the evaluation
-//! order of the DAG.
+//! Straight-line Rust code for a set of expressions, following a [`plan`](super::plan): every
+//! binding becomes a `let` (a `sin_cos` for sine and cosine of one argument), everything else is
+//! inlined with the fewest parentheses that keep the evaluation order of the DAG.
 
 use super::constant;
+use super::plan::{plan, Binding};
 use crate::sym::{Graph, Id, Node};
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
@@ -75,36 +75,7 @@ const PREC_FACTOR: u8 = 3;
 
 /// Emits `roots`; `reserved` are names the code must not rebind (arguments, parameters).
 pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<String>) -> Block {
-    let reach = g.reachable(roots);
-    let mut uses = vec![0usize; reach.len()];
-    for &r in roots {
-        uses[r as usize] += 1;
-    }
-    let mut used_vars = BTreeSet::new();
-    let mut sines: BTreeMap<Id, Id> = BTreeMap::new();
-    let mut cosines: BTreeMap<Id, Id> = BTreeMap::new();
-    for (id, _) in reach.iter().enumerate().filter(|(_, r)| **r) {
-        for c in g.children(id as Id) {
-            uses[c as usize] += 1;
-        }
-        match g.node(id as Id) {
-            Node::Var(v) => {
-                used_vars.insert(v);
-            }
-            Node::Sin(a) => {
-                sines.insert(a, id as Id);
-            }
-            Node::Cos(a) => {
-                cosines.insert(a, id as Id);
-            }
-            _ => {}
-        }
-    }
-    // A sine and cosine of one argument read it once, through `sin_cos`.
-    for (a, _) in sines.iter().filter(|(a, _)| cosines.contains_key(a)) {
-        uses[*a as usize] -= 1;
-    }
-    let mut taken: BTreeSet<String> = reserved.clone();
+    let plan = plan(g, roots, &names.short, reserved);
     let mut em = Emitter {
         g,
         names,
@@ -113,45 +84,35 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
         uses_constants: false,
     };
     let mut statements = Vec::new();
-    let mut temp = 0usize;
-    for (id, _) in reach.iter().enumerate().filter(|(_, r)| **r) {
-        let id = id as Id;
-        let node = g.node(id);
-        let pair = match node {
-            Node::Sin(a) => cosines.get(&a).map(|&c| (a, id, c)),
-            Node::Cos(a) => sines.get(&a).map(|&s| (a, s, id)),
-            _ => None,
-        };
-        if let Some((arg, s, c)) = pair {
-            if em.bound.contains_key(&id) {
-                continue;
+    for b in &plan.bindings {
+        match b {
+            Binding::SinCos {
+                arg,
+                sin,
+                cos,
+                sin_name,
+                cos_name,
+            } => {
+                let arg_tokens = em.expr(*arg, 0);
+                em.ops.sin_cos += 1;
+                let (si, ci) = (ident(sin_name), ident(cos_name));
+                statements.push(quote!(let (#si, #ci) = __cs::math::sin_cos(#arg_tokens);));
+                em.bound.insert(*sin, quote!(#si));
+                em.bound.insert(*cos, quote!(#ci));
             }
-            let base = trig_name(g, names, arg);
-            let sn = fresh(&mut taken, &format!("s{base}"));
-            let cn = fresh(&mut taken, &format!("c{base}"));
-            let arg_tokens = em.expr(arg, 0);
-            em.ops.sin_cos += 1;
-            let (si, ci) = (ident(&sn), ident(&cn));
-            statements.push(quote!(let (#si, #ci) = __cs::math::sin_cos(#arg_tokens);));
-            em.bound.insert(s, quote!(#si));
-            em.bound.insert(c, quote!(#ci));
-            continue;
-        }
-        let worth_binding = !matches!(node, Node::Const(_) | Node::Var(_));
-        if worth_binding && uses[id as usize] > 1 {
-            let name = fresh(&mut taken, &format!("t{temp}"));
-            temp += 1;
-            let value = em.expr(id, 0);
-            let ni = ident(&name);
-            statements.push(quote!(let #ni = #value;));
-            em.bound.insert(id, quote!(#ni));
+            Binding::Value { id, name } => {
+                let value = em.expr(*id, 0);
+                let ni = ident(name);
+                statements.push(quote!(let #ni = #value;));
+                em.bound.insert(*id, quote!(#ni));
+            }
         }
     }
     let roots = roots.iter().map(|&r| em.expr(r, 0)).collect();
     Block {
         statements,
         roots,
-        used_vars,
+        used_vars: plan.used_vars,
         ops: em.ops,
         uses_constants: em.uses_constants,
     }
@@ -159,44 +120,6 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
 
 fn ident(name: &str) -> Ident {
     Ident::new(name, Span::call_site())
-}
-
-fn fresh(taken: &mut BTreeSet<String>, base: &str) -> String {
-    let mut name = base.to_string();
-    let mut k = 2;
-    while taken.contains(&name) {
-        name = format!("{base}_{k}");
-        k += 1;
-    }
-    taken.insert(name.clone());
-    name
-}
-
-/// `1` for `q1`, `12` for `q1 + q2`, `_elbow` for `elbow`, `` for anything else.
-fn trig_name(g: &Graph, names: &VarNames, arg: Id) -> String {
-    let mut vars = Vec::new();
-    let mut stack = vec![arg];
-    while let Some(id) = stack.pop() {
-        match g.node(id) {
-            Node::Add(a, b) => {
-                stack.push(b);
-                stack.push(a);
-            }
-            Node::Var(v) => vars.push(names.short[v as usize].clone()),
-            _ => return String::new(),
-        }
-    }
-    let digits: Option<Vec<&str>> = vars
-        .iter()
-        .map(|v| {
-            v.strip_prefix('q')
-                .filter(|d| !d.is_empty() && d.chars().all(|c| c.is_ascii_digit()))
-        })
-        .collect();
-    match digits {
-        Some(d) if d.iter().all(|s| s.len() == 1) => d.concat(),
-        _ => format!("_{}", vars.join("_")),
-    }
 }
 
 impl Emitter<'_> {

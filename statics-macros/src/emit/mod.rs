@@ -6,3 +6,5 @@
 pub mod api;
 pub mod block;
 pub mod constant;
+pub mod formulas;
+pub mod plan;

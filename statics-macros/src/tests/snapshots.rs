@@ -34,3 +34,25 @@ fn planar_2r_generated_code() {
 fn pendulum_generated_code() {
     insta::assert_snapshot!(expand_pretty(PENDULUM));
 }
+
+fn formulas(input: &str) -> (String, String) {
+    let input: syn::DeriveInput = syn::parse_str(input).expect("test input parses");
+    match crate::generate(&input, None) {
+        Ok((g, _)) => g.formulas,
+        Err(e) => panic!("derive failed: {e}"),
+    }
+}
+
+#[test]
+fn planar_2r_formulas() {
+    let (text, latex) = formulas(PLANAR_2R);
+    insta::assert_snapshot!("planar_2r_formulas_text", text);
+    insta::assert_snapshot!("planar_2r_formulas_latex", latex);
+}
+
+#[test]
+fn pendulum_formulas() {
+    let (text, latex) = formulas(PENDULUM);
+    insta::assert_snapshot!("pendulum_formulas_text", text);
+    insta::assert_snapshot!("pendulum_formulas_latex", latex);
+}

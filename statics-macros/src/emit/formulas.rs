@@ -1,0 +1,414 @@
+//! The robot's formulas as readable mathematics — plain text and LaTeX — with common
+//! subexpressions named, the way a computer-algebra system prints them.
+//!
+//! The same [`plan`](super::plan) as the generated Rust decides which subexpressions get a
+//! name, so the formulas are the code, written for a reader.
+
+use super::plan::{plan, Binding};
+use crate::model::Model;
+use crate::statics::Symbolic;
+use crate::sym::{Graph, Id, Node};
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write;
+
+/// Output notation.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Notation {
+    Text,
+    Latex,
+}
+
+const SUM: u8 = 1;
+const PRODUCT: u8 = 2;
+const FACTOR: u8 = 3;
+
+struct Printer<'a> {
+    g: &'a Graph,
+    notation: Notation,
+    vars: &'a [String],
+    bound: BTreeMap<Id, String>,
+}
+
+/// `q1` → `q_{1}`, `lambda_wall` → `\lambda_{\mathrm{wall}}`, `theta` → `\theta`.
+fn latex_name(name: &str) -> String {
+    const GREEK: [&str; 15] = [
+        "alpha", "beta", "gamma", "delta", "epsilon", "theta", "lambda", "mu", "nu", "rho",
+        "sigma", "tau", "phi", "psi", "omega",
+    ];
+    let word = |w: &str| {
+        if GREEK.contains(&w) {
+            format!("\\{w}")
+        } else if w.chars().count() == 1 {
+            w.to_string()
+        } else {
+            format!("\\mathrm{{{}}}", w.replace('_', "\\_"))
+        }
+    };
+    let (head, tail) = match name.split_once('_') {
+        Some((h, t)) => (h, Some(t)),
+        None => (name, None),
+    };
+    let digits = head.trim_start_matches(|c: char| !c.is_ascii_digit());
+    let stem = &head[..head.len() - digits.len()];
+    let mut sub = Vec::new();
+    if !digits.is_empty() && !stem.is_empty() && stem.chars().all(|c| c.is_ascii_alphabetic()) {
+        sub.push(digits.to_string());
+    }
+    let base = if sub.is_empty() {
+        word(head)
+    } else {
+        word(stem)
+    };
+    if let Some(t) = tail {
+        sub.push(word(t));
+    }
+    if sub.is_empty() {
+        base
+    } else {
+        format!("{base}_{{{}}}", sub.join(","))
+    }
+}
+
+fn number(v: f64) -> String {
+    let mut s = format!("{v:?}");
+    if s.ends_with(".0") {
+        s.truncate(s.len() - 2);
+    }
+    s
+}
+
+impl Printer<'_> {
+    fn var(&self, v: u32) -> String {
+        let n = &self.vars[v as usize];
+        match self.notation {
+            Notation::Text => n.clone(),
+            Notation::Latex => latex_name(n),
+        }
+    }
+
+    fn name(&self, n: &str) -> String {
+        match self.notation {
+            Notation::Text => n.to_string(),
+            Notation::Latex => latex_name(n),
+        }
+    }
+
+    fn paren(&self, s: String, prec: u8, ctx: u8) -> String {
+        if prec < ctx {
+            match self.notation {
+                Notation::Text => format!("({s})"),
+                Notation::Latex => format!("\\left({s}\\right)"),
+            }
+        } else {
+            s
+        }
+    }
+
+    fn terms(&self, id: Id, out: &mut Vec<Id>) {
+        match self.g.node(id) {
+            Node::Add(a, b) if !self.bound.contains_key(&id) => {
+                self.terms(a, out);
+                self.terms(b, out);
+            }
+            _ => out.push(id),
+        }
+    }
+
+    fn factors(&self, id: Id, out: &mut Vec<Id>) {
+        match self.g.node(id) {
+            Node::Mul(a, b) if !self.bound.contains_key(&id) => {
+                self.factors(a, out);
+                self.factors(b, out);
+            }
+            _ => out.push(id),
+        }
+    }
+
+    /// A term and whether it is subtracted.
+    fn signed(&self, id: Id) -> (bool, String) {
+        match self.g.node(id) {
+            Node::Const(bits) if f64::from_bits(bits) < 0.0 => {
+                (true, number(-f64::from_bits(bits)))
+            }
+            Node::Mul(c, t) if !self.bound.contains_key(&id) => match self.g.as_const(c) {
+                Some(v) if v < 0.0 => {
+                    let rest = self.expr(t, PRODUCT);
+                    if v == -1.0 {
+                        (true, rest)
+                    } else {
+                        (true, format!("{}{}{rest}", number(-v), self.times()))
+                    }
+                }
+                _ => (false, self.expr(id, PRODUCT)),
+            },
+            _ => (false, self.expr(id, PRODUCT)),
+        }
+    }
+
+    fn times(&self) -> &'static str {
+        match self.notation {
+            Notation::Text => "*",
+            Notation::Latex => " \\, ",
+        }
+    }
+
+    fn func(&self, f: &str, arg: Id) -> String {
+        match self.notation {
+            Notation::Text => format!("{f}({})", self.expr(arg, 0)),
+            Notation::Latex => format!("\\{f}\\left({}\\right)", self.expr(arg, 0)),
+        }
+    }
+
+    fn expr(&self, id: Id, ctx: u8) -> String {
+        if let Some(n) = self.bound.get(&id) {
+            return n.clone();
+        }
+        match self.g.node(id) {
+            Node::Const(bits) => {
+                let v = f64::from_bits(bits);
+                self.paren(number(v), if v < 0.0 { SUM } else { FACTOR }, ctx)
+            }
+            Node::Var(v) => self.var(v),
+            Node::Add(..) => {
+                let mut ts = Vec::new();
+                self.terms(id, &mut ts);
+                let mut parts: Vec<(bool, String)> = ts.iter().map(|&t| self.signed(t)).collect();
+                if let Some(k) = parts.iter().position(|(neg, _)| !neg) {
+                    parts[..=k].rotate_right(1);
+                }
+                let mut s = String::new();
+                for (i, (neg, t)) in parts.iter().enumerate() {
+                    match (i, neg) {
+                        (0, true) => s.push('-'),
+                        (0, false) => {}
+                        (_, true) => s.push_str(" - "),
+                        (_, false) => s.push_str(" + "),
+                    }
+                    s.push_str(t);
+                }
+                self.paren(s, SUM, ctx)
+            }
+            Node::Mul(..) => {
+                let mut fs = Vec::new();
+                self.factors(id, &mut fs);
+                let mut s = String::new();
+                let mut neg = false;
+                for (i, &f) in fs.iter().enumerate() {
+                    let piece = match self.g.as_const(f) {
+                        Some(v) if i == 0 && v == -1.0 => {
+                            neg = true;
+                            continue;
+                        }
+                        Some(v) if i == 0 && v < 0.0 => {
+                            neg = true;
+                            number(-v)
+                        }
+                        _ => self.expr(f, FACTOR),
+                    };
+                    if !s.is_empty() {
+                        s.push_str(self.times());
+                    }
+                    s.push_str(&piece);
+                }
+                let s = if neg { format!("-{s}") } else { s };
+                self.paren(s, if neg { SUM } else { PRODUCT }, ctx)
+            }
+            Node::Div(a, b) => match self.notation {
+                Notation::Text => {
+                    let s = format!("{}/{}", self.expr(a, PRODUCT), self.expr(b, FACTOR));
+                    self.paren(s, PRODUCT, ctx)
+                }
+                Notation::Latex => format!("\\frac{{{}}}{{{}}}", self.expr(a, 0), self.expr(b, 0)),
+            },
+            Node::Sin(a) => self.func("sin", a),
+            Node::Cos(a) => self.func("cos", a),
+            Node::Sqrt(a) => match self.notation {
+                Notation::Text => format!("sqrt({})", self.expr(a, 0)),
+                Notation::Latex => format!("\\sqrt{{{}}}", self.expr(a, 0)),
+            },
+            Node::Powi(a, n) => match self.notation {
+                Notation::Text => format!("{}^{n}", self.expr(a, FACTOR + 1)),
+                Notation::Latex => format!("{}^{{{n}}}", self.expr(a, FACTOR + 1)),
+            },
+        }
+    }
+}
+
+/// One section: named subexpressions, then `label = value` for each root.
+fn section(
+    out: &mut String,
+    g: &Graph,
+    notation: Notation,
+    vars: &[String],
+    title: &str,
+    rows: &[(String, Id)],
+) {
+    let roots: Vec<Id> = rows.iter().map(|(_, r)| *r).collect();
+    let plan = plan(
+        g,
+        &roots,
+        vars,
+        &vars.iter().cloned().collect::<BTreeSet<_>>(),
+    );
+    let mut p = Printer {
+        g,
+        notation,
+        vars,
+        bound: BTreeMap::new(),
+    };
+    let mut lines: Vec<(String, String)> = Vec::new();
+    for b in &plan.bindings {
+        match b {
+            Binding::Value { id, name } => {
+                let value = p.expr(*id, 0);
+                lines.push((p.name(name), value));
+                p.bound.insert(*id, p.name(name));
+            }
+            Binding::SinCos {
+                arg,
+                sin,
+                cos,
+                sin_name,
+                cos_name,
+            } => {
+                lines.push((p.name(sin_name), p.func("sin", *arg)));
+                lines.push((p.name(cos_name), p.func("cos", *arg)));
+                p.bound.insert(*sin, p.name(sin_name));
+                p.bound.insert(*cos, p.name(cos_name));
+            }
+        }
+    }
+    let results: Vec<(String, String)> = rows
+        .iter()
+        .map(|(label, r)| (label.clone(), p.expr(*r, 0)))
+        .collect();
+    match notation {
+        Notation::Text => {
+            let _ = writeln!(out, "{title}");
+            for (n, v) in &lines {
+                let _ = writeln!(out, "    {n} = {v}");
+            }
+            for (n, v) in &results {
+                let _ = writeln!(out, "  {n} = {v}");
+            }
+            out.push('\n');
+        }
+        Notation::Latex => {
+            let _ = writeln!(out, "% {title}\n\\begin{{aligned}}");
+            for (n, v) in lines.iter().chain(&results) {
+                let _ = writeln!(out, "  {n} &= {v} \\\\");
+            }
+            let _ = writeln!(out, "\\end{{aligned}}\n");
+        }
+    }
+}
+
+/// V, g(q), φ, J_φ and the frame positions of a robot, in `notation`.
+pub fn document(
+    name: &str,
+    model: &Model,
+    sym: &Symbolic,
+    vars: &[String],
+    notation: Notation,
+) -> String {
+    let g = &sym.graph;
+    let mut out = String::new();
+    let latex = notation == Notation::Latex;
+    let label = |text: String, tex: String| if latex { tex } else { text };
+    match notation {
+        Notation::Text => {
+            let _ = writeln!(
+                out,
+                "{name}: closed-form statics, q = ({})\n",
+                model.coords.join(", ")
+            );
+        }
+        Notation::Latex => {
+            let coords: Vec<String> = model.coords.iter().map(|c| latex_name(c)).collect();
+            let _ = writeln!(
+                out,
+                "% {name}: closed-form statics, q = ({})\n",
+                coords.join(", ")
+            );
+        }
+    }
+    section(
+        &mut out,
+        g,
+        notation,
+        vars,
+        "potential energy",
+        &[(label("V".into(), "V".into()), sym.potential)],
+    );
+    let grav: Vec<(String, Id)> = model
+        .coords
+        .iter()
+        .zip(&sym.gravity_torque)
+        .map(|(c, &id)| {
+            (
+                label(format!("g_{c}"), format!("g_{{{}}}", latex_name(c))),
+                id,
+            )
+        })
+        .collect();
+    section(
+        &mut out,
+        g,
+        notation,
+        vars,
+        "gravity torque g = dV/dq",
+        &grav,
+    );
+    if !model.constraints.is_empty() {
+        let phi: Vec<(String, Id)> = model
+            .constraints
+            .iter()
+            .zip(&sym.constraints)
+            .map(|(c, &id)| {
+                (
+                    label(
+                        format!("phi_{}", c.name),
+                        format!("\\phi_{{\\mathrm{{{}}}}}", c.name.replace('_', "\\_")),
+                    ),
+                    id,
+                )
+            })
+            .collect();
+        section(&mut out, g, notation, vars, "constraints phi(q)", &phi);
+        let mut jac = Vec::new();
+        for (c, row) in model.constraints.iter().zip(&sym.constraint_jacobian) {
+            for (q, &id) in model.coords.iter().zip(row) {
+                let tex = format!(
+                    "\\frac{{\\partial \\phi_{{\\mathrm{{{}}}}}}}{{\\partial {}}}",
+                    c.name.replace('_', "\\_"),
+                    latex_name(q)
+                );
+                jac.push((label(format!("dphi_{}/d{q}", c.name), tex), id));
+            }
+        }
+        section(
+            &mut out,
+            g,
+            notation,
+            vars,
+            "constraint Jacobian J_phi = dphi/dq",
+            &jac,
+        );
+    }
+    let mut pos = Vec::new();
+    for (f, frame) in model.frame_names().iter().zip(&sym.frames) {
+        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+            let tex = format!("{axis}_{{\\mathrm{{{}}}}}", f.replace('_', "\\_"));
+            pos.push((label(format!("{f}.{axis}"), tex), frame.position[k]));
+        }
+    }
+    section(
+        &mut out,
+        g,
+        notation,
+        vars,
+        "frame origins (world axes)",
+        &pos,
+    );
+    out
+}

@@ -1,0 +1,143 @@
+//! Which subexpressions get a name: the common-subexpression plan shared by the Rust emitter and
+//! the formula printer.
+//!
+//! Every node used more than once is bound, in index order (a topological order of the DAG);
+//! the sine and cosine of one argument are bound together, as one `sin_cos`.
+
+use crate::sym::{Graph, Id, Node};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// One named intermediate value.
+pub enum Binding {
+    /// `name = value of id`.
+    Value { id: Id, name: String },
+    /// `(sin_name, cos_name) = sin_cos(arg)`.
+    SinCos {
+        arg: Id,
+        sin: Id,
+        cos: Id,
+        sin_name: String,
+        cos_name: String,
+    },
+}
+
+/// The bindings, in evaluation order, and the variables the expressions read.
+pub struct Plan {
+    pub bindings: Vec<Binding>,
+    pub used_vars: BTreeSet<u32>,
+}
+
+/// Plans the evaluation of `roots`; `short[v]` is a readable name of variable `v`, `reserved`
+/// are names bindings must not take.
+pub fn plan(g: &Graph, roots: &[Id], short: &[String], reserved: &BTreeSet<String>) -> Plan {
+    let reach = g.reachable(roots);
+    let mut uses = vec![0usize; reach.len()];
+    for &r in roots {
+        uses[r as usize] += 1;
+    }
+    let mut used_vars = BTreeSet::new();
+    let mut sines: BTreeMap<Id, Id> = BTreeMap::new();
+    let mut cosines: BTreeMap<Id, Id> = BTreeMap::new();
+    for (id, _) in reach.iter().enumerate().filter(|(_, r)| **r) {
+        for c in g.children(id as Id) {
+            uses[c as usize] += 1;
+        }
+        match g.node(id as Id) {
+            Node::Var(v) => {
+                used_vars.insert(v);
+            }
+            Node::Sin(a) => {
+                sines.insert(a, id as Id);
+            }
+            Node::Cos(a) => {
+                cosines.insert(a, id as Id);
+            }
+            _ => {}
+        }
+    }
+    // A sine and cosine of one argument read it once, through `sin_cos`.
+    for (a, _) in sines.iter().filter(|(a, _)| cosines.contains_key(a)) {
+        uses[*a as usize] -= 1;
+    }
+    let mut taken: BTreeSet<String> = reserved.clone();
+    let mut bound: BTreeSet<Id> = BTreeSet::new();
+    let mut bindings = Vec::new();
+    let mut temp = 0usize;
+    for (id, _) in reach.iter().enumerate().filter(|(_, r)| **r) {
+        let id = id as Id;
+        let node = g.node(id);
+        let pair = match node {
+            Node::Sin(a) => cosines.get(&a).map(|&c| (a, id, c)),
+            Node::Cos(a) => sines.get(&a).map(|&s| (a, s, id)),
+            _ => None,
+        };
+        if let Some((arg, sin, cos)) = pair {
+            if bound.contains(&id) {
+                continue;
+            }
+            let base = trig_name(g, short, arg);
+            let sin_name = fresh(&mut taken, &format!("s{base}"));
+            let cos_name = fresh(&mut taken, &format!("c{base}"));
+            bound.insert(sin);
+            bound.insert(cos);
+            bindings.push(Binding::SinCos {
+                arg,
+                sin,
+                cos,
+                sin_name,
+                cos_name,
+            });
+            continue;
+        }
+        let worth_binding = !matches!(node, Node::Const(_) | Node::Var(_));
+        if worth_binding && uses[id as usize] > 1 {
+            let name = fresh(&mut taken, &format!("t{temp}"));
+            temp += 1;
+            bound.insert(id);
+            bindings.push(Binding::Value { id, name });
+        }
+    }
+    Plan {
+        bindings,
+        used_vars,
+    }
+}
+
+/// `base`, or `base_2`, `base_3`, ... : the first name not yet taken.
+pub fn fresh(taken: &mut BTreeSet<String>, base: &str) -> String {
+    let mut name = base.to_string();
+    let mut k = 2;
+    while taken.contains(&name) {
+        name = format!("{base}_{k}");
+        k += 1;
+    }
+    taken.insert(name.clone());
+    name
+}
+
+/// `1` for `q1`, `12` for `q1 + q2`, `_elbow` for `elbow`, `` for anything else.
+fn trig_name(g: &Graph, short: &[String], arg: Id) -> String {
+    let mut vars = Vec::new();
+    let mut stack = vec![arg];
+    while let Some(id) = stack.pop() {
+        match g.node(id) {
+            Node::Add(a, b) => {
+                stack.push(b);
+                stack.push(a);
+            }
+            Node::Var(v) => vars.push(short[v as usize].clone()),
+            _ => return String::new(),
+        }
+    }
+    let digits: Option<Vec<&str>> = vars
+        .iter()
+        .map(|v| {
+            v.strip_prefix('q')
+                .filter(|d| !d.is_empty() && d.chars().all(|c| c.is_ascii_digit()))
+        })
+        .collect();
+    match digits {
+        Some(d) if d.iter().all(|s| s.len() == 1) => d.concat(),
+        _ => format!("_{}", vars.join("_")),
+    }
+}
