@@ -1,6 +1,7 @@
 //! Unit tests of the macro's internals (they can call `expand` and the symbolic engine).
 
 mod snapshots;
+mod urdf;
 
 /// Expands a derive input and formats the result like `cargo expand` would.
 pub fn expand_pretty(input: &str) -> String {

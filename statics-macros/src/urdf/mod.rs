@@ -34,6 +34,8 @@ mod tree;
 mod xml;
 
 pub use attr::parse_item;
+#[cfg(test)]
+pub use load::MAX_URDF_BYTES;
 pub use load::{resolve, tracking};
 pub use tree::tree;
 

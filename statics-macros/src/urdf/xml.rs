@@ -216,12 +216,25 @@ impl Reader<'_, '_> {
         }
     }
 
-    fn number_text(&mut self, node: Node, attribute: &str, text: &str) -> Option<f64> {
-        let t = text.trim();
+    /// `part` (a slice of the attribute's value) as a finite number.
+    fn number_text(&mut self, node: Node, attribute: &str, part: &str) -> Option<f64> {
+        let t = part.trim();
         match t.parse::<f64>() {
             Ok(v) if v.is_finite() => Some(v),
             _ => {
-                let p = self.value_pos(node, attribute);
+                let whole = node.attribute(attribute).unwrap_or(part);
+                let mut p = self.value_pos(node, attribute);
+                // Point at the offending number when the value is stored verbatim.
+                let raw = node
+                    .attribute_node(attribute)
+                    .map(|a| a.range_value().len());
+                let offset = (t.as_ptr() as usize).wrapping_sub(whole.as_ptr() as usize);
+                if raw == Some(whole.len())
+                    && offset <= whole.len()
+                    && !whole[..offset].contains('\n')
+                {
+                    p.col += whole[..offset].chars().count() as u32;
+                }
                 let tag = node.tag_name().name().to_string();
                 let hint = if t.contains("${") || t.contains("$(") {
                     "; this is a xacro expression: expand the file with xacro first"
@@ -230,7 +243,7 @@ impl Reader<'_, '_> {
                 };
                 self.diag.error(
                     p,
-                    format!("<{tag} {attribute}=\"{text}\">: `{t}` is not a finite number{hint}"),
+                    format!("<{tag} {attribute}=\"{whole}\">: `{t}` is not a finite number{hint}"),
                 );
                 None
             }

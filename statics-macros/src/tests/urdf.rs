@@ -1,0 +1,514 @@
+//! URDF input: every malformed-file error message (with its `file:line:col`), the safety
+//! limits (DTD, size cap, special files), and what a valid file turns into.
+
+mod figures;
+
+use crate::model::Model;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// A fixture of the workspace's `tests/robots/`.
+pub fn fixture(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("tests")
+        .join("robots")
+        .join(name)
+}
+
+/// Writes `bytes` to a fresh temporary file and returns its path.
+pub fn temp_file(bytes: &[u8]) -> PathBuf {
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let dir = std::env::temp_dir().join(format!("statics-urdf-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join(format!("robot{}.urdf", N.fetch_add(1, Ordering::Relaxed)));
+    std::fs::write(&path, bytes).expect("temp file");
+    path
+}
+
+/// A derive input reading `path`, with extra attribute lines and struct fields.
+fn input(path: &std::path::Path, extra: &str, fields: &str) -> syn::DeriveInput {
+    let src = format!(
+        "#[statics(urdf = {:?})] {extra} struct Robot {{ {fields} }}",
+        path.display().to_string()
+    );
+    syn::parse_str(&src).expect("test input parses")
+}
+
+/// The `compile_error!` messages of an expansion (empty when it succeeded).
+fn messages(tokens: proc_macro2::TokenStream) -> Vec<String> {
+    let file: syn::File = syn::parse2(tokens).expect("expansion parses");
+    file.items
+        .iter()
+        .filter_map(|item| match item {
+            syn::Item::Macro(m) if m.mac.path.segments.last()?.ident == "compile_error" => {
+                m.mac.parse_body::<syn::LitStr>().ok().map(|s| s.value())
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// The error messages for URDF text given as a file.
+fn errors_for(urdf: &str) -> Vec<String> {
+    errors_with(urdf, "", "")
+}
+
+fn errors_with(urdf: &str, extra: &str, fields: &str) -> Vec<String> {
+    let path = temp_file(urdf.as_bytes());
+    let errors = messages(crate::expand(&input(&path, extra, fields), None));
+    for e in &errors {
+        assert!(!e.contains("panicked"), "{e}");
+    }
+    errors
+}
+
+/// Asserts one error containing every fragment, and that it starts with `file:line:col`.
+#[track_caller]
+fn assert_error(errors: &[String], line_col: &str, fragments: &[&str]) {
+    let found = errors
+        .iter()
+        .find(|e| fragments.iter().all(|f| e.contains(f)));
+    let Some(e) = found else {
+        panic!("no error containing {fragments:?} in {errors:#?}");
+    };
+    let position = e.split(": ").next().unwrap_or("");
+    assert!(
+        position.ends_with(&format!(".urdf:{line_col}")),
+        "expected position `:{line_col}` in `{e}`"
+    );
+}
+
+/// The model of a derive input, as `expand` builds it.
+pub fn model_of(input: &syn::DeriveInput, base: Option<&std::path::Path>) -> Model {
+    let mut cx = crate::ctxt::Ctxt::new();
+    let mut raw = crate::attr::parse_input(&mut cx, input);
+    crate::urdf::resolve(&mut raw.urdf, base);
+    let model = crate::check::check(&mut cx, &raw, proc_macro2::Span::call_site());
+    if let Some(e) = cx.into_compile_errors() {
+        panic!("unexpected errors: {e}");
+    }
+    model.expect("a model")
+}
+
+const ARM_HEAD: &str = r#"<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"/>
+  <link name="upper"><inertial><origin xyz="0.1 0 0"/><mass value="1.0"/></inertial></link>
+"#;
+
+fn arm(joints: &str) -> String {
+    format!("{ARM_HEAD}{joints}</robot>\n")
+}
+
+const Q1: &str = r#"  <joint name="q1" type="revolute">
+    <parent link="base"/><child link="upper"/><axis xyz="0 0 1"/>
+  </joint>
+"#;
+
+#[test]
+fn a_minimal_file_expands() {
+    assert_eq!(errors_for(&arm(Q1)), Vec::<String>::new());
+}
+
+#[test]
+fn unclosed_tag() {
+    let text = "<robot name=\"r\">\n  <link name=\"base\">\n  <link name=\"a\"/>\n</robot>\n";
+    let e = errors_for(text);
+    assert_error(
+        &e,
+        "4:1",
+        &["invalid XML", "expected 'link' tag, not 'robot'", "nested"],
+    );
+    let e = errors_for("<robot name=\"r\">\n  <link name=\"base\"/>\n");
+    assert_error(&e, "3:1", &["invalid XML", "close every <tag>"]);
+}
+
+#[test]
+fn parent_link_does_not_exist() {
+    let j = "  <joint name=\"q1\" type=\"revolute\">\n    <parent link=\"bse\"/><child link=\"upper\"/>\n  </joint>\n";
+    let e = errors_for(&arm(j));
+    assert_error(
+        &e,
+        "6:5",
+        &[
+            "joint `q1`: parent link `bse` does not exist",
+            "did you mean `base`?",
+        ],
+    );
+    let j = "  <joint name=\"q1\" type=\"revolute\">\n    <parent link=\"base\"/><child link=\"fore\"/>\n  </joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "6:26",
+        &["child link `fore` does not exist"],
+    );
+}
+
+#[test]
+fn two_roots() {
+    let text = format!("{ARM_HEAD}  <link name=\"loose\"/>\n{Q1}</robot>");
+    let e = errors_for(&text);
+    assert_error(
+        &e,
+        "5:3",
+        &[
+            "two root links, `base` (line 3) and `loose`",
+            "connect `loose`",
+        ],
+    );
+}
+
+#[test]
+fn cycles() {
+    // Every link has a parent: no root at all.
+    let j = "  <joint name=\"a\" type=\"fixed\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n  <joint name=\"b\" type=\"fixed\"><parent link=\"upper\"/><child link=\"base\"/></joint>\n";
+    let e = errors_for(&arm(j));
+    assert_error(&e, "6:3", &["the joints form a cycle", "no root link"]);
+    // A cycle beside a proper root.
+    let text = r#"<robot name="r">
+  <link name="root"/><link name="a"/><link name="b"/>
+  <joint name="q" type="revolute"><parent link="root"/><child link="a"/></joint>
+  <joint name="x" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="y" type="fixed"><parent link="b"/><child link="a"/></joint>
+</robot>"#;
+    let e = errors_for(text);
+    assert_error(
+        &e,
+        "5:50",
+        &["link `a` is the child of two joints, `q` (line 3) and `y`"],
+    );
+    let text = r#"<robot name="r">
+  <link name="root"/><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="q" type="revolute"><parent link="root"/><child link="a"/></joint>
+  <joint name="x" type="fixed"><parent link="b"/><child link="c"/></joint>
+  <joint name="y" type="fixed"><parent link="c"/><child link="b"/></joint>
+</robot>"#;
+    let e = errors_for(text);
+    assert_error(
+        &e,
+        "5:3",
+        &["joint `y` closes a cycle of links (link `b` is not reached from the root link `root`)"],
+    );
+}
+
+#[test]
+fn non_numeric_attributes() {
+    let j = "  <joint name=\"q1\" type=\"revolute\">\n    <origin xyz=\"0 0 abc\"/><parent link=\"base\"/><child link=\"upper\"/>\n  </joint>\n";
+    let e = errors_for(&arm(j));
+    assert_error(
+        &e,
+        "6:22",
+        &["<origin xyz=\"0 0 abc\">", "`abc` is not a finite number"],
+    );
+    let j = "  <joint name=\"q1\" type=\"revolute\">\n    <origin rpy=\"0 nan 0\"/><parent link=\"base\"/><child link=\"upper\"/>\n  </joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "6:20",
+        &["`nan` is not a finite number"],
+    );
+    let j = "  <joint name=\"q1\" type=\"revolute\">\n    <origin xyz=\"0 0\"/><parent link=\"base\"/><child link=\"upper\"/>\n  </joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "6:18",
+        &["expected three numbers separated by spaces"],
+    );
+    let text = "<robot name=\"r\">\n  <link name=\"base\"><inertial><mass value=\"${m}\"/></inertial></link>\n</robot>";
+    assert_error(
+        &errors_for(text),
+        "2:44",
+        &["`${m}` is not a finite number", "xacro"],
+    );
+    let text = "<robot name=\"r\">\n  <link name=\"base\"><inertial><mass value=\"-2\"/></inertial></link>\n</robot>";
+    assert_error(&errors_for(text), "2:44", &["the mass is negative (-2)"]);
+}
+
+#[test]
+fn joint_types() {
+    let j = "  <joint name=\"q1\" type=\"revolte\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n";
+    let e = errors_for(&arm(j));
+    assert_error(
+        &e,
+        "5:26",
+        &["unknown joint type `revolte`", "did you mean `revolute`?"],
+    );
+    for t in ["floating", "planar"] {
+        let j = format!("  <joint name=\"q1\" type=\"{t}\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n");
+        let e = errors_for(&arm(&j));
+        assert_error(
+            &e,
+            "5:26",
+            &[&format!("`{t}` joints are not supported yet")],
+        );
+    }
+}
+
+#[test]
+fn missing_required_attributes() {
+    let j = "  <joint name=\"q1\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "5:3",
+        &["<joint> is missing the required attribute `type`"],
+    );
+    let j = "  <joint type=\"fixed\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "5:3",
+        &["<joint> is missing the required attribute `name`"],
+    );
+    let j = "  <joint name=\"q1\" type=\"fixed\"><parent/><child link=\"upper\"/></joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "5:33",
+        &["<parent> is missing the required attribute `link`"],
+    );
+    let j = "  <joint name=\"q1\" type=\"fixed\"><child link=\"upper\"/></joint>\n";
+    assert_error(&errors_for(&arm(j)), "5:3", &["joint `q1` has no <parent>"]);
+    let j = "  <joint name=\"q1\" type=\"revolute\"><axis/><parent link=\"base\"/><child link=\"upper\"/></joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "5:36",
+        &["<axis> is missing the required attribute `xyz`"],
+    );
+    let text =
+        "<robot name=\"r\">\n  <link name=\"base\"><inertial><mass/></inertial></link>\n</robot>";
+    assert_error(
+        &errors_for(text),
+        "2:31",
+        &["<mass> is missing the required attribute `value`"],
+    );
+    let text = "<robot name=\"r\">\n  <link name=\"base\"><inertial><origin xyz=\"0 0 0\"/></inertial></link>\n</robot>";
+    assert_error(&errors_for(text), "2:21", &["<inertial> has no <mass>"]);
+    let text = "<robot name=\"r\">\n  <link/>\n</robot>";
+    assert_error(
+        &errors_for(text),
+        "2:3",
+        &["<link> is missing the required attribute `name`"],
+    );
+}
+
+#[test]
+fn other_structural_errors() {
+    let text = format!("{ARM_HEAD}  <link name=\"upper\"/>\n{Q1}</robot>");
+    assert_error(
+        &errors_for(&text),
+        "5:3",
+        &["link `upper` is defined twice (first at line 4, column 3)"],
+    );
+    let text = format!("{ARM_HEAD}{Q1}{}</robot>", Q1.replace("upper", "base"));
+    let e = errors_for(&text);
+    assert_error(&e, "8:3", &["joint `q1` is defined twice"]);
+    let j = "  <joint name=\"q1\" type=\"revolute\"><axis xyz=\"0 0 0\"/><parent link=\"base\"/><child link=\"upper\"/></joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "5:47",
+        &["joint `q1` has a zero axis"],
+    );
+    let j = "  <joint name=\"q1\" type=\"revolute\"><parent link=\"upper\"/><child link=\"upper\"/></joint>\n";
+    assert_error(
+        &errors_for(&arm(j)),
+        "5:58",
+        &["joint `q1` connects link `upper` to itself"],
+    );
+    let text = "<rob name=\"r\"><link name=\"base\"/></rob>";
+    assert_error(&errors_for(text), "1:1", &["the root element is <rob>"]);
+    let text = "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><link name=\"base\"/></robot>";
+    assert_error(
+        &errors_for(text),
+        "1:1",
+        &[
+            "this is a xacro file",
+            "xacro robot.urdf.xacro > robot.urdf",
+        ],
+    );
+    let text = "<robot name=\"r\"></robot>";
+    assert_error(&errors_for(text), "1:1", &["has no <link>"]);
+    // Moving joints name the coordinates of the generated code.
+    let j = Q1.replace("\"q1\"", "\"joint-1\"");
+    assert_error(
+        &errors_for(&arm(&j)),
+        "5:3",
+        &["joint `joint-1` is a coordinate", "e.g. `joint_1`"],
+    );
+    let j = Q1.replace("\"q1\"", "\"type\"");
+    assert_error(
+        &errors_for(&arm(&j)),
+        "5:3",
+        &["joint `type` is a coordinate"],
+    );
+    let e = errors_with(&arm(Q1), "", "q1: f64");
+    assert_error(&e, "5:3", &["joint `q1` has the name of a struct field"]);
+    // Only fixed joints: nothing moves.
+    let e = errors_for(&arm(&Q1.replace("revolute", "fixed")));
+    assert!(e.iter().any(|e| e.contains("no moving joint")), "{e:?}");
+}
+
+#[test]
+fn mimic_errors() {
+    let head = format!("{ARM_HEAD}  <link name=\"fore\"/>\n{Q1}");
+    let mimic = |attrs: &str, kind: &str| {
+        format!("{head}  <joint name=\"q2\" type=\"{kind}\"><parent link=\"upper\"/><child link=\"fore\"/><mimic {attrs}/></joint>\n</robot>")
+    };
+    let e = errors_for(&mimic("joint=\"q3\"", "revolute"));
+    assert_error(
+        &e,
+        "9:78",
+        &[
+            "joint `q2` mimics `q3`, which is not a joint of the file",
+            "did you mean `q1`?",
+        ],
+    );
+    let e = errors_for(&mimic("joint=\"q2\"", "revolute"));
+    assert_error(&e, "9:78", &["form a cycle"]);
+    let e = errors_for(&mimic("joint=\"q1\"", "fixed"));
+    assert_error(&e, "9:75", &["joint `q2` is fixed and cannot mimic"]);
+    let e = errors_for(&mimic("joint=\"q1\" multiplier=\"two\"", "revolute"));
+    assert_error(&e, "9:108", &["`two` is not a finite number"]);
+    let e = errors_for(&mimic("multiplier=\"2\"", "revolute"));
+    assert_error(
+        &e,
+        "9:78",
+        &["<mimic> is missing the required attribute `joint`"],
+    );
+}
+
+#[test]
+fn dtd_and_entities_are_rejected() {
+    let laughs = r#"<?xml version="1.0"?>
+<!DOCTYPE robot [
+  <!ENTITY a "aaaaaaaaaa">
+  <!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;">
+  <!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;">
+  <!ENTITY d "&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;">
+]>
+<robot name="&d;"><link name="base"/></robot>"#;
+    let e = errors_for(laughs);
+    assert_error(
+        &e,
+        "2:1",
+        &["XML with DTD detected", "must not contain a DTD"],
+    );
+    let text = "<robot name=\"&unknown;\"><link name=\"base\"/></robot>";
+    let e = errors_for(text);
+    assert_error(
+        &e,
+        "1:14",
+        &["unknown entity reference", "predefined XML entities"],
+    );
+}
+
+#[test]
+fn file_errors() {
+    let missing = std::env::temp_dir().join("statics-urdf-tests-no-such-file.urdf");
+    let e = messages(crate::expand(&input(&missing, "", ""), None));
+    let shown = missing.display().to_string();
+    assert!(
+        e.iter()
+            .any(|e| e.contains("cannot read the URDF file") && e.contains(&shown)),
+        "{e:?}"
+    );
+    // A relative path is resolved against the manifest directory and named in full.
+    let rel: syn::DeriveInput =
+        syn::parse_str("#[statics(urdf = \"robots/nope.urdf\")] struct R;").unwrap();
+    let e = messages(crate::expand(
+        &rel,
+        Some(std::path::Path::new("/some/crate")),
+    ));
+    assert!(
+        e.iter()
+            .any(|e| e.contains("`/some/crate/robots/nope.urdf`") && e.contains("Cargo.toml")),
+        "{e:?}"
+    );
+    // Over the size cap: rejected before parsing.
+    let big = vec![b' '; (crate::urdf::MAX_URDF_BYTES + 1) as usize];
+    let e = errors_for(std::str::from_utf8(&big).unwrap());
+    assert!(e.iter().any(|e| e.contains("is too large")), "{e:?}");
+    // Not UTF-8.
+    let path = temp_file(b"<robot name=\"\xff\"/>");
+    let e = messages(crate::expand(&input(&path, "", ""), None));
+    assert!(e.iter().any(|e| e.contains("is not UTF-8 text")), "{e:?}");
+    // A directory, and a device that never ends: no read, no hang.
+    let e = messages(crate::expand(&input(&std::env::temp_dir(), "", ""), None));
+    assert!(
+        e.iter().any(|e| e.contains("is not a regular file")),
+        "{e:?}"
+    );
+    if std::path::Path::new("/dev/zero").exists() {
+        let e = messages(crate::expand(
+            &input(std::path::Path::new("/dev/zero"), "", ""),
+            None,
+        ));
+        assert!(
+            e.iter().any(|e| e.contains("is not a regular file")),
+            "{e:?}"
+        );
+    }
+}
+
+#[test]
+fn attribute_errors() {
+    let e = errors_with(
+        &arm(Q1),
+        "#[statics(link(extra), joint(j, fixed, parent = base, child = extra))]",
+        "",
+    );
+    assert!(
+        e.iter()
+            .any(|e| e.contains("`link(extra, ...)` cannot be combined with `urdf")),
+        "{e:?}"
+    );
+    assert!(
+        e.iter()
+            .any(|e| e.contains("`joint(j, ...)` cannot be combined with `urdf")),
+        "{e:?}"
+    );
+    let e = errors_with(&arm(Q1), "#[statics(urdf_mass(uper = m))]", "m: f64");
+    assert!(
+        e.iter()
+            .any(|e| e.contains("no link `uper`; did you mean `upper`?")),
+        "{e:?}"
+    );
+    let e = errors_with(&arm(Q1), "#[statics(urdf_mass(upper = m2))]", "m: f64");
+    assert!(e.iter().any(|e| e.contains("unknown name `m2`")), "{e:?}");
+    let e = errors_with(&arm(Q1), "#[statics(urdf_mass(upper = -1.0))]", "");
+    assert!(e.iter().any(|e| e.contains("negative")), "{e:?}");
+    let e = errors_with(&arm(Q1), "#[statics(urdf_mimic = sometimes)]", "");
+    assert!(
+        e.iter().any(|e| e.contains("`urdf_mimic = constraint`")),
+        "{e:?}"
+    );
+    let e = errors_with(&arm(Q1), "#[statics(urdf = \"other.urdf\")]", "");
+    assert!(
+        e.iter().any(|e| e.contains("`urdf` is given twice")),
+        "{e:?}"
+    );
+    let e = errors_with(&arm(Q1), "#[statics(frame(upper, link = base))]", "");
+    assert!(
+        e.iter().any(|e| e.contains("already the name of a link")),
+        "{e:?}"
+    );
+    let lone: syn::DeriveInput =
+        syn::parse_str("#[statics(urdf_mass(a = 1.0))] struct R;").unwrap();
+    let e = messages(crate::expand(&lone, None));
+    assert!(e.iter().any(|e| e.contains("add `urdf = ")), "{e:?}");
+    let bad: syn::DeriveInput = syn::parse_str("#[statics(urdf = robot)] struct R;").unwrap();
+    let e = messages(crate::expand(&bad, None));
+    assert!(e.iter().any(|e| e.contains("as a string")), "{e:?}");
+}
+
+#[test]
+fn several_errors_at_once() {
+    let text = format!(
+        "{ARM_HEAD}  <joint name=\"a\" type=\"revolte\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n  <joint name=\"b\" type=\"revolute\"><origin xyz=\"1 x 0\"/><parent link=\"base\"/><child link=\"upper\"/></joint>\n</robot>"
+    );
+    let e = errors_for(&text);
+    assert_error(&e, "5:25", &["unknown joint type `revolte`"]);
+    assert_error(&e, "6:50", &["`x` is not a finite number"]);
+    // Structural errors are all reported too.
+    let text = format!(
+        "{ARM_HEAD}  <joint name=\"a\" type=\"revolute\"><parent link=\"x\"/><child link=\"upper\"/></joint>\n  <joint name=\"b\" type=\"revolute\"><parent link=\"base\"/><child link=\"y\"/></joint>\n</robot>"
+    );
+    let e = errors_for(&text);
+    assert_error(&e, "5:35", &["parent link `x` does not exist"]);
+    assert_error(&e, "6:56", &["child link `y` does not exist"]);
+}
