@@ -35,7 +35,7 @@
 //! | wrench `w = [f; m]` | **exerted by the robot** on its environment, at a frame origin, world axes; use [`Wrench::applied_to_robot`] for loads applied to it |
 //! | multiplier `λ` | the generalized reaction along `∇φ`: `J_φᵀ λ` is the torque the actuators supply against the constraint |
 //! | frame Jacobian | `6 × n`, rows 0–2 linear velocity of the origin, rows 3–5 angular velocity, world axes |
-//! | joint order | declaration order of the non-fixed joints (`JOINT_NAMES`) |
+//! | joint order | declaration order of the non-fixed joints (`JOINT_NAMES`); from URDF, depth-first from the root |
 //! | rotations | `rpy = [r, p, y]` means `R = Rz(y)·Ry(p)·Rx(r)` (URDF) |
 //! | units | SI: metres, radians, kilograms, newtons, newton-metres |
 //!
@@ -56,6 +56,55 @@
 //! Every value is an expression of struct fields and numbers, with `+ - * /`, `sin`, `cos`,
 //! `sqrt` and `powi(e, n)`; constraints may also use joint coordinates and the world
 //! coordinates of frame origins, `ee.x`, `ee.y`, `ee.z`.
+//!
+//! ## URDF
+//!
+//! A robot can be read from a URDF file at compile time, with frames, wrench sites,
+//! constraints and gravity added on top by the usual items:
+//!
+//! ```
+//! use constrained_statics::ConstrainedStatics;
+//! use constrained_statics::nalgebra::SVector;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(urdf = "tests/robots/panda.urdf", urdf_mass(panda_hand = m_hand))]
+//! #[statics(wrench(panda_hand_tcp), constraint(flange_height = panda_link8.z - 0.3))]
+//! struct Panda { m_hand: f64 }
+//!
+//! assert_eq!(Panda::JOINT_NAMES[7], "panda_finger_joint1"); // 7 arm joints, 1 finger
+//! let tau = Panda { m_hand: 0.73 }.gravity_torque(&SVector::<f64, 8>::zeros());
+//! assert!(tau[0].abs() < 1e-12); // joint 1 is vertical
+//! ```
+//!
+//! | item | meaning |
+//! |---|---|
+//! | `urdf = "path"` | the file, relative to the directory of the crate's `Cargo.toml`; Cargo rebuilds when it changes. `link(...)` and `joint(...)` cannot be added |
+//! | `urdf_mass(LINK = e, "link-name" = e)` | link masses as expressions of struct fields instead of the file's numbers (the centre of mass stays the file's) |
+//! | `urdf_mimic = substitute \| constraint` | how `<mimic>` joints are modelled (see below; default `substitute`) |
+//!
+//! - Read: `<link>` with `<inertial>` (`<mass value>`, `<origin xyz>` = centre of mass; no
+//!   `<inertial>` = massless) and `<joint>` with `type`, `<parent>`, `<child>`,
+//!   `<origin xyz rpy>`, `<axis xyz>` (default `1 0 0`, normalised) and `<mimic>`. Visuals,
+//!   collisions, inertia tensors, limits, dynamics and transmissions are ignored; xacro must be
+//!   expanded first.
+//! - Joint types: `revolute`; `continuous` (a revolute joint without limits: its coordinate is
+//!   the angle itself, not wrapped); `prismatic`; `fixed`. `floating` and `planar` are a compile
+//!   error ("not supported yet").
+//! - Mimic joints: by default no coordinate; their value `multiplier · q_source + offset` is
+//!   substituted into every formula (chains compose). With `urdf_mimic = constraint` each is a
+//!   coordinate of its own and a constraint row `<joint>_mimic = q_joint − (multiplier ·
+//!   q_source + offset)` ties it to its source.
+//! - Coordinates (`JOINT_NAMES`): the moving, non-mimic joints in depth-first order from the
+//!   root link, children in document order; their names must be Rust identifiers. Every link is
+//!   a frame by its name (`FRAME_NAMES`: the links in document order, then declared frames).
+//! - Fixed joints: the constant masses of a rigid group (a link and its fixed-joint
+//!   descendants) are merged at compile time into one body, so the potential has fewer terms;
+//!   every link stays a frame.
+//! - Constant rotation entries from `rpy` within `1e-14` of 0 or ±1 (`cos(π/2)` written as
+//!   `1.5707963267948966`) are snapped to exact values.
+//! - Gravity is `[0, 0, -9.81]` unless `gravity = [...]` is given.
+//! - A malformed file is a compile error on the path literal naming `file:line:col` and the
+//!   fix. Files over 16 MiB and files with a DTD (hence entity declarations) are rejected.
 //!
 //! ## Build settings
 //!

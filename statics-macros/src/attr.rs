@@ -162,7 +162,10 @@ impl Parse for Item {
     }
 }
 
-const ITEMS: [&str; 10] = [
+const ITEMS: [&str; 13] = [
+    "urdf",
+    "urdf_mass",
+    "urdf_mimic",
     "gravity",
     "link",
     "joint",
@@ -309,7 +312,7 @@ fn parse_item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
         _ => cx.error(
             item.key.span(),
             format!(
-                "unknown item `{key}`: expected one of gravity, link, joint, frame, wrench, constraint, contact, closure, distance, coupling{}",
+                "unknown item `{key}`: expected one of gravity, link, joint, frame, wrench, constraint, contact, closure, distance, coupling, urdf, urdf_mass, urdf_mimic{}",
                 suggestion(&key, ITEMS)
             ),
         ),
