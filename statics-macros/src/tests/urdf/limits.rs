@@ -152,3 +152,55 @@ fn misspelt_items_are_suggested() {
         "{e:?}"
     );
 }
+
+/// Expands `text` as a URDF file, turning a panic into a test failure that names the input.
+fn expand_no_panic(text: &[u8], what: &str) -> proc_macro2::TokenStream {
+    let path = temp_file(text);
+    let input = input(&path, "", "");
+    match std::panic::catch_unwind(|| crate::expand(&input, None)) {
+        Ok(tokens) => tokens,
+        Err(_) => panic!("expand panicked on {what}"),
+    }
+}
+
+#[test]
+fn truncated_and_corrupted_files_never_panic() {
+    let panda = std::fs::read(super::fixture("panda.urdf")).expect("fixture");
+    // Every truncation (on a coarse grid) is an error, never a panic.
+    for cut in (0..panda.len()).step_by(53) {
+        let e = messages(expand_no_panic(
+            &panda[..cut],
+            &format!("the first {cut} bytes"),
+        ));
+        assert!(
+            !e.is_empty(),
+            "a truncated file at {cut} bytes was accepted"
+        );
+    }
+    // Byte substitutions that keep or break the XML (deterministic positions).
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    for k in 0..120 {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let at = (state % panda.len() as u64) as usize;
+        let mut text = panda.clone();
+        text[at] = b"<>/\"= x0.-9e\n&"[k % 14];
+        let tokens = expand_no_panic(&text, &format!("byte {at} replaced"));
+        syn::parse2::<syn::File>(tokens).expect("the expansion parses, errors or not");
+    }
+}
+
+#[test]
+fn link_names_that_are_not_identifiers_are_frames() {
+    let text = r#"<robot name="r">
+  <link name="base link"/><link name="élan-1"><inertial><mass value="1"/></inertial></link>
+  <link name="2nd"/>
+  <joint name="q" type="continuous"><parent link="base link"/><child link="élan-1"/></joint>
+  <joint name="weld" type="fixed"><parent link="élan-1"/><child link="2nd"/></joint>
+</robot>"#;
+    let tokens = expand_no_panic(text.as_bytes(), "odd link names");
+    let code = prettyplease::unparse(&syn::parse2(tokens).expect("parses"));
+    assert!(!code.contains("compile_error"), "{code}");
+    assert!(code.contains("\"élan-1\"") && code.contains("\"2nd\""));
+}
