@@ -126,5 +126,7 @@ pub use statics_runtime::*;
 pub mod __private {
     pub use statics_runtime::math;
     pub use statics_runtime::nalgebra;
-    pub use statics_runtime::{ConstrainedStatics, FrameId, Notation, Real, Wrench};
+    pub use statics_runtime::{
+        ConstrainedStatics, Evaluation, FrameId, Notation, OperationCount, Real, Wrench,
+    };
 }

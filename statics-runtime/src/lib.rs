@@ -28,6 +28,7 @@
 
 pub use nalgebra;
 
+mod evaluation;
 mod frame;
 pub mod math;
 mod notation;
@@ -35,6 +36,7 @@ mod robot;
 pub mod solve;
 mod wrench;
 
+pub use evaluation::{Evaluation, OperationCount};
 pub use frame::FrameId;
 pub use math::Real;
 pub use notation::Notation;

@@ -1,6 +1,6 @@
 //! The trait every derived robot implements.
 
-use crate::{FrameId, Real, Wrench};
+use crate::{Evaluation, FrameId, Real, Wrench};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 /// The closed-form statics of a robot with `N` joint coordinates, `K` holonomic constraints and
@@ -86,6 +86,30 @@ pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize, T: 
         wrenches: &[Wrench<T>; W],
         lambda: &SVector<T, K>,
     ) -> SVector<T, N>;
+
+    /// Potential, gravity torque, constraints, their Jacobian, the Jacobians of the wrench
+    /// sites and the actuator torque at one `q`. Derived robots compute them in one pass that
+    /// shares trigonometry and common subexpressions, cheaper than the calls one by one; this
+    /// default makes the calls one by one.
+    fn evaluate(
+        &self,
+        q: &SVector<T, N>,
+        wrenches: &[Wrench<T>; W],
+        lambda: &SVector<T, K>,
+    ) -> Evaluation<T, N, K, W> {
+        let site_jacobians = core::array::from_fn(|i| match Self::frame(Self::WRENCH_FRAMES[i]) {
+            Some(f) => self.frame_jacobian(f, q),
+            None => SMatrix::zeros(),
+        });
+        Evaluation {
+            potential: self.potential(q),
+            gravity_torque: self.gravity_torque(q),
+            constraints: self.constraints(q),
+            constraint_jacobian: self.constraint_jacobian(q),
+            site_jacobians,
+            actuator_torque: self.actuator_torque(q, wrenches, lambda),
+        }
+    }
 
     /// Joint torque `Jᵀ w` of a wrench exerted by the robot at the origin of any frame `f`.
     fn frame_wrench_torque(

@@ -198,6 +198,47 @@ pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
             FD_TOLERANCE,
         );
         let tau = robot.actuator_torque(&q, &wrenches, &lambda);
+        // The fused evaluation computes the same quantities.
+        let ev = robot.evaluate(&q, &wrenches, &lambda);
+        assert_close(
+            "evaluate.potential",
+            &[ev.potential],
+            &[robot.potential(&q)],
+            1e-13,
+        );
+        assert_close(
+            "evaluate.gravity_torque",
+            ev.gravity_torque.as_slice(),
+            g.as_slice(),
+            1e-13,
+        );
+        assert_close(
+            "evaluate.constraints",
+            ev.constraints.as_slice(),
+            robot.constraints(&q).as_slice(),
+            1e-13,
+        );
+        assert_close(
+            "evaluate.constraint_jacobian",
+            ev.constraint_jacobian.as_slice(),
+            jphi.as_slice(),
+            1e-13,
+        );
+        assert_close(
+            "evaluate.actuator_torque",
+            ev.actuator_torque.as_slice(),
+            tau.as_slice(),
+            1e-13,
+        );
+        for (site, jac) in R::WRENCH_FRAMES.iter().zip(&ev.site_jacobians) {
+            let f = R::frame(site).expect("wrench frame resolves");
+            assert_close(
+                "evaluate.site_jacobians",
+                jac.as_slice(),
+                robot.frame_jacobian(f, &q).as_slice(),
+                1e-13,
+            );
+        }
         let expected = g + tw + jphi.transpose() * lambda;
         assert_close(
             "actuator_torque = g + Σ Jᵀw + J_φᵀλ",

@@ -306,6 +306,7 @@ impl Ctx<'_> {
         let wrench_stiffness =
             self.square("wrench_stiffness", &sym.wrench_stiffness, with_wrenches);
         let actuator_torque = self.body("actuator_torque", &sym.actuator_torque, all, vector);
+        let evaluate = self.evaluate_body(all);
 
         let frame_count = frame_names.len();
         let arms =
@@ -326,7 +327,7 @@ impl Ctx<'_> {
             };
         let frame_position = arms(self, "frame_position", &|this, f| {
             this.body(
-                "frame_position",
+                &format!("frame_position({})", frame_names[f]),
                 &sym.frames[f].position,
                 none,
                 |r| quote!(__cs::math::vector([#(#r),*])),
@@ -334,16 +335,33 @@ impl Ctx<'_> {
         });
         let frame_rotation = arms(self, "frame_rotation", &|this, f| {
             let roots: Vec<Id> = sym.frames[f].rotation.iter().flatten().copied().collect();
-            this.body("frame_rotation", &roots, none, |r| {
-                let rows = r.chunks(3).map(|row| quote!([#(#row),*]));
-                quote!(__cs::math::matrix([#(#rows),*]))
-            })
+            this.body(
+                &format!("frame_rotation({})", frame_names[f]),
+                &roots,
+                none,
+                |r| {
+                    let rows = r.chunks(3).map(|row| quote!([#(#row),*]));
+                    quote!(__cs::math::matrix([#(#rows),*]))
+                },
+            )
         });
         let frame_jacobian = arms(self, "frame_jacobian", &|this, f| {
-            this.matrix("frame_jacobian", &sym.frames[f].jacobian, 6, n, none)
+            this.matrix(
+                &format!("frame_jacobian({})", frame_names[f]),
+                &sym.frames[f].jacobian,
+                6,
+                n,
+                none,
+            )
         });
 
         let (formulas_text, formulas_latex) = (&self.formulas.0, &self.formulas.1);
+        let op_counts = self.ops.iter().map(|(name, o)| {
+            let [adds, muls, divs, negs, sqrts, powi, sin_cos, trig] =
+                [o.adds, o.muls, o.divs, o.negs, o.sqrts, o.powi, o.sin_cos, o.trig].map(|x| Literal::u32_unsuffixed(x as u32));
+            quote!((#name, __cs::OperationCount { adds: #adds, muls: #muls, divs: #divs, negs: #negs, sqrts: #sqrts, powi: #powi, sin_cos: #sin_cos, trig: #trig }))
+        });
+        let op_len = usize_lit(self.ops.len());
         let t = &self.scalar;
         let q_ty = quote!(&__cs::nalgebra::SVector<#t, #nl>);
         let l_ty = quote!(&__cs::nalgebra::SVector<#t, #kl>);
@@ -386,6 +404,10 @@ impl Ctx<'_> {
                 pub const FORMULAS_TEXT: &'static str = #formulas_text;
                 /// The same formulas as LaTeX (`aligned` environments).
                 pub const FORMULAS_LATEX: &'static str = #formulas_latex;
+
+                /// Arithmetic of each generated function, counted on the emitted code (frame
+                /// functions per frame, as `frame_jacobian(name)`).
+                pub const OPERATION_COUNTS: [(&'static str, __cs::OperationCount); #op_len] = [#(#op_counts),*];
 
                 /// The robot's formulas in the chosen notation.
                 pub fn formulas(notation: __cs::Notation) -> &'static str {
@@ -451,6 +473,12 @@ impl Ctx<'_> {
                 #[inline]
                 pub fn wrench_stiffness #method_generics(&self, q: #q_ty, wrenches: #w_ty) -> #mat_nn { #wrench_stiffness }
 
+                /// Potential, gravity torque, constraints, constraint Jacobian, wrench-site
+                /// Jacobians and actuator torque at one `q`, in one pass sharing trigonometry and
+                /// common subexpressions (cheaper than the calls one by one).
+                #[inline]
+                pub fn evaluate #method_generics(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> __cs::Evaluation<#t, #nl, #kl, #wl> { #evaluate }
+
                 /// Required actuator torques `τ_a = g(q) + Σᵢ Jᵢᵀ wᵢ + J_φᵀ λ` (wrenches exerted by the robot).
                 #[inline]
                 pub fn actuator_torque #method_generics(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #actuator_torque }
@@ -490,9 +518,58 @@ impl Ctx<'_> {
                 #[inline]
                 fn wrench_stiffness(&self, q: #q_ty, wrenches: #w_ty) -> #mat_nn { #path::wrench_stiffness(self, q, wrenches) }
                 #[inline]
+                fn evaluate(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> __cs::Evaluation<#t, #nl, #kl, #wl> { #path::evaluate(self, q, wrenches, lambda) }
+                #[inline]
                 fn actuator_torque(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #path::actuator_torque(self, q, wrenches, lambda) }
             }
         }
+    }
+
+    /// `evaluate`: every quantity of [`Evaluation`](statics_runtime) from one block.
+    fn evaluate_body(&mut self, inputs: Inputs) -> TokenStream {
+        let sym = self.sym;
+        let (n, k) = (sym.vars.coords, sym.vars.constraints);
+        let mut roots = vec![sym.potential];
+        roots.extend(&sym.gravity_torque);
+        roots.extend(&sym.constraints);
+        roots.extend(sym.constraint_jacobian.iter().flatten());
+        for &f in &self.model.wrenches {
+            roots.extend(sym.frames[f].jacobian.iter().flatten());
+        }
+        roots.extend(&sym.actuator_torque);
+        let sites = self.model.wrenches.len();
+        let t = self.scalar.clone();
+        self.body("evaluate", &roots, inputs, move |r| {
+            let matrix = |entries: &[TokenStream], rows: usize, cols: usize| {
+                if entries.is_empty() {
+                    let (rl, cl) = (usize_lit(rows), usize_lit(cols));
+                    return quote!(__cs::nalgebra::SMatrix::<#t, #rl, #cl>::zeros());
+                }
+                let rs = entries.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
+                quote!(__cs::math::matrix([#(#rs),*]))
+            };
+            let potential = &r[0];
+            let mut at = 1;
+            let mut take = |len: usize| {
+                let s = &r[at..at + len];
+                at += len;
+                s
+            };
+            let gravity = take(n);
+            let constraints = take(k);
+            let jphi = matrix(take(k * n), k, n);
+            let site_jacobians: Vec<TokenStream> =
+                (0..sites).map(|_| matrix(take(6 * n), 6, n)).collect();
+            let tau = take(n);
+            quote!(__cs::Evaluation {
+                potential: #potential,
+                gravity_torque: __cs::math::vector([#(#gravity),*]),
+                constraints: __cs::math::vector([#(#constraints),*]),
+                constraint_jacobian: #jphi,
+                site_jacobians: [#(#site_jacobians),*],
+                actuator_torque: __cs::math::vector([#(#tau),*]),
+            })
+        })
     }
 
     /// A row-major `rows × cols` matrix of expressions as an `SMatrix`.

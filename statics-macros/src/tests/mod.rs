@@ -12,3 +12,4 @@ pub fn expand_pretty(input: &str) -> String {
         Err(e) => panic!("generated code does not parse: {e}\n{tokens}"),
     }
 }
+mod operation_counts;
