@@ -176,6 +176,22 @@ fn panda_with_masses(m_hand: f64, m7: f64) -> RefRobot {
     RefRobot::from_urdf(&text).expect("modified fixture")
 }
 
+/// Only link 7 symbolic: the hand's constant mass is merged into `panda_link8`, the first
+/// constant-mass link of link 7's rigid group.
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "tests/robots/panda.urdf", urdf_mass(panda_link7 = m7))]
+struct PandaLink7Mass {
+    m7: f64,
+}
+
+#[test]
+fn panda_symbolic_link_mass_with_merged_hand() {
+    for (k, m7) in [0.735522, 2.0].into_iter().enumerate() {
+        let robot = PandaLink7Mass { m7 };
+        check_robot(&robot, &panda_with_masses(0.73, m7), 200, 35 + k as u64);
+    }
+}
+
 #[test]
 fn panda_symbolic_masses() {
     for (k, (m_hand, m7)) in [(0.73, 0.735522), (2.5, 0.735522), (0.0, 1.2), (4.0, 0.0)]

@@ -146,6 +146,30 @@ fn panda_figures() {
     let nonzero_cols = (0..model.coords.len())
         .filter(|&c| (0..6).any(|r| sym.frames[f].jacobian[r][c] != crate::sym::Graph::ZERO))
         .count();
+    // The arm alone: fingers welded, 7 coordinates, so the flange Jacobian is 6×7.
+    let text = std::fs::read_to_string(fixture("panda.urdf")).expect("fixture");
+    let arm_text = text
+        .replace("type=\"prismatic\"", "type=\"fixed\"")
+        .replace("<mimic joint=\"panda_finger_joint1\"/>", "");
+    let arm_path = super::temp_file(arm_text.as_bytes());
+    let arm_src = format!(
+        "#[statics(urdf = {:?})] struct Arm;",
+        arm_path.display().to_string()
+    );
+    let arm_model = model_of(&syn::parse_str(&arm_src).expect("parses"), None);
+    assert_eq!(arm_model.coords.len(), 7);
+    let arm_sym = crate::statics::build(&arm_model);
+    let arm_f = arm_model
+        .frame_names()
+        .iter()
+        .position(|n| n == "panda_link8")
+        .expect("flange");
+    let arm_jac: Vec<_> = arm_sym.frames[arm_f]
+        .jacobian
+        .iter()
+        .flatten()
+        .copied()
+        .collect();
     println!("Panda (tests/robots/panda.urdf, 8 coordinates, 13 frames):");
     println!(
         "  expand(): median {:.1} ms, min {:.1} ms over {} runs",
@@ -162,5 +186,14 @@ fn panda_figures() {
     println!(
         "  frame_jacobian(panda_link8), 6x8 with {nonzero_cols} non-zero columns: {}",
         show(&jac_ops)
+    );
+    println!("Panda arm with welded fingers (7 coordinates):");
+    println!(
+        "  gravity_torque: {}",
+        show(&ops_of(&arm_sym, &arm_sym.gravity_torque))
+    );
+    println!(
+        "  frame_jacobian(panda_link8), 6x7: {}",
+        show(&ops_of(&arm_sym, &arm_jac))
     );
 }
