@@ -74,6 +74,8 @@ pub struct RawParam {
 /// Everything the attributes and the struct say, unresolved.
 #[derive(Default)]
 pub struct RawRobot {
+    /// `crate = "path"`: where the facade crate is, when the user renamed it.
+    pub krate: Option<syn::Path>,
     /// The struct's scalar type parameter, if it is generic (`struct Arm<T>`).
     pub scalar: Option<Ident>,
     pub params: Vec<RawParam>,
@@ -162,7 +164,8 @@ impl Parse for Item {
     }
 }
 
-const ITEMS: [&str; 13] = [
+const ITEMS: [&str; 14] = [
+    "crate",
     "urdf",
     "urdf_mass",
     "urdf_mimic",
@@ -300,6 +303,13 @@ fn parse_item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
         ("contact" | "closure" | "distance" | "coupling", None, Some(args)) => {
             crate::constraint_attr::parse(cx, &item.key, args, raw)
         }
+        ("crate", Some(v), None) => match &v {
+            Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => match s.parse::<syn::Path>() {
+                Ok(path) => raw.krate = Some(path),
+                Err(_) => cx.error_spanned(s, "expected the path of the renamed `constrained-statics` crate, e.g. `crate = \"my_statics\"`"),
+            },
+            other => cx.error_spanned(other, "write `crate = \"path\"` with the path in a string"),
+        },
         ("urdf" | "urdf_mass" | "urdf_mimic", value, args) => {
             crate::urdf::parse_item(cx, &item.key, value, args, &mut raw.urdf)
         }
@@ -312,7 +322,7 @@ fn parse_item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
         _ => cx.error(
             item.key.span(),
             format!(
-                "unknown item `{key}`: expected one of gravity, link, joint, frame, wrench, constraint, contact, closure, distance, coupling, urdf, urdf_mass, urdf_mimic{}",
+                "unknown item `{key}`: expected one of gravity, link, joint, frame, wrench, constraint, contact, closure, distance, coupling, urdf, urdf_mass, urdf_mimic, crate{}",
                 suggestion(&key, ITEMS)
             ),
         ),

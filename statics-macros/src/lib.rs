@@ -37,16 +37,20 @@ pub(crate) fn expand(input: &syn::DeriveInput, base_dir: Option<&std::path::Path
     match generate(input, base_dir) {
         Ok((generated, track)) => {
             let tokens = generated.tokens;
+            let krate = generated.krate;
             quote! {
                 #track
                 const _: () = {
                     #[allow(unused_imports)]
-                    use ::constrained_statics::__private as __cs;
+                    use #krate::__private as __cs;
                     #tokens
                 };
             }
         }
-        Err(errors) => errors,
+        Err(errors) => {
+            let dummy = emit::dummy::dummy(input);
+            quote!(#errors #dummy)
+        }
     }
 }
 
@@ -71,6 +75,10 @@ pub(crate) fn generate(
         );
     };
     let sym = statics::build(&model);
-    let generated = emit::api::generate(&input.ident, raw.scalar.as_ref(), &model, &sym);
+    let mut generated = emit::api::generate(&input.ident, raw.scalar.as_ref(), &model, &sym);
+    generated.krate = match raw.krate {
+        Some(path) => quote!(#path),
+        None => quote!(::constrained_statics),
+    };
     Ok((generated, track))
 }

@@ -44,6 +44,8 @@ pub struct Generated {
     /// The formulas as plain text and LaTeX.
     #[allow(dead_code)]
     pub formulas: (String, String),
+    /// The path of the facade crate (`::constrained_statics` unless renamed).
+    pub krate: TokenStream,
 }
 
 /// The whole generated impl for the robot `name`.
@@ -145,6 +147,7 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
         tokens,
         ops: cx.ops,
         formulas: cx.formulas,
+        krate: quote!(::constrained_statics),
     }
 }
 

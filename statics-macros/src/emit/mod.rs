@@ -6,5 +6,6 @@
 pub mod api;
 pub mod block;
 pub mod constant;
+pub mod dummy;
 pub mod formulas;
 pub mod plan;
