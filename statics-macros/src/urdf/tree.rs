@@ -107,7 +107,7 @@ impl<'a> Builder<'a> {
                 Some(&i) => Some(i),
                 None => {
                     let hint = suggestion(&r.name, link_names.iter().copied());
-                    diag.error(r.pos, format!("joint `{}`: {role} link `{}` does not exist{hint}; add <link name=\"{}\"/> or correct the name", j.name, r.name, r.name));
+                    diag.error(r.pos, format!("joint `{}`: {role} link `{}` does not exist: correct the name or add <link name=\"{}\"/>{hint}", j.name, r.name, r.name));
                     None
                 }
             };
