@@ -47,9 +47,10 @@ impl<T: Real> Wrench<T> {
     /// A wrench the environment applies to the robot (a payload, a push): stored negated, since
     /// the robot then exerts the opposite wrench.
     pub fn applied_to_robot(force: Vector3<T>, moment: Vector3<T>) -> Self {
+        // `0 − x` rather than `−x`, so a zero component stays `+0.0`.
         Wrench {
-            force: -force,
-            moment: -moment,
+            force: Vector3::zeros() - force,
+            moment: Vector3::zeros() - moment,
         }
     }
 

@@ -22,6 +22,9 @@ fn four_bar_closes_its_loop_from_a_rough_guess() {
     assert!(fb.constraints(&near.q).amax() < 1e-12);
     assert!((near.q - rep.q).amax() < 0.1, "moved far: {}", near.q);
     assert!(near.iterations < 10);
+    // Projecting a closed pose takes no step and still reports the rank of J_φ there.
+    let again = project(&fb, &rep.q, &ProjectionOptions::default()).unwrap();
+    assert_eq!((again.iterations, again.rank), (0, 2));
 }
 
 #[test]

@@ -94,6 +94,12 @@ where
     };
     for it in 0..options.max_iterations {
         if norm <= options.tolerance {
+            // The rank reported is that of J_φ at the returned configuration.
+            let jphi = robot.constraint_jacobian(&q);
+            check_eval(&jphi, "constraint_jacobian")?;
+            let a = svd(&jphi.transpose())?;
+            let scale = scale.max(a.max_singular_value());
+            let rank = a.rank((N.max(K) as f64) * f64::EPSILON * scale);
             return Ok(ProjectionReport {
                 q,
                 iterations: it,
