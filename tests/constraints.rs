@@ -280,3 +280,90 @@ fn four_bar_closure_against_hand_derivation() {
     }
     assert_eq!(FourBar::CONSTRAINT_NAMES, ["loop_x", "loop_y"]);
 }
+
+/// A closed planar five-bar: two 2-link chains from the ground joined at their tips, driven at
+/// both ground joints.
+#[derive(ConstrainedStatics)]
+#[statics(gravity = [0.0, -9.81, 0.0])]
+#[statics(link(ground), link(l1, mass = 1.0, com = [0.2, 0.0, 0.0]), link(l2, mass = 1.0, com = [0.25, 0.0, 0.0]))]
+#[statics(link(r1, mass = 1.0, com = [0.2, 0.0, 0.0]), link(r2, mass = 1.0, com = [0.25, 0.0, 0.0]))]
+#[statics(joint(q1, revolute, parent = ground, child = l1, axis = z))]
+#[statics(joint(q2, revolute, parent = l1, child = l2, axis = z, xyz = [0.4, 0.0, 0.0]))]
+#[statics(joint(q3, revolute, parent = ground, child = r1, axis = z, xyz = [d, 0.0, 0.0]))]
+#[statics(joint(q4, revolute, parent = r1, child = r2, axis = z, xyz = [0.4, 0.0, 0.0]))]
+#[statics(frame(left_end, link = l2, xyz = [0.5, 0.0, 0.0]), frame(right_end, link = r2, xyz = [0.5, 0.0, 0.0]), wrench(left_end))]
+#[statics(closure(tip, frames = [left_end, right_end], axes = [x, y]))]
+struct FiveBar {
+    d: f64,
+}
+
+#[test]
+fn five_bar_closes_and_its_two_driven_joints_balance_a_load() {
+    use constrained_statics::solve::{driven_torques, project, ProjectionOptions};
+    let fb = FiveBar { d: 0.3 };
+    let q0 = SVector::<f64, 4>::new(1.9, -1.2, 1.2, 1.2);
+    let closed = project(&fb, &q0, &ProjectionOptions::default()).expect("the loop closes");
+    let q = closed.q;
+    assert!(fb.constraints(&q).norm() < 1e-12);
+    assert_eq!(closed.rank, 2);
+    // φ by hand: left tip − right tip.
+    let tip = |a: f64, b: f64, x: f64| {
+        [
+            x + 0.4 * a.cos() + 0.5 * (a + b).cos(),
+            0.4 * a.sin() + 0.5 * (a + b).sin(),
+        ]
+    };
+    let (l, r) = (tip(q[0], q[1], 0.0), tip(q[2], q[3], 0.3));
+    let q_off = q + SVector::<f64, 4>::new(0.01, 0.02, -0.03, 0.01);
+    let (lo, ro) = (tip(q_off[0], q_off[1], 0.0), tip(q_off[2], q_off[3], 0.3));
+    assert_close(
+        "φ",
+        fb.constraints(&q_off).as_slice(),
+        &[lo[0] - ro[0], lo[1] - ro[1]],
+        1e-14,
+    );
+    assert_close("closed", &[l[0] - r[0], l[1] - r[1]], &[0.0, 0.0], 1e-12);
+    // A 10 N load hanging from the joined tips, carried by the two ground motors.
+    let load = Wrench::applied_to_robot(Vector3::new(0.0, -10.0, 0.0), Vector3::zeros());
+    let sol = driven_torques(
+        &fb,
+        &q,
+        &[load],
+        [true, false, true, false],
+        &SVector::zeros(),
+    )
+    .expect("balanced");
+    // Passive joints carry no torque, and the balance holds: τ = g + Jᵀw + J_φᵀλ.
+    assert_close(
+        "passive",
+        &[sol.torques[1], sol.torques[3]],
+        &[0.0, 0.0],
+        1e-12,
+    );
+    let tau = fb.actuator_torque(&q, &[load], &sol.lambda);
+    assert_close("balance", tau.as_slice(), sol.torques.as_slice(), 1e-10);
+    // Virtual work along the mechanism's two free motions (nullspace of J_φ).
+    let jphi = fb.constraint_jacobian(&q);
+    let full = constrained_statics::nalgebra::DMatrix::from_fn(4, 4, |i, j| {
+        if i < 2 {
+            jphi[(i, j)]
+        } else {
+            0.0
+        }
+    });
+    let svd = full.svd(false, true);
+    let vt = svd.v_t.expect("V requested");
+    let null: Vec<usize> = (0..4).filter(|&k| svd.singular_values[k] < 1e-9).collect();
+    assert_eq!(
+        null.len(),
+        2,
+        "a five-bar moves with two degrees of freedom"
+    );
+    for k in null {
+        let v = SVector::<f64, 4>::from_fn(|i, _| vt[(k, i)]);
+        assert!((jphi * v).norm() < 1e-9);
+        let work = sol.torques.dot(&v);
+        let load_work = (fb.gravity_torque(&q) + fb.wrench_torque(&q, &[load])).dot(&v);
+        assert_close("virtual work", &[work], &[load_work], 1e-10);
+    }
+}
