@@ -119,9 +119,15 @@ fn show(o: &OpCount) -> String {
     )
 }
 
+/// Prints the Panda's expansion time, code size and operation counts. A measurement, not a
+/// check: it runs only with `STATICS_FIGURES=1` (`STATICS_FIGURES=1 cargo test -p statics-macros
+/// --release panda_figures -- --nocapture`).
 #[test]
-#[ignore = "prints figures; run with --release -- --ignored --nocapture"]
 fn panda_figures() {
+    if std::env::var_os("STATICS_FIGURES").is_none() {
+        eprintln!("panda_figures: set STATICS_FIGURES=1 to print the figures");
+        return;
+    }
     let input = panda_input("", "");
     crate::expand(&input, None);
     let mut times = Vec::new();
