@@ -1,7 +1,7 @@
 //! What a URDF robot turns into: fixed-joint merging, snapped constants, rebuild tracking, and
 //! the figures of the Panda (expansion time, generated lines, operation counts).
 //!
-//! `cargo test -p statics-macros --release panda_figures -- --ignored --nocapture` prints them.
+//! `STATICS_FIGURES=1 cargo test -p statics-macros --release panda_figures -- --nocapture` prints them.
 
 use super::{fixture, model_of};
 use crate::emit::block::{emit, OpCount, VarNames};
