@@ -30,6 +30,8 @@ struct Ctx<'a> {
     scalar: Ident,
     /// Whether the struct is generic over its scalar.
     generic_struct: bool,
+    /// Local names of the joint coordinates.
+    coord_idents: Vec<Ident>,
     /// The formulas as plain text and as LaTeX.
     formulas: (String, String),
 }
@@ -87,10 +89,22 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
         tokens[v.param(i) as usize] = quote!(#id);
         short[v.param(i) as usize] = p.clone();
     }
-    for (i, c) in model.coords.iter().enumerate() {
-        let id = Ident::new(c, Span::call_site());
+    // Joint names from URDF files need not be identifiers (`joint-1`): locals get a
+    // sanitised, unique name; JOINT_NAMES keeps the file's.
+    let coord_idents: Vec<Ident> = model
+        .coords
+        .iter()
+        .map(|c| {
+            if is_identifier(c) {
+                Ident::new(c, Span::call_site())
+            } else {
+                fresh(&mut reserved, local_name(c))
+            }
+        })
+        .collect();
+    for (i, id) in coord_idents.iter().enumerate() {
         tokens[v.coord(i) as usize] = quote!(#id);
-        short[v.coord(i) as usize] = c.clone();
+        short[v.coord(i) as usize] = id.to_string();
     }
     for (i, m) in multiplier_names.iter().enumerate() {
         tokens[v.multiplier(i) as usize] = quote!(#m);
@@ -125,6 +139,7 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
             .cloned()
             .unwrap_or_else(|| Ident::new("T", Span::call_site())),
         generic_struct: scalar.is_some(),
+        coord_idents,
         formulas: (String::new(), String::new()),
     };
     let text = super::formulas::document(
@@ -149,6 +164,33 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
         formulas: cx.formulas,
         krate: quote!(::constrained_statics),
     }
+}
+
+/// Whether `name` can be a Rust identifier as it is.
+fn is_identifier(name: &str) -> bool {
+    matches!(syn::parse_str::<Ident>(name), Ok(id) if id == name)
+}
+
+/// A readable identifier for any joint name: other characters become `_`, a leading digit gets
+/// a `q_` prefix, a keyword a `_` suffix.
+fn local_name(name: &str) -> String {
+    let mut s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if !s.starts_with(|c: char| c.is_alphabetic() || c == '_') {
+        s.insert_str(0, "q_");
+    }
+    if !is_identifier(&s) {
+        s.push('_');
+    }
+    s
 }
 
 fn usize_lit(n: usize) -> Literal {
@@ -178,7 +220,7 @@ impl Ctx<'_> {
             let names: Vec<TokenStream> = (0..v.coords)
                 .map(|i| {
                     if used(v.coord(i)) {
-                        let id = Ident::new(&self.model.coords[i], Span::call_site());
+                        let id = &self.coord_idents[i];
                         quote!(#id)
                     } else {
                         quote!(_)

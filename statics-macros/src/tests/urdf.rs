@@ -324,19 +324,26 @@ fn other_structural_errors() {
     );
     let text = "<robot name=\"r\"></robot>";
     assert_error(&errors_for(text), "1:1", &["has no <link>"]);
-    // Moving joints name the coordinates of the generated code.
-    let j = Q1.replace("\"q1\"", "\"joint-1\"");
-    assert_error(
-        &errors_for(&arm(&j)),
-        "5:3",
-        &["joint `joint-1` is a coordinate", "e.g. `joint_1`"],
-    );
-    let j = Q1.replace("\"q1\"", "\"type\"");
-    assert_error(
-        &errors_for(&arm(&j)),
-        "5:3",
-        &["joint `type` is a coordinate"],
-    );
+    // Joint names need not be Rust identifiers: JOINT_NAMES keeps them, locals are sanitised.
+    for name in ["joint-1", "type", "1st"] {
+        let j = Q1.replace("\"q1\"", &format!("\"{name}\""));
+        let path = temp_file(arm(&j).as_bytes());
+        let tokens = crate::expand(&input(&path, "", ""), None);
+        assert!(
+            messages(tokens.clone()).is_empty(),
+            "{name}: {:?}",
+            messages(tokens.clone())
+        );
+        let code = tokens.to_string();
+        assert!(
+            code.contains(&format!("\"{name}\"")),
+            "{name} is listed in JOINT_NAMES"
+        );
+        assert!(
+            syn::parse2::<syn::File>(tokens).is_ok(),
+            "{name}: the code parses"
+        );
+    }
     let e = errors_with(&arm(Q1), "", "q1: f64");
     assert_error(&e, "5:3", &["joint `q1` has the name of a struct field"]);
     // Only fixed joints: nothing moves.

@@ -282,11 +282,6 @@ fn motions(
     (diag.errors.len() == before).then_some((motion, coords, couplings))
 }
 
-/// Whether `name` can be used as a Rust identifier in generated code.
-fn is_identifier(name: &str) -> bool {
-    matches!(syn::parse_str::<syn::Ident>(name), Ok(id) if id == name)
-}
-
 /// Turns the file's tree into the model's [`Tree`], with the attributes' `urdf_mass`.
 fn finish(
     cx: &mut Ctxt,
@@ -305,9 +300,7 @@ fn finish(
     let desc = &b.desc;
     for (name, ji) in &b.coords {
         let p = desc.joints[*ji].pos;
-        if !is_identifier(name) {
-            cx.error(lit_span, format!("{file}:{}:{}: joint `{name}` is a coordinate, and the generated code names coordinates after their joints: rename it to a Rust identifier (letters, digits and `_`, not a keyword), e.g. `{}`", p.row, p.col, sanitized(name)));
-        } else if names.params.contains_key(name) {
+        if names.params.contains_key(name) {
             cx.error(lit_span, format!("{file}:{}:{}: joint `{name}` has the name of a struct field: rename the field (joint coordinates and parameters share one namespace)", p.row, p.col));
         }
     }
@@ -410,25 +403,4 @@ fn finish(
         root: b.root,
         coords: b.coords.into_iter().map(|(n, _)| n).collect(),
     })
-}
-
-/// A suggestion for a name that is not an identifier.
-fn sanitized(name: &str) -> String {
-    let mut s: String = name
-        .chars()
-        .map(|c| {
-            if c.is_alphanumeric() || c == '_' {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if !s.starts_with(|c: char| c.is_alphabetic() || c == '_') {
-        s.insert(0, 'j');
-    }
-    if !is_identifier(&s) {
-        s.push('_');
-    }
-    s
 }
