@@ -12,4 +12,5 @@ pub fn expand_pretty(input: &str) -> String {
         Err(e) => panic!("generated code does not parse: {e}\n{tokens}"),
     }
 }
+mod example_snapshots;
 mod operation_counts;
