@@ -61,6 +61,27 @@ fn unit(cx: &mut Ctxt, v: [Expr; 3], span: proc_macro2::Span, what: &str) -> Opt
     }
 }
 
+/// Penetration depth and outward unit normal of a round surface of radius `r`, from the radial
+/// vector `v` (point minus centre, or minus the axis): outside, `φ = r − |v|` and `n̂ = v/|v|`;
+/// inside, `φ = |v| − r` and `n̂ = −v/|v|`.
+fn radial(v: [Expr; 3], r: Expr, inside: bool) -> (Expr, [Expr; 3]) {
+    let dist = norm(&v);
+    let phi = if inside {
+        sub(dist.clone(), r)
+    } else {
+        sub(r, dist.clone())
+    };
+    let n = v.map(|e| {
+        let u = div(e, dist.clone());
+        if inside {
+            Expr::Neg(b(u))
+        } else {
+            u
+        }
+    });
+    (phi, n)
+}
+
 /// All constraint rows, in declaration order.
 pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constraint> {
     let mut declared = BTreeMap::new();
@@ -99,7 +120,6 @@ pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constrain
                 };
                 let p = point(f);
                 let unilateral = !bilateral;
-                let sign = |e: Expr, flip: bool| if flip { Expr::Neg(b(e)) } else { e };
                 match surface {
                     RawSurface::Plane { normal, offset } => {
                         let (Some(n), d) = (
@@ -134,13 +154,7 @@ pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constrain
                         let r = expr(cx, radius, names, Scope::Parameters);
                         let (Some(c), Some(r)) = (c, r) else { continue };
                         let v: [Expr; 3] = [0, 1, 2].map(|k| sub(p[k].clone(), c[k].clone()));
-                        let dist = norm(&v);
-                        let phi = if *inside {
-                            sub(dist.clone(), r)
-                        } else {
-                            sub(r, dist.clone())
-                        };
-                        let n = v.map(|e| sign(div(e, dist.clone()), *inside));
+                        let (phi, n) = radial(v, r, *inside);
                         push(
                             cx,
                             name,
@@ -171,13 +185,7 @@ pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constrain
                         let along = dot(&v, &a);
                         let perp: [Expr; 3] =
                             [0, 1, 2].map(|k| sub(v[k].clone(), mul(along.clone(), a[k].clone())));
-                        let dist = norm(&perp);
-                        let phi = if *inside {
-                            sub(dist.clone(), r)
-                        } else {
-                            sub(r, dist.clone())
-                        };
-                        let n = perp.map(|e| sign(div(e, dist.clone()), *inside));
+                        let (phi, n) = radial(perp, r, *inside);
                         push(
                             cx,
                             name,
