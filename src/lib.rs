@@ -121,6 +121,8 @@
 pub use statics_macros::ConstrainedStatics;
 pub use statics_runtime::*;
 
+pub mod guide;
+
 /// Items the generated code refers to. Not a public API.
 #[doc(hidden)]
 pub mod __private {

@@ -1,0 +1,412 @@
+//! A guided tour, from a pendulum to the solvers. Every Rust snippet here is a doctest that
+//! runs (`cargo test --doc -p constrained-statics`), with its numbers taken from the test suite
+//! and the examples.
+//!
+//! 1. [A pendulum](#1-a-pendulum)
+//! 2. [The 2R arm on a wall](#2-the-2r-arm-on-a-wall)
+//! 3. [Constraint kinds](#3-constraint-kinds)
+//! 4. [Solvers](#4-solvers)
+//! 5. [Generic scalars](#5-generic-scalars)
+//! 6. [Formulas](#6-formulas)
+//! 7. [URDF](#7-urdf)
+//! 8. [Build settings and `no_std`](#8-build-settings-and-no_std)
+//!
+//! # 1. A pendulum
+//!
+//! The lesson's Problem 4: a mass `m` at the end of a massless rod of length `l` that turns
+//! about `z`, gravity `g` along −y, the rod's end `tip` held on the vertical rail `x = x0`. The
+//! struct's `f64` fields are the parameters; the attributes describe links, joints, frames and
+//! constraint rows in terms of them.
+//!
+//! ```
+//! use constrained_statics::nalgebra::Vector1;
+//! use constrained_statics::ConstrainedStatics;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, -g, 0.0])]
+//! #[statics(link(base), link(bob, mass = m, com = [l, 0.0, 0.0]))]
+//! #[statics(joint(q, revolute, parent = base, child = bob, axis = z))]
+//! #[statics(frame(tip, link = bob, xyz = [l, 0.0, 0.0]))]
+//! #[statics(constraint(rail = tip.x - x0))]
+//! struct Pendulum { l: f64, m: f64, g: f64, x0: f64 }
+//!
+//! let p = Pendulum { l: 0.8, m: 1.5, g: 9.81, x0: 0.3 };
+//! let q = Vector1::new(0.5); // rad
+//! let (s, c) = 0.5f64.sin_cos();
+//! let mgl = 1.5 * 9.81 * 0.8;
+//! assert!((p.potential(&q) - mgl * s).abs() < 1e-12); //               V = m g l sin q
+//! assert!((p.gravity_torque(&q)[0] - mgl * c).abs() < 1e-12); //       g = m g l cos q
+//! assert!((p.constraints(&q)[0] - (0.8 * c - 0.3)).abs() < 1e-12); //  φ = l cos q − x0
+//! assert!((p.constraint_jacobian(&q)[0] + 0.8 * s).abs() < 1e-12); // J_φ = −l sin q
+//! // τ_a = g + J_φᵀ λ: λ = 3 N is the tip's force on the rail along +x.
+//! let tau = p.actuator_torque(&q, &[], &Vector1::new(3.0));
+//! assert!((tau[0] - (mgl * c - 0.8 * s * 3.0)).abs() < 1e-12);
+//! assert_eq!(Pendulum::JOINT_NAMES, ["q"]);
+//! assert_eq!(Pendulum::FRAME_NAMES, ["base", "bob", "tip"]);
+//! assert_eq!(Pendulum::CONSTRAINT_NAMES, ["rail"]);
+//! ```
+//!
+//! Each generated function is an inherent method and also implements
+//! [`ConstrainedStatics<N, K, W>`](crate::ConstrainedStatics) (`N` coordinates, `K` constraint
+//! rows, `W` wrench sites) for code generic over robots. Coordinates are `SVector<f64, N>` in
+//! `JOINT_NAMES` order; frames are looked up once with `Robot::frame("tip")`, a typed
+//! [`FrameId`](crate::FrameId).
+//!
+//! # 2. The 2R arm on a wall
+//!
+//! The seed example: the planar 2R arm presses its tip on the wall with λ = 50 N while pushing
+//! down with 20 N. A `wrench(ee)` item declares a wrench site, so `actuator_torque` takes one
+//! [`Wrench`](crate::Wrench) — **exerted by the robot**, at the frame's origin, world axes —
+//! per site, and returns `τ_a = g(q) + J_eeᵀ w + J_φᵀ λ`.
+//!
+//! ```
+//! use constrained_statics::nalgebra::{Vector1, Vector2, Vector3};
+//! use constrained_statics::{ConstrainedStatics, Wrench};
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, -g, 0.0])]
+//! #[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+//!           link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+//! #[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+//! #[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+//! #[statics(frame(ee, link = fore, xyz = [l2, 0.0, 0.0]), wrench(ee))]
+//! #[statics(constraint(wall = ee.x - x0))]
+//! struct Planar2R { l1: f64, l2: f64, m1: f64, m2: f64, g: f64, x0: f64 }
+//!
+//! let arm = Planar2R { l1: 1.0, l2: 0.7, m1: 2.0, m2: 1.0, g: 9.81, x0: 1.0 };
+//! let q = Vector2::new(40f64.to_radians(), 30f64.to_radians());
+//! let push = Wrench::force(Vector3::new(0.0, -20.0, 0.0)); // the robot pushes down
+//! let tau = arm.actuator_torque(&q, &[push], &Vector1::new(50.0));
+//! println!("τ_a = ({:?}, {:?})", tau[0], tau[1]);
+//! // prints τ_a = (-68.93367494466963, -36.50319757195747)
+//! assert!((tau[0] - (-68.93367494466963)).abs() < 1e-12);
+//! assert!((tau[1] - (-36.50319757195747)).abs() < 1e-12);
+//!
+//! // A load applied *to* the robot is stored with the opposite sign:
+//! let load = Wrench::applied_to_robot(Vector3::new(0.0, 20.0, 0.0), Vector3::zeros());
+//! assert_eq!(load, push);
+//!
+//! // One pass for a control loop: everything above at once, sharing the trigonometry.
+//! let e = arm.evaluate(&q, &[push], &Vector1::new(50.0));
+//! assert!((e.actuator_torque - tau).norm() < 1e-12);
+//! assert_eq!(e.gravity_torque, arm.gravity_torque(&q));
+//! ```
+//!
+//! `cargo run --release --example control_loop` runs such a loop at a simulated 1 kHz and
+//! times it.
+//!
+//! # 3. Constraint kinds
+//!
+//! Every constraint is holonomic, `φ(q) = 0`, and contributes rows to `φ`, `J_φ`, `λ` and
+//! `CONSTRAINT_NAMES`.
+//!
+//! | item | rows |
+//! |---|---|
+//! | `constraint(NAME = e)` | `φ = e`, any expression of parameters, joint coordinates and frame coordinates `f.x`, `f.y`, `f.z` |
+//! | `contact(NAME, frame = F, plane = [nx, ny, nz], offset = d)` | the plane `n̂·x = d` (`n̂` normalised) |
+//! | `contact(NAME, frame = F, sphere = [cx, cy, cz], radius = r)` | the sphere `‖x − c‖ = r`, touched from outside (`inside`: from inside) |
+//! | `contact(NAME, frame = F, cylinder = [ax, ay, az], through = [px, py, pz], radius = r)` | the cylinder of that axis through `p` (`inside` too) |
+//! | `contact(NAME, frame = F, surface = ψ(x, y, z))` | the surface `ψ = 0`, `ψ > 0` on the robot's side; `φ = −ψ/‖∇ψ‖` |
+//! | `closure(NAME, frames = [A, B], axes = [x, y, z], align = [x, y, z])` | `NAME_x`… `p_A − p_B` along the listed world axes; `NAME_rx`… orientation rows making `R_A = R_B` about the listed axes |
+//! | `distance(NAME, frames = [A, B], length = d)` | `‖p_A − p_B‖ − d` |
+//! | `coupling(NAME, joint = J, source = I, ratio = a, offset = b)` | `q_J − (a q_I + b)` (gears, belts) |
+//!
+//! **Contacts** follow one sign convention. The outward normal `n̂` points from the surface to
+//! the robot's side (`Robot::contact_normals(q)`, one column per row). `φ` is the
+//! **penetration depth** of the frame's origin along `−n̂`: `φ < 0` separated, `φ = 0`
+//! touching, `φ > 0` penetrating, so `J_φ = −n̂ᵀ J_x`. A contact is unilateral
+//! (`Robot::UNILATERAL`): **`λ ≥ 0` pushes** — the robot presses on the surface with the force
+//! `−n̂ λ` newtons — and a negative `λ` would pull. Add `bilateral` for a contact that may pull
+//! (a slot, a magnet).
+//!
+//! ```
+//! use constrained_statics::nalgebra::{Vector1, Vector2, Vector3};
+//! use constrained_statics::{ConstrainedStatics, Wrench};
+//!
+//! /// The seed's wall as a contact: outward normal −x̂ (the robot is at x < x0).
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, -g, 0.0])]
+//! #[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+//!           link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+//! #[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+//! #[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+//! #[statics(frame(ee, link = fore, xyz = [l2, 0.0, 0.0]), wrench(ee))]
+//! #[statics(contact(wall, frame = ee, plane = [-1.0, 0.0, 0.0], offset = -x0))]
+//! struct WallArm { l1: f64, l2: f64, m1: f64, m2: f64, g: f64, x0: f64 }
+//!
+//! let arm = WallArm { l1: 1.0, l2: 0.7, m1: 2.0, m2: 1.0, g: 9.81, x0: 1.0 };
+//! let q = Vector2::new(40f64.to_radians(), 30f64.to_radians());
+//! let ee = WallArm::frame("ee").unwrap();
+//! let x = arm.frame_position(ee, &q).x;
+//! assert!((arm.constraints(&q)[0] - (x - 1.0)).abs() < 1e-15); // penetration x − x0
+//! assert_eq!(arm.contact_normals(&q).as_slice(), &[-1.0, 0.0, 0.0]);
+//! assert_eq!(WallArm::UNILATERAL, [true]);
+//! // Pushing the wall with λ = 50 N gives the seed's torques.
+//! let push = Wrench::force(Vector3::new(0.0, -20.0, 0.0));
+//! let tau = arm.actuator_torque(&q, &[push], &Vector1::new(50.0));
+//! assert!((tau[0] - (-68.93367494466963)).abs() < 1e-12);
+//! assert!((tau[1] - (-36.50319757195747)).abs() < 1e-12);
+//! ```
+//!
+//! **Closures** close kinematic loops. A four-bar is a tree (crank and coupler from the ground,
+//! the rocker from the ground) whose coupler's end is pinned to the rocker's end, and
+//! **couplings** tie one joint to another:
+//!
+//! ```
+//! use constrained_statics::nalgebra::Vector3;
+//! use constrained_statics::ConstrainedStatics;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(link(ground), link(crank), link(coupler), link(rocker))]
+//! #[statics(joint(q1, revolute, parent = ground, child = crank, axis = z))]
+//! #[statics(joint(q2, revolute, parent = crank, child = coupler, axis = z, xyz = [a, 0.0, 0.0]))]
+//! #[statics(joint(q3, revolute, parent = ground, child = rocker, axis = z, xyz = [d, 0.0, 0.0]))]
+//! #[statics(frame(coupler_end, link = coupler, xyz = [b, 0.0, 0.0]),
+//!           frame(rocker_end, link = rocker, xyz = [c, 0.0, 0.0]))]
+//! #[statics(closure(pin, frames = [coupler_end, rocker_end], axes = [x, y]))]
+//! #[statics(coupling(gear, joint = q3, source = q1, ratio = -2.0, offset = 0.1))]
+//! struct Linkage { a: f64, b: f64, c: f64, d: f64 }
+//!
+//! let l = Linkage { a: 0.3, b: 1.0, c: 0.8, d: 1.1 };
+//! let q = Vector3::new(1.0f64, -0.4, 1.6);
+//! assert_eq!(Linkage::CONSTRAINT_NAMES, ["pin_x", "pin_y", "gear"]);
+//! assert_eq!(Linkage::UNILATERAL, [false; 3]);
+//! let phi = l.constraints(&q);
+//! let (e, r) = (Linkage::frame("coupler_end").unwrap(), Linkage::frame("rocker_end").unwrap());
+//! let gap = l.frame_position(e, &q) - l.frame_position(r, &q);
+//! assert!((phi[0] - gap.x).abs() < 1e-14 && (phi[1] - gap.y).abs() < 1e-14);
+//! assert!((phi[2] - (1.6 - (-2.0 * 1.0 + 0.1))).abs() < 1e-14); // q3 − (a q1 + b)
+//! ```
+//!
+//! For a closure, `λ` is the force that frame `A`'s body exerts on frame `B`'s body at the pin,
+//! in world axes.
+//!
+//! # 4. Solvers
+//!
+//! [`crate::solve`] answers the questions of constrained statics on any derived robot, with
+//! fixed-size matrices only (no heap, `no_std`), returning a [`SolveError`](crate::SolveError)
+//! with figures instead of `NaN`s.
+//!
+//! | question | function |
+//! |---|---|
+//! | which `λ` give these torques? all of them? | [`multipliers()`](crate::solve::multipliers()): `λ₀` and a basis `N` of the internal forces, `λ = λ₀ + N η` |
+//! | which `η` keeps every contact pushing? | [`feasible_internal_force`](crate::solve::feasible_internal_force) |
+//! | where does it settle under `τ_a`? | [`equilibrium()`](crate::solve::equilibrium()) (Newton on `(q, λ)`) |
+//! | nearest `q` with `φ(q) = 0`? | [`project()`](crate::solve::project()) |
+//! | torques of the driven joints of a mechanism? | [`driven_torques`](crate::solve::driven_torques) |
+//!
+//! **Multipliers and their nullspace.** The 2R arm's tip in a corner touching a wall, the floor
+//! and a 30° ramp has three contact rows on two joints: one internal force (the three pushes
+//! cancelling at the tip) is free. The minimum-norm `λ₀` pulls on the wall; the squeeze that
+//! maximises the smallest push makes all three push (`examples/redundant_contacts.rs`):
+//!
+//! ```
+//! use constrained_statics::nalgebra::{Vector2, Vector3};
+//! use constrained_statics::solve::{check_unilateral, feasible_internal_force, multipliers};
+//! use constrained_statics::ConstrainedStatics;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, -g, 0.0])]
+//! #[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+//!           link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+//! #[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+//! #[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+//! #[statics(frame(ee, link = fore, xyz = [l2, 0.0, 0.0]))]
+//! #[statics(contact(wall, frame = ee, plane = [-1.0, 0.0, 0.0], offset = -x0),
+//!           contact(floor, frame = ee, plane = [0.0, 1.0, 0.0], offset = y0),
+//!           contact(ramp, frame = ee, plane = [-sin(alpha), cos(alpha), 0.0], offset = d))]
+//! struct CornerArm { l1: f64, l2: f64, m1: f64, m2: f64, g: f64, x0: f64, y0: f64, alpha: f64, d: f64 }
+//!
+//! let q = Vector2::new((-10f64).to_radians(), (-60f64).to_radians());
+//! let alpha = 30f64.to_radians();
+//! let mut arm = CornerArm { l1: 1.0, l2: 0.7, m1: 2.0, m2: 1.0, g: 9.81,
+//!                           x0: 0.0, y0: 0.0, alpha, d: 0.0 };
+//! let tip = arm.frame_position(CornerArm::frame("ee").unwrap(), &q);
+//! (arm.x0, arm.y0, arm.d) = (tip.x, tip.y, -alpha.sin() * tip.x + alpha.cos() * tip.y);
+//! // Torques that press the wall with 5 N and the floor with 40 N.
+//! let tau = arm.actuator_torque(&q, &[], &Vector3::new(5.0, 40.0, 0.0));
+//!
+//! let sol = multipliers(&arm, &q, &tau, &[]).unwrap();
+//! assert_eq!((sol.rank, sol.nullity), (2, 1));
+//! assert!((sol.lambda - Vector3::new(-4.285254, 23.917468, 18.570508)).amax() < 1e-6);
+//! assert_eq!(check_unilateral(&sol), [true, false, false]); // λ₀ pulls on the wall
+//! let squeeze = feasible_internal_force(&sol, 100.0).unwrap(); // |η| ≤ 100 N
+//! assert!((squeeze.lambda - Vector3::new(3.333333, 37.113249, 3.333333)).amax() < 1e-6);
+//! assert!((squeeze.margin - 3.333333).abs() < 1e-6);
+//! ```
+//!
+//! **Equilibrium.** The pendulum with `τ_a = 2 N·m` settles where `l cos q = x0`, at
+//! `q = acos(x0/l) = 67.975687°` from a guess above the pivot (`examples/pendulum_rail.rs`):
+//!
+//! ```
+//! # use constrained_statics::ConstrainedStatics;
+//! # #[derive(ConstrainedStatics)]
+//! # #[statics(gravity = [0.0, -g, 0.0])]
+//! # #[statics(link(base), link(bob, mass = m, com = [l, 0.0, 0.0]))]
+//! # #[statics(joint(q, revolute, parent = base, child = bob, axis = z))]
+//! # #[statics(frame(tip, link = bob, xyz = [l, 0.0, 0.0]))]
+//! # #[statics(constraint(rail = tip.x - x0))]
+//! # struct Pendulum { l: f64, m: f64, g: f64, x0: f64 }
+//! use constrained_statics::nalgebra::Vector1;
+//! use constrained_statics::solve::{equilibrium, EquilibriumOptions};
+//!
+//! let p = Pendulum { l: 0.8, m: 1.5, g: 9.81, x0: 0.3 };
+//! let (tau_a, guess, lambda0) = (Vector1::new(2.0), Vector1::new(1.0), Vector1::zeros());
+//! let root = equilibrium(&p, &tau_a, &[], &guess, &lambda0, &EquilibriumOptions::default())
+//!     .unwrap();
+//! assert!((root.q[0] - (0.3f64 / 0.8).acos()).abs() < 1e-9);
+//! assert!((root.lambda[0] - 3.255711).abs() < 1e-6); // N, the tip's push on the rail along +x
+//! assert!(root.residual_norm < 1e-10);
+//! ```
+//!
+//! **Projection and driven torques.** A four-bar driven at its crank, with a 5 kg payload on
+//! the coupler: [`project`](crate::solve::project()) closes the loop from a rough guess, and
+//! [`driven_torques`](crate::solve::driven_torques) gives the crank torque with the other two
+//! joints passive (`examples/four_bar.rs`):
+//!
+//! ```
+//! # use constrained_statics::ConstrainedStatics;
+//! # #[derive(ConstrainedStatics)]
+//! # #[statics(gravity = [0.0, -9.81, 0.0])]
+//! # #[statics(link(ground), link(crank, mass = m1, com = [a / 2.0, 0.0, 0.0]),
+//! #           link(coupler, mass = m2, com = [b / 2.0, 0.0, 0.0]),
+//! #           link(rocker, mass = m3, com = [c / 2.0, 0.0, 0.0]))]
+//! # #[statics(joint(q1, revolute, parent = ground, child = crank, axis = z))]
+//! # #[statics(joint(q2, revolute, parent = crank, child = coupler, axis = z, xyz = [a, 0.0, 0.0]))]
+//! # #[statics(joint(q3, revolute, parent = ground, child = rocker, axis = z, xyz = [d, 0.0, 0.0]))]
+//! # #[statics(frame(coupler_end, link = coupler, xyz = [b, 0.0, 0.0]),
+//! #           frame(rocker_end, link = rocker, xyz = [c, 0.0, 0.0]),
+//! #           frame(load, link = coupler, xyz = [u, v, 0.0]), wrench(load))]
+//! # #[statics(closure(loop, frames = [coupler_end, rocker_end], axes = [x, y]))]
+//! # struct FourBar { a: f64, b: f64, c: f64, d: f64, m1: f64, m2: f64, m3: f64, u: f64, v: f64 }
+//! use constrained_statics::nalgebra::Vector3;
+//! use constrained_statics::solve::{driven_torques, project, ProjectionOptions};
+//! use constrained_statics::Wrench;
+//!
+//! let fb = FourBar { a: 0.3, b: 1.0, c: 0.8, d: 1.1, m1: 1.0, m2: 2.0, m3: 1.5, u: 0.6, v: 0.2 };
+//! let guess = Vector3::new(60f64, -20.0, 95.0).map(f64::to_radians);
+//! let closed = project(&fb, &guess, &ProjectionOptions::default()).unwrap();
+//! assert!(fb.constraints(&closed.q).norm() < 1e-12);
+//!
+//! let payload = Wrench::applied_to_robot(Vector3::new(0.0, -5.0 * 9.81, 0.0), Vector3::zeros());
+//! let passive = Vector3::zeros(); // τ₂ = τ₃ = 0
+//! let s = driven_torques(&fb, &closed.q, &[payload], [true, false, false], &passive).unwrap();
+//! assert!((s.torques[0] - 6.197682).abs() < 1e-6); // N·m at the crank
+//! assert!((s.lambda - Vector3::new(4.436835, -29.967458, 0.0).xy()).amax() < 1e-6); // N
+//! ```
+//!
+//! # 5. Generic scalars
+//!
+//! Generated code calls only the scalar functions of [`math`](crate::math), so it runs for any
+//! [`Real`](crate::Real) scalar. A struct with `f64` fields takes `q` in any scalar (its
+//! parameters are converted): `f32` on a microcontroller. A struct generic over its scalar
+//! takes parameters of that scalar too: with dual numbers (here `num-dual`'s `Dual64`, a
+//! dependency of your own) one evaluation gives a value and its exact derivative with respect
+//! to a parameter.
+//!
+//! ```
+//! use constrained_statics::nalgebra::Vector2;
+//! use constrained_statics::ConstrainedStatics;
+//! use num_dual::Dual64;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, -g, 0.0])]
+//! #[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+//!           link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+//! #[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+//! #[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+//! struct Arm<T> { l1: T, l2: T, m1: T, m2: T, g: T }
+//!
+//! // f32 throughout.
+//! let arm = Arm::<f32> { l1: 1.0, l2: 0.7, m1: 2.0, m2: 1.0, g: 9.81 };
+//! let g32 = arm.gravity_torque(&Vector2::new(0.3f32, -0.2));
+//!
+//! // ∂g/∂m1 = [l1/2 · g · cos q1, 0], by seeding m1 with a unit derivative.
+//! let c = Dual64::from;
+//! let arm = Arm { l1: c(1.0), l2: c(0.7), m1: Dual64::new(2.0, 1.0), m2: c(1.0), g: c(9.81) };
+//! let g = arm.gravity_torque(&Vector2::new(c(0.3), c(-0.2)));
+//! assert!((g[0].eps - 0.5 * 9.81 * 0.3f64.cos()).abs() < 1e-14);
+//! assert_eq!(g[1].eps, 0.0);
+//! assert!((g[0].re - f64::from(g32[0])).abs() < 1e-5);
+//! ```
+//!
+//! # 6. Formulas
+//!
+//! Every robot carries the closed forms it computes, with common subexpressions named, as
+//! plain text and as LaTeX (`Robot::FORMULAS_TEXT`, `Robot::FORMULAS_LATEX`, or
+//! `Robot::formulas(Notation::Text)`); `cargo run --example formulas` prints them.
+//!
+//! ```
+//! # use constrained_statics::ConstrainedStatics;
+//! # #[derive(ConstrainedStatics)]
+//! # #[statics(gravity = [0.0, -g, 0.0])]
+//! # #[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+//! #           link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+//! # #[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+//! # #[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+//! # #[statics(frame(ee, link = fore, xyz = [l2, 0.0, 0.0]), wrench(ee))]
+//! # #[statics(constraint(wall = ee.x - x0))]
+//! # struct Planar2R { l1: f64, l2: f64, m1: f64, m2: f64, g: f64, x0: f64 }
+//! use constrained_statics::Notation;
+//!
+//! let text = Planar2R::formulas(Notation::Text);
+//! assert!(text.contains("phi_wall = l1*cos(q1) - x0 + l2*cos(q1 + q2)"));
+//! assert!(text.contains("g_q2 = t1"));
+//! assert!(Planar2R::formulas(Notation::Latex).contains(r"\phi_{\mathrm{wall}}"));
+//! ```
+//!
+//! # 7. URDF
+//!
+//! `#[statics(urdf = "path")]` reads a robot at compile time; the path is relative to the
+//! directory of the `Cargo.toml` of the crate being compiled (for this doctest, the
+//! repository root). Links become frames by name; `frame`, `wrench`, `constraint` and the other
+//! constraint items, and `gravity`, add to it; `urdf_mass` makes link masses parameters.
+//!
+//! ```
+//! use constrained_statics::nalgebra::{SVector, Vector1, Vector3};
+//! use constrained_statics::solve::{project, ProjectionOptions};
+//! use constrained_statics::{ConstrainedStatics, Wrench};
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(urdf = "tests/robots/panda.urdf", urdf_mass(panda_hand = m_hand))]
+//! #[statics(wrench(panda_hand_tcp), constraint(flange_height = panda_link8.z - 0.3))]
+//! struct Panda { m_hand: f64 }
+//!
+//! assert_eq!(Panda::DOF, 8); // 7 arm joints and a finger (the other finger mimics it)
+//! assert_eq!(Panda::JOINT_NAMES[0], "panda_joint1");
+//! assert_eq!(Panda::CONSTRAINT_NAMES, ["flange_height"]);
+//! let panda = Panda { m_hand: 0.73 };
+//! let q0 = SVector::<f64, 8>::from([0.0, -0.5, 0.0, -2.0, 0.0, 1.6, 0.8, 0.02]);
+//!
+//! // Lower the flange to 0.3 m, then hold a 2 kg payload at the tool centre point.
+//! let q = project(&panda, &q0, &ProjectionOptions::default()).unwrap().q;
+//! let flange = Panda::frame("panda_link8").unwrap();
+//! assert!((panda.frame_position(flange, &q).z - 0.3).abs() < 1e-12);
+//! let weight = Wrench::applied_to_robot(Vector3::new(0.0, 0.0, -2.0 * 9.81), Vector3::zeros());
+//! let tau = panda.actuator_torque(&q, &[weight], &Vector1::zeros());
+//! let tcp = Panda::frame("panda_hand_tcp").unwrap();
+//! let expected = panda.gravity_torque(&q) + panda.frame_wrench_torque(tcp, &q, &weight);
+//! assert!((tau - expected).norm() < 1e-12);
+//! assert!(tau[0].abs() < 1e-12); // joint 1 is vertical: gravity never loads it
+//! ```
+//!
+//! # 8. Build settings and `no_std`
+//!
+//! The derive does its algebra while your crate compiles; build it optimised even in debug
+//! builds (profiles of dependencies are ignored, so this goes in your own `Cargo.toml`):
+//!
+//! ```toml
+//! [profile.dev.package.statics-macros]
+//! opt-level = 3
+//! ```
+//!
+//! Without the standard library (a microcontroller), turn off the default `std` feature and
+//! take the math functions from `libm`:
+//!
+//! ```toml
+//! [dependencies]
+//! constrained-statics = { version = "0.1", default-features = false, features = ["libm"] }
+//! ```
+//!
+//! Derived robots and the solvers then build against `core` only; the workspace's
+//! `statics-nostd-check` crate is built that way in CI, for `thumbv7em-none-eabihf`.
