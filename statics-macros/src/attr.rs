@@ -15,7 +15,7 @@
 //!
 //! Nothing is resolved here; names are checked in `check`.
 
-use crate::ctxt::{suggestion, Ctxt};
+use crate::ctxt::{did_you_mean, suggestion, Ctxt};
 use crate::uexpr::{self, UExpr};
 use proc_macro2::Span;
 use syn::parse::{Parse, ParseStream};
@@ -185,7 +185,11 @@ const ITEMS: [&str; 14] = [
 pub fn parse_input(cx: &mut Ctxt, input: &syn::DeriveInput) -> RawRobot {
     let mut raw = RawRobot::default();
     parse_fields(cx, input, &mut raw);
-    for attr in &input.attrs {
+    // On an enum, a union or a tuple struct every name in the attributes would be unknown:
+    // the one error about the item's shape is the one that matters.
+    let named =
+        matches!(&input.data, syn::Data::Struct(s) if !matches!(s.fields, syn::Fields::Unnamed(_)));
+    for attr in input.attrs.iter().filter(|_| named) {
         if !attr.path().is_ident("statics") {
             continue;
         }
@@ -205,15 +209,27 @@ pub fn parse_input(cx: &mut Ctxt, input: &syn::DeriveInput) -> RawRobot {
 fn parse_fields(cx: &mut Ctxt, input: &syn::DeriveInput, raw: &mut RawRobot) {
     // Either `f64` fields, or one scalar type parameter `T` that every field has.
     let params = &input.generics.params;
+    let mut generics_ok = true;
     match params.iter().collect::<Vec<_>>().as_slice() {
         [] => {}
         [syn::GenericParam::Type(t)] if t.bounds.is_empty() && t.default.is_none() => {
             raw.scalar = Some(t.ident.clone());
         }
-        _ => cx.error_spanned(
+        [syn::GenericParam::Type(t)] if t.default.is_none() => {
+            generics_ok = false;
+            let (name, ty) = (&input.ident, &t.ident);
+            cx.error_spanned(
+                &t.bounds,
+                format!("remove the bounds on `{ty}`: write `struct {name}<{ty}>`; the derive adds `{ty}: Real` itself"),
+            );
+        }
+        _ => {
+            generics_ok = false;
+            cx.error_spanned(
             params,
             "a robot struct has either `f64` fields, or one scalar type parameter that all its fields share (`struct Arm<T> { l1: T }`), with no bounds: the derive adds `T: Real`",
-        ),
+            )
+        }
     }
     if let Some(w) = &input.generics.where_clause {
         cx.error_spanned(
@@ -243,12 +259,12 @@ fn parse_fields(cx: &mut Ctxt, input: &syn::DeriveInput, raw: &mut RawRobot) {
                     Some(t) => matches!(&f.ty, syn::Type::Path(p) if p.qself.is_none() && p.path.is_ident(t)),
                     None => is_f64(&f.ty),
                 };
-                if !ok {
-                    let want = raw.scalar.as_ref().map_or("f64".to_string(), |t| t.to_string());
-                    cx.error_spanned(
-                        &f.ty,
-                        format!("parameter `{name}` must be an `{want}` (every field of a robot struct is a parameter)"),
-                    );
+                if !ok && generics_ok {
+                    let message = match &raw.scalar {
+                        Some(t) => format!("parameter `{name}` must be of the scalar type `{t}` (every field of a robot struct is a parameter)"),
+                        None => format!("parameter `{name}` must be an `f64` (every field of a robot struct is a parameter): write `{name}: f64`, or make the struct generic over its scalar, `struct {}<T> {{ {name}: T, .. }}`", input.ident),
+                    };
+                    cx.error_spanned(&f.ty, message);
                 }
                 raw.params.push(RawParam { name });
             }
@@ -308,7 +324,7 @@ fn parse_item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
                 Ok(path) => raw.krate = Some(path),
                 Err(_) => cx.error_spanned(s, "expected the path of the renamed `constrained-statics` crate, e.g. `crate = \"my_statics\"`"),
             },
-            other => cx.error_spanned(other, "write `crate = \"path\"` with the path in a string"),
+            other => cx.error_spanned(other, "`crate` takes the path of the renamed `constrained-statics` dependency as a string: `crate = \"my_statics\"`"),
         },
         ("urdf" | "urdf_mass" | "urdf_mimic", value, args) => {
             crate::urdf::parse_item(cx, &item.key, value, args, &mut raw.urdf)
@@ -319,13 +335,21 @@ fn parse_item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
             item.key.span(),
             format!("`{key}` takes its settings in parentheses: `{key}(...)`"),
         ),
-        _ => cx.error(
-            item.key.span(),
-            format!(
-                "unknown item `{key}`: expected one of gravity, link, joint, frame, wrench, constraint, contact, closure, distance, coupling, urdf, urdf_mass, urdf_mimic, crate{}",
-                suggestion(&key, ITEMS)
-            ),
-        ),
+        (_, value, args) => {
+            cx.error(
+                item.key.span(),
+                format!(
+                    "unknown item `{key}`: expected one of gravity, link, joint, frame, wrench, constraint, contact, closure, distance, coupling, urdf, urdf_mass, urdf_mimic, crate{}",
+                    suggestion(&key, ITEMS)
+                ),
+            );
+            // Read it as the item it is likely meant to be, so that what it declares exists
+            // and the typo is the only error.
+            if let Some(meant) = did_you_mean(&key, ITEMS).filter(|m| *m != "crate") {
+                let key = Ident::new(meant, item.key.span());
+                parse_item(cx, Item { key, value, args }, raw);
+            }
+        }
     }
 }
 
@@ -373,6 +397,20 @@ pub(crate) fn unknown_key(cx: &mut Ctxt, item: &str, key: &Ident, allowed: &[&st
     );
 }
 
+/// `arg`, or for a `key = value` whose key is not in `allowed` the error and, when the key is a
+/// likely typo of an allowed one, the argument under that key (so the item is read as meant and
+/// does not also report the setting as missing).
+pub(crate) fn known_key(cx: &mut Ctxt, item: &str, arg: Arg, allowed: &[&str]) -> Option<Arg> {
+    match arg {
+        Arg::KeyValue(k, v) if !allowed.iter().any(|a| k == a) => {
+            unknown_key(cx, item, &k, allowed);
+            let meant = did_you_mean(&k.to_string(), allowed.iter().copied())?;
+            Some(Arg::KeyValue(Ident::new(meant, k.span()), v))
+        }
+        arg => Some(arg),
+    }
+}
+
 pub(crate) fn set_once<T>(cx: &mut Ctxt, slot: &mut Option<T>, value: Option<T>, key: &Ident) {
     if slot.is_some() {
         cx.error(key.span(), format!("`{key}` is given twice"));
@@ -398,6 +436,9 @@ fn parse_link(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
         com: None,
     };
     for a in rest {
+        let Some(a) = known_key(cx, "link", a, &KEYS) else {
+            continue;
+        };
         match a {
             Arg::KeyValue(k, v) if k == "mass" => {
                 let e = uexpr::parse(cx, &v);
@@ -432,6 +473,9 @@ fn parse_joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) 
         rpy: None,
     };
     for a in rest {
+        let Some(a) = known_key(cx, "joint", a, &KEYS) else {
+            continue;
+        };
         match a {
             Arg::Flag(k) if joint.kind.is_none() => joint.kind = Some(k),
             Arg::KeyValue(k, v) if k == "parent" || k == "child" => {
@@ -480,6 +524,9 @@ fn parse_frame(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) 
         rpy: None,
     };
     for a in rest {
+        let Some(a) = known_key(cx, "frame", a, &KEYS) else {
+            continue;
+        };
         match a {
             Arg::KeyValue(k, v) if k == "link" => {
                 let id = ident_value(cx, &v, "a link name");

@@ -12,7 +12,8 @@
 //! ```
 
 use crate::attr::{
-    arg_span, ident_value, leading_name, set_once, unknown_key, vec3, Arg, RawRobot, Vec3,
+    arg_span, ident_value, known_key, leading_name, set_once, unknown_key, vec3, Arg, RawRobot,
+    Vec3,
 };
 use crate::ctxt::Ctxt;
 use crate::uexpr::{self, UExpr};
@@ -117,9 +118,15 @@ fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<
     let (mut frame, mut offset, mut through, mut radius) = (None, None, None, None);
     let mut shape: Option<(Ident, Expr)> = None;
     let (mut inside, mut bilateral) = (false, false);
+    // A setting given with a value that was reported as wrong is not also reported as missing.
+    let mut frame_given = false;
     for a in args {
+        let Some(a) = known_key(cx, "contact", a, &KEYS) else {
+            continue;
+        };
         match a {
             Arg::KeyValue(k, v) if k == "frame" => {
+                frame_given = true;
                 let id = ident_value(cx, &v, "a frame or link name");
                 set_once(cx, &mut frame, id, &k);
             }
@@ -159,10 +166,12 @@ fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<
         }
     }
     let Some(frame) = frame else {
-        cx.error(
-            name.span(),
-            format!("contact `{name}` needs the frame that touches the surface: `frame = tip`"),
-        );
+        if !frame_given {
+            cx.error(
+                name.span(),
+                format!("contact `{name}` needs the frame that touches the surface: `frame = tip`"),
+            );
+        }
         return None;
     };
     let Some((shape, value)) = shape else {
@@ -244,9 +253,15 @@ fn closure(
         &["frames", "length"]
     };
     let (mut frames, mut axes, mut align, mut length) = (None, None, None, None);
+    // A setting given with a value that was reported as wrong is not also reported as missing.
+    let (mut frames_given, mut length_given) = (false, false);
     for a in args {
+        let Some(a) = known_key(cx, kind, a, keys) else {
+            continue;
+        };
         match a {
             Arg::KeyValue(k, v) if k == "frames" => {
+                frames_given = true;
                 let pair = frame_pair(cx, &v);
                 set_once(cx, &mut frames, pair, &k);
             }
@@ -259,6 +274,7 @@ fn closure(
                 set_once(cx, &mut align, l, &k);
             }
             Arg::KeyValue(k, v) if k == "length" && kind == "distance" => {
+                length_given = true;
                 let e = expr(cx, &v);
                 set_once(cx, &mut length, e, &k);
             }
@@ -269,15 +285,19 @@ fn closure(
         }
     }
     let Some(frames) = frames else {
-        cx.error(
-            name.span(),
-            format!("`{name}` needs the two frames it joins: `frames = [a, b]`"),
-        );
+        if !frames_given {
+            cx.error(
+                name.span(),
+                format!("`{name}` needs the two frames it joins: `frames = [a, b]`"),
+            );
+        }
         return None;
     };
     if kind == "distance" {
         let Some(length) = length else {
-            cx.error(name.span(), format!("distance `{name}` needs `length = d`"));
+            if !length_given {
+                cx.error(name.span(), format!("distance `{name}` needs `length = d`"));
+            }
             return None;
         };
         return Some(RawKind::Distance {
@@ -307,6 +327,20 @@ fn frame_pair(cx: &mut Ctxt, v: &Expr) -> Option<(Ident, Ident)> {
             let b = ident_value(cx, &arr.elems[1], "a frame or link name");
             return Some((a?, b?));
         }
+        let n = arr.elems.len();
+        let first = match arr.elems.first() {
+            Some(Expr::Path(p)) => p.path.get_ident().map(|i| i.to_string()),
+            _ => None,
+        };
+        let fix = match (n, first) {
+            (1, Some(f)) => format!("`frames = [{f}, <frame or link>]`"),
+            _ => "`frames = [a, b]`".to_string(),
+        };
+        cx.error_spanned(
+            v,
+            format!("expected two frames or links, found {n}: write {fix}"),
+        );
+        return None;
     }
     cx.error_spanned(v, "expected two frames: `[a, b]`");
     None
@@ -315,9 +349,15 @@ fn frame_pair(cx: &mut Ctxt, v: &Expr) -> Option<(Ident, Ident)> {
 fn coupling(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<RawKind> {
     const KEYS: [&str; 4] = ["joint", "source", "ratio", "offset"];
     let (mut joint, mut source, mut ratio, mut offset) = (None, None, None, None);
+    // A setting given with a value that was reported as wrong is not also reported as missing.
+    let mut joints_given = 0;
     for a in args {
+        let Some(a) = known_key(cx, "coupling", a, &KEYS) else {
+            continue;
+        };
         match a {
             Arg::KeyValue(k, v) if k == "joint" || k == "source" => {
+                joints_given += 1;
                 let id = ident_value(cx, &v, "a joint name");
                 if k == "joint" {
                     set_once(cx, &mut joint, id, &k);
@@ -348,10 +388,14 @@ fn coupling(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option
             offset,
         }),
         _ => {
-            cx.error(
-                name.span(),
-                format!("coupling `{name}` needs `joint = ...` and `source = ...`: `{example}`"),
-            );
+            if joints_given < 2 {
+                cx.error(
+                    name.span(),
+                    format!(
+                        "coupling `{name}` needs `joint = ...` and `source = ...`: `{example}`"
+                    ),
+                );
+            }
             None
         }
     }

@@ -26,6 +26,19 @@ impl Ctxt {
         self.errors.push(syn::Error::new_spanned(tokens, message));
     }
 
+    /// Records an error underlining everything from the token at `start` to the one at `end`
+    /// (a whole expression such as `-1.5`, whose joined span stable Rust cannot build).
+    pub fn error_between(&mut self, start: Span, end: Span, message: impl Display) {
+        let mut first = proc_macro2::Punct::new('+', proc_macro2::Spacing::Alone);
+        first.set_span(start);
+        let mut last = first.clone();
+        last.set_span(end);
+        self.errors.push(syn::Error::new_spanned(
+            quote::quote!(#first #last),
+            message,
+        ));
+    }
+
     /// Records an error produced by `syn`.
     pub fn syn_error(&mut self, err: syn::Error) {
         self.errors.push(err);
@@ -73,17 +86,23 @@ pub fn suggestion<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>)
     }
 }
 
+/// Edit distance with adjacent transpositions counted as one edit (optimal string alignment),
+/// so that `froe` is one typo away from `fore`, as `fre` is.
 fn edit_distance(a: &str, b: &str) -> usize {
     let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
+    let mut before: Vec<usize> = Vec::new();
     let mut prev: Vec<usize> = (0..=b.len()).collect();
     for i in 1..=a.len() {
         let mut cur = vec![i; b.len() + 1];
         for j in 1..=b.len() {
             let cost = usize::from(a[i - 1] != b[j - 1]);
             cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                cur[j] = cur[j].min(before[j - 2] + 1);
+            }
         }
-        prev = cur;
+        before = std::mem::replace(&mut prev, cur);
     }
     prev[b.len()]
 }

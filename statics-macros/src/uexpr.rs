@@ -65,6 +65,16 @@ impl UExpr {
             UExpr::Name(i) => i.span(),
         }
     }
+
+    /// The span of the expression's last token (`1.5` in `-1.5`, `b` in `a * b`): with
+    /// [`UExpr::span`], what [`Ctxt::error_between`] underlines.
+    pub fn end_span(&self) -> Span {
+        match self {
+            UExpr::Neg(a, _) => a.end_span(),
+            UExpr::Bin(_, _, b, _) => b.end_span(),
+            other => other.span(),
+        }
+    }
 }
 
 const FUNCTIONS: [&str; 4] = ["sin", "cos", "sqrt", "powi"];
@@ -107,10 +117,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<UExpr> {
                 syn::BinOp::Mul(_) => BinOp::Mul,
                 syn::BinOp::Div(_) => BinOp::Div,
                 syn::BinOp::BitXor(_) => {
-                    cx.error_spanned(
-                        &b.op,
-                        "`^` is not a power in Rust syntax; write `powi(x, 2)` or `x.powi(2)`",
-                    );
+                    cx.error_spanned(&b.op, caret_message(&b.left, &b.right));
                     return None;
                 }
                 _ => {
@@ -172,6 +179,36 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<UExpr> {
     }
 }
 
+/// The error for `a ^ b`: `^` is exclusive or in Rust and binds more loosely than `+ - * /`,
+/// so the fix names the operands next to it (`rho * l ^ 3` means `powi(l, 3)`, times `rho`).
+fn caret_message(left: &syn::Expr, right: &syn::Expr) -> String {
+    fn simple(e: &syn::Expr) -> Option<String> {
+        match e {
+            syn::Expr::Path(_) | syn::Expr::Lit(_) | syn::Expr::Paren(_) | syn::Expr::Call(_) => {
+                let text = quote::ToTokens::to_token_stream(e).to_string();
+                (text.len() <= 40).then_some(text)
+            }
+            _ => None,
+        }
+    }
+    // The operands that touch `^`: the rightmost of the left side, the leftmost of the right.
+    let mut base = left;
+    while let syn::Expr::Binary(b) = base {
+        base = &b.right;
+    }
+    let mut exp = right;
+    while let syn::Expr::Binary(b) = exp {
+        exp = &b.left;
+    }
+    match (simple(base), simple(exp)) {
+        (Some(x), Some(n)) => format!(
+            "`^` is exclusive or in Rust syntax, not a power: write `powi({x}, {n})` or `{x}.powi({n})`"
+        ),
+        _ => "`^` is exclusive or in Rust syntax, not a power: write `powi(x, 2)` or `x.powi(2)`"
+            .to_string(),
+    }
+}
+
 fn number(cx: &mut Ctxt, v: syn::Result<f64>, suffix: &str, span: Span) -> Option<UExpr> {
     if !suffix.is_empty() && suffix != "f64" && suffix != "f32" {
         cx.error(
@@ -201,11 +238,22 @@ fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> 
         "sqrt" => Some(Func::Sqrt),
         "powi" | "pow" => None,
         _ => {
+            // Functions that are not there, but can be written with those that are.
+            let instead = match fname.as_str() {
+                "tan" => "; write `sin(x) / cos(x)` for `tan(x)`",
+                "powf" => "; for an integer power write `powi(x, n)`, for a square root `sqrt(x)`",
+                "abs" => "; an absolute value has no derivative at 0: write `sqrt(powi(x, 2))` if that is meant",
+                _ => "",
+            };
+            let hint = if instead.is_empty() {
+                crate::ctxt::suggestion(&fname, FUNCTIONS)
+            } else {
+                instead.to_string()
+            };
             cx.error(
                 name.span(),
                 format!(
-                    "unknown function `{fname}`: expressions may use sin, cos, sqrt and powi{}",
-                    crate::ctxt::suggestion(&fname, FUNCTIONS)
+                    "unknown function `{fname}`: expressions may use sin, cos, sqrt and powi{hint}"
                 ),
             );
             return None;
@@ -247,10 +295,27 @@ fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> 
                 _ => None,
             };
             let Some(exp) = exp else {
-                cx.error_spanned(
-                    args[1],
-                    "the exponent must be an integer literal such as `2` or `-1`",
-                );
+                // A float literal: `2.0` is meant as `2`, `0.5` as a square root.
+                let float = match args[1] {
+                    syn::Expr::Lit(syn::ExprLit {
+                        lit: syn::Lit::Float(f),
+                        ..
+                    }) => f.base10_parse::<f64>().ok(),
+                    _ => None,
+                };
+                let message = match float {
+                    Some(v) if v.fract() == 0.0 && v.abs() < 1e9 => format!(
+                        "the exponent of `{fname}` is an integer literal: write `{}`, not `{v:?}`",
+                        v as i64
+                    ),
+                    Some(0.5) => format!(
+                        "the exponent of `{fname}` is an integer literal; for a square root write `sqrt(x)`"
+                    ),
+                    _ => format!(
+                        "the exponent of `{fname}` must be an integer literal such as `2` or `-1`"
+                    ),
+                };
+                cx.error_spanned(args[1], message);
                 return None;
             };
             Some(UExpr::Powi(Box::new(base?), exp, span))

@@ -56,7 +56,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
             cx.error(
                 f.name.span(),
                 format!(
-                    "`{}` is already the name of a link; frame names must differ from link names",
+                    "`{}` is already the name of a link; frame names must differ from link names (a link is itself a frame at its origin: name it where a frame is expected, or rename this frame)",
                     f.name
                 ),
             );
@@ -137,10 +137,21 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
     let mut constraints = constraints::resolve(cx, &raw.constraint_kinds, &names);
     crate::urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
     if coords.is_empty() && !cx.has_errors() {
-        cx.error(
-            span,
-            "the robot has no moving joint: add a revolute or prismatic joint",
-        );
+        let fixed = raw.joints.iter().find_map(|j| j.kind.as_ref());
+        match (&raw.urdf.path, fixed) {
+            (Some(path), _) => cx.error(
+                path.span(),
+                "the robot has no moving joint: the URDF file's joints are all fixed (or mimic joints); a robot needs a revolute, continuous or prismatic joint",
+            ),
+            (None, Some(kind)) => cx.error(
+                kind.span(),
+                "the robot has no moving joint, every joint is `fixed`: make one `revolute` or `prismatic` (with an `axis`)",
+            ),
+            (None, None) => cx.error(
+                span,
+                "the robot has no joint: add one, e.g. `joint(q1, revolute, parent = base, child = arm, axis = z)`",
+            ),
+        }
     }
     if cx.has_errors() {
         return None;

@@ -36,7 +36,7 @@ pub fn declare(cx: &mut Ctxt, seen: &mut BTreeMap<String, Span>, name: &Ident, w
     } else {
         cx.error(
             name.span(),
-            format!("duplicate {what} name `{s}`; names must be unique"),
+            format!("duplicate {what} name `{s}`: {what} names must be unique; rename one of them"),
         );
     }
 }
@@ -59,7 +59,7 @@ pub fn constant_axis(cx: &mut Ctxt, ax: &AxisSpec, names: &Names) -> Option<[f64
             let e = vec_expr(cx, v, names, Scope::Parameters)?;
             let vals: Option<Vec<f64>> = e.iter().map(Expr::as_constant).collect();
             let Some(vals) = vals else {
-                cx.error(v.span, "a joint axis must be a constant direction made of numbers, e.g. `[0.0, 1.0, 1.0]`");
+                cx.error(v.span, "a joint axis must be a constant direction made of numbers, e.g. `[0.0, 1.0, 1.0]`; to tilt it by a parameter, rotate the joint's frame instead: `rpy = [0.0, tilt, 0.0], axis = z`");
                 return None;
             };
             let norm = (vals[0] * vals[0] + vals[1] * vals[1] + vals[2] * vals[2]).sqrt();

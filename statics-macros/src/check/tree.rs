@@ -18,6 +18,10 @@ pub fn attribute_tree(
     span: Span,
 ) -> Option<Tree> {
     if raw.links.is_empty() {
+        if cx.has_errors() {
+            // Most likely the links were written wrongly, and that is reported already.
+            return None;
+        }
         cx.error(span, "a robot needs links and joints: add `#[statics(link(base), link(arm, mass = m), joint(q1, revolute, parent = base, child = arm, axis = z))]`");
         return None;
     }
@@ -43,10 +47,15 @@ pub fn attribute_tree(
     for j in &raw.joints {
         if let std::collections::btree_map::Entry::Vacant(e) = expr_decl.entry(j.name.to_string()) {
             e.insert(j.name.span());
+        } else if raw.params.iter().any(|p| p.name == j.name) {
+            cx.error(
+                j.name.span(),
+                format!("joint `{}` has the name of the struct field `{}`: a joint's name is its coordinate, and coordinates and parameters share one namespace; rename the joint or the field", j.name, j.name),
+            );
         } else {
             cx.error(
                 j.name.span(),
-                format!("`{}` is already the name of a parameter or joint; joint and parameter names must be unique", j.name),
+                format!("duplicate joint name `{}`: a joint's name is its coordinate, so joint names must be unique; rename one of them", j.name),
             );
         }
         let kind = match &j.kind {
@@ -55,11 +64,16 @@ pub fn attribute_tree(
             Some(k) if k == "fixed" => Some(JointKind::Fixed),
             Some(k) => {
                 let ks = k.to_string();
+                let hint = match ks.as_str() {
+                    "continuous" | "hinge" => "; write `revolute`: a revolute joint's coordinate is the angle itself, without limits (as a URDF `continuous` joint)".to_string(),
+                    "slider" | "linear" => "; write `prismatic` for a sliding joint".to_string(),
+                    "floating" | "planar" => "; a floating or planar base can be modelled as a chain of prismatic and revolute joints".to_string(),
+                    _ => suggestion(&ks, ["revolute", "prismatic", "fixed"]),
+                };
                 cx.error(
                     k.span(),
                     format!(
-                        "unknown joint type `{ks}`: expected revolute, prismatic or fixed{}",
-                        suggestion(&ks, ["revolute", "prismatic", "fixed"])
+                        "unknown joint type `{ks}`: expected revolute, prismatic or fixed{hint}"
                     ),
                 );
                 None
@@ -78,7 +92,9 @@ pub fn attribute_tree(
         kinds.push(kind);
         if kind == Some(JointKind::Fixed) {
             names.fixed_joints.push(j.name.to_string());
-        } else if kind.is_some() {
+        } else if !names.coords.contains_key(&j.name.to_string()) {
+            // A joint whose type is wrong (reported above) still names a coordinate, so that
+            // constraints using it add no "unknown name" errors.
             let n = names.coords.len();
             names.coords.insert(j.name.to_string(), n);
         }
@@ -93,6 +109,9 @@ pub fn attribute_tree(
 
     let mut parent_of: Vec<Option<usize>> = vec![None; raw.links.len()];
     let mut joints = Vec::new();
+    // Whether a link name was declared twice or a joint's link is missing or unknown: the tree
+    // checks below would then report consequences of that error, not mistakes of their own.
+    let mut unresolved = frame_decl.len() < raw.links.len();
     for (ji, j) in raw.joints.iter().enumerate() {
         let resolve_link = |cx: &mut Ctxt, id: &Option<Ident>, role: &str| -> Option<usize> {
             let Some(id) = id else {
@@ -124,6 +143,7 @@ pub fn attribute_tree(
         };
         let parent = resolve_link(cx, &j.parent, "parent");
         let child = resolve_link(cx, &j.child, "child");
+        unresolved |= parent.is_none() || child.is_none();
         if let (Some(p), Some(c)) = (parent, child) {
             if p == c {
                 cx.error(
@@ -197,12 +217,13 @@ pub fn attribute_tree(
         .collect();
     let root = match roots.first() {
         Some(&r) => r,
+        None if unresolved => return None,
         None => {
             cx.error(raw.links[0].name.span(), "the joints form a cycle: every link has a parent, so there is no base link; a closed loop is described with a loop-closure constraint");
             return None;
         }
     };
-    for &extra in &roots[1..] {
+    for &extra in roots[1..].iter().filter(|_| !unresolved) {
         cx.error(
             raw.links[extra].name.span(),
             format!(
@@ -212,7 +233,7 @@ pub fn attribute_tree(
         );
     }
     // Links whose parent chain never reaches the root lie on a cycle.
-    let mut reported_cycle = false;
+    let mut reported_cycle = unresolved;
     for start in 0..raw.links.len() {
         let mut seen = vec![false; raw.links.len()];
         let mut l = start;
@@ -262,16 +283,25 @@ pub fn attribute_tree(
                 expr(&mut Ctxt::new(), m, names, Scope::Parameters).and_then(|e| e.as_constant())
             {
                 if v < 0.0 {
-                    cx.error(
+                    cx.error_between(
                         m.span(),
-                        format!("the mass of link `{}` is negative ({v})", l.name),
+                        m.end_span(),
+                        format!("the mass of link `{}` is negative ({v} kg): a mass is at least 0 (a load that lifts the link is a `wrench` at one of its frames)", l.name),
                     );
                 }
             }
         }
     }
     if cx.has_errors() {
-        return None;
+        // No model is built after an error, but the frames, wrenches and constraints are still
+        // checked (against these names), so that their mistakes are reported together with
+        // the tree's. The joints are left out: they may not form a tree.
+        return Some(Tree {
+            links,
+            joints: Vec::new(),
+            root,
+            coords,
+        });
     }
     // Order joints parent-first (breadth first from the root, declaration order among siblings).
     let mut ordered = Vec::with_capacity(joints.len());

@@ -6,24 +6,41 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-/// Placeholder inherent items for `input`.
+/// Placeholder inherent items for `input`, and the `ConstrainedStatics` trait for every shape.
+///
+/// The methods have the real signatures with the dimensions left generic, so that they are
+/// inferred from the arguments (`q` gives `N`, the wrenches `W`, the multipliers `K`) and
+/// `let tau = robot.gravity_torque(&q); tau[0]` type-checks as it would without the error.
 pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
     let name = &input.ident;
     let (impl_generics, ty_generics, where_clause) = input.generics.split_for_impl();
+    let cs = facade(input);
+    let p = quote!(#cs::__private);
+    let na = quote!(#p::nalgebra);
     let unreachable = quote!(::core::unreachable!(
         "constrained-statics: the robot description has errors"
     ));
-    let methods = [
-        "potential",
-        "gravity_torque",
-        "gravity_stiffness",
-        "constraints",
-        "contact_normals",
-        "constraint_jacobian",
-    ]
-    .map(|m| syn::Ident::new(m, proc_macro2::Span::call_site()));
-    let frame_methods = ["frame_position", "frame_rotation", "frame_jacobian"]
-        .map(|m| syn::Ident::new(m, proc_macro2::Span::call_site()));
+    // Method generics: a scalar and the dimensions, named so as not to clash with the struct's.
+    let g = quote!(<__T: #p::Real, const __N: usize>);
+    let gk = quote!(<__T: #p::Real, const __N: usize, const __K: usize>);
+    let gkw = quote!(<__T: #p::Real, const __N: usize, const __K: usize, const __W: usize>);
+    let gw = quote!(<__T: #p::Real, const __N: usize, const __W: usize>);
+    let q = quote!(q: &#na::SVector<__T, __N>);
+    let w = quote!(wrenches: &[#p::Wrench<__T>; __W]);
+    let l = quote!(lambda: &#na::SVector<__T, __K>);
+    let vec_n = quote!(#na::SVector<__T, __N>);
+    let mat_nn = quote!(#na::SMatrix<__T, __N, __N>);
+    let f = quote!(f: #p::FrameId<Self>);
+    // The trait, for code generic over robots; a struct with type parameters keeps them.
+    let trait_generics = {
+        let mut generics = input.generics.clone();
+        generics.params.push(syn::parse_quote!(const __N: usize));
+        generics.params.push(syn::parse_quote!(const __K: usize));
+        generics.params.push(syn::parse_quote!(const __W: usize));
+        generics.params.push(syn::parse_quote!(__T: #p::Real));
+        generics
+    };
+    let (trait_impl_generics, _, _) = trait_generics.split_for_impl();
     quote! {
         #[allow(dead_code, unused_variables, clippy::all)]
         const _: () = {
@@ -33,17 +50,78 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 pub const JOINT_NAMES: &'static [&'static str] = &[];
                 pub const FRAME_NAMES: &'static [&'static str] = &[];
                 pub const CONSTRAINT_NAMES: &'static [&'static str] = &[];
+                pub const UNILATERAL: &'static [bool] = &[];
+                pub const WRENCH_FRAMES: &'static [&'static str] = &[];
                 pub const FORMULAS_TEXT: &'static str = "";
                 pub const FORMULAS_LATEX: &'static str = "";
-                pub fn frame<F>(name: &str) -> ::core::option::Option<F> { #unreachable }
-                #(pub fn #methods<Q, R>(&self, q: Q) -> R { #unreachable })*
-                #(pub fn #frame_methods<F, Q, R>(&self, f: F, q: Q) -> R { #unreachable })*
-                pub fn constraint_curvature<Q, L, R>(&self, q: Q, lambda: L) -> R { #unreachable }
-                pub fn wrench_torque<Q, W, R>(&self, q: Q, wrenches: W) -> R { #unreachable }
-                pub fn wrench_stiffness<Q, W, R>(&self, q: Q, wrenches: W) -> R { #unreachable }
-                pub fn actuator_torque<Q, W, L, R>(&self, q: Q, wrenches: W, lambda: L) -> R { #unreachable }
-                pub fn evaluate<Q, W, L, R>(&self, q: Q, wrenches: W, lambda: L) -> R { #unreachable }
+                pub const OPERATION_COUNTS: &'static [(&'static str, #p::OperationCount)] = &[];
+                pub fn formulas(notation: #p::Notation) -> &'static str { #unreachable }
+                pub fn frame(name: &str) -> ::core::option::Option<#p::FrameId<Self>> { #unreachable }
+                pub fn potential #g(&self, #q) -> __T { #unreachable }
+                pub fn gravity_torque #g(&self, #q) -> #vec_n { #unreachable }
+                pub fn gravity_stiffness #g(&self, #q) -> #mat_nn { #unreachable }
+                pub fn frame_position #g(&self, #f, #q) -> #na::Vector3<__T> { #unreachable }
+                pub fn frame_rotation #g(&self, #f, #q) -> #na::Matrix3<__T> { #unreachable }
+                pub fn frame_jacobian #g(&self, #f, #q) -> #na::SMatrix<__T, 6, __N> { #unreachable }
+                pub fn constraints #gk(&self, #q) -> #na::SVector<__T, __K> { #unreachable }
+                pub fn contact_normals #gk(&self, #q) -> #na::SMatrix<__T, 3, __K> { #unreachable }
+                pub fn constraint_jacobian #gk(&self, #q) -> #na::SMatrix<__T, __K, __N> { #unreachable }
+                pub fn constraint_curvature #gk(&self, #q, #l) -> #mat_nn { #unreachable }
+                pub fn wrench_torque #gw(&self, #q, #w) -> #vec_n { #unreachable }
+                pub fn wrench_stiffness #gw(&self, #q, #w) -> #mat_nn { #unreachable }
+                pub fn actuator_torque #gkw(&self, #q, #w, #l) -> #vec_n { #unreachable }
+                pub fn evaluate #gkw(&self, #q, #w, #l) -> #p::Evaluation<__T, __N, __K, __W> { #unreachable }
+            }
+
+            impl #trait_impl_generics #p::ConstrainedStatics<__N, __K, __W, __T> for #name #ty_generics #where_clause {
+                const JOINT_NAMES: [&'static str; __N] = [""; __N];
+                const FRAME_NAMES: &'static [&'static str] = &[];
+                const CONSTRAINT_NAMES: [&'static str; __K] = [""; __K];
+                const UNILATERAL: [bool; __K] = [false; __K];
+                const WRENCH_FRAMES: [&'static str; __W] = [""; __W];
+                fn frame(name: &str) -> ::core::option::Option<#p::FrameId<Self>> { #unreachable }
+                fn potential(&self, #q) -> __T { #unreachable }
+                fn gravity_torque(&self, #q) -> #vec_n { #unreachable }
+                fn gravity_stiffness(&self, #q) -> #mat_nn { #unreachable }
+                fn frame_position(&self, #f, #q) -> #na::Vector3<__T> { #unreachable }
+                fn frame_rotation(&self, #f, #q) -> #na::Matrix3<__T> { #unreachable }
+                fn frame_jacobian(&self, #f, #q) -> #na::SMatrix<__T, 6, __N> { #unreachable }
+                fn constraints(&self, #q) -> #na::SVector<__T, __K> { #unreachable }
+                fn contact_normals(&self, #q) -> #na::SMatrix<__T, 3, __K> { #unreachable }
+                fn constraint_jacobian(&self, #q) -> #na::SMatrix<__T, __K, __N> { #unreachable }
+                fn constraint_curvature(&self, #q, #l) -> #mat_nn { #unreachable }
+                fn wrench_torque(&self, #q, #w) -> #vec_n { #unreachable }
+                fn wrench_stiffness(&self, #q, #w) -> #mat_nn { #unreachable }
+                fn actuator_torque(&self, #q, #w, #l) -> #vec_n { #unreachable }
             }
         };
     }
+}
+
+/// The facade's path: `crate = "..."` when an attribute gives it (read leniently, since the
+/// attributes have errors), `::constrained_statics` otherwise.
+fn facade(input: &syn::DeriveInput) -> TokenStream {
+    for attr in input.attrs.iter().filter(|a| a.path().is_ident("statics")) {
+        let Ok(list) = attr.meta.require_list() else {
+            continue;
+        };
+        let tokens: Vec<proc_macro2::TokenTree> = list.tokens.clone().into_iter().collect();
+        for win in tokens.windows(3) {
+            let [proc_macro2::TokenTree::Ident(k), proc_macro2::TokenTree::Punct(eq), proc_macro2::TokenTree::Literal(lit)] =
+                win
+            else {
+                continue;
+            };
+            if k != "crate" || eq.as_char() != '=' {
+                continue;
+            }
+            let lit = syn::Lit::new(lit.clone());
+            if let syn::Lit::Str(s) = lit {
+                if let Ok(path) = s.parse::<syn::Path>() {
+                    return quote!(#path);
+                }
+            }
+        }
+    }
+    quote!(::constrained_statics)
 }

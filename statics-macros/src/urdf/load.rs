@@ -52,8 +52,13 @@ pub fn read(path: &Path, written: &str) -> Result<String, String> {
         " (a relative `urdf` path is resolved against the directory of the crate's Cargo.toml)"
             .to_string()
     };
-    let meta = std::fs::metadata(path)
-        .map_err(|e| format!("cannot read the URDF file `{shown}`: {e}{relative_hint}"))?;
+    let meta = std::fs::metadata(path).map_err(|e| {
+        let near = match e.kind() {
+            std::io::ErrorKind::NotFound => nearby(path),
+            _ => String::new(),
+        };
+        format!("cannot read the URDF file `{shown}`: {e}{relative_hint}{near}")
+    })?;
     if !meta.is_file() {
         return Err(format!(
             "`{shown}` is not a regular file; `urdf = \"...\"` names a URDF (XML) file"
@@ -78,6 +83,24 @@ pub fn read(path: &Path, written: &str) -> Result<String, String> {
         return Err(too_large(bytes.len() as u64));
     }
     text(bytes).map_err(|e| format!("`{shown}` {e}"))
+}
+
+/// For a file that does not exist: the likely meant file of its directory, or that the
+/// directory does not exist either.
+fn nearby(path: &Path) -> String {
+    let (Some(dir), Some(name)) = (path.parent(), path.file_name().and_then(|n| n.to_str())) else {
+        return String::new();
+    };
+    if !dir.is_dir() {
+        return format!("; the directory `{}` does not exist", dir.display());
+    }
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return String::new();
+    };
+    let names: Vec<String> = entries
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .collect();
+    crate::ctxt::suggestion(name, names.iter().map(String::as_str))
 }
 
 /// UTF-8 text (a UTF-8 byte-order mark is dropped).

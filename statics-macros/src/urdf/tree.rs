@@ -28,10 +28,17 @@ pub fn tree(
             .map(|m| m.span)
             .or(u.mimic.map(|m| m.1))
             .unwrap_or(span);
-        cx.error(
-            at,
-            "`urdf_mass` and `urdf_mimic` apply to a URDF file: add `urdf = \"robots/arm.urdf\"`",
-        );
+        match (u.masses.first(), raw.links.first()) {
+            // A robot of `link(...)` items: its masses are given there.
+            (Some(m), Some(_)) => cx.error(
+                at,
+                format!("`urdf_mass` sets the masses of a URDF file's links (with `urdf = \"robots/arm.urdf\"`); give the mass of a `link(...)` item in it: `link({}, mass = ...)`", m.link),
+            ),
+            _ => cx.error(
+                at,
+                "`urdf_mass` and `urdf_mimic` apply to a URDF file: add `urdf = \"robots/arm.urdf\"`",
+            ),
+        }
         return None;
     };
     let lit_span = lit.span();
@@ -49,7 +56,9 @@ pub fn tree(
             return None;
         }
     };
-    let mut diag = Diag::new(path.display().to_string());
+    // Positions name the file as the attribute writes it (the span is on that literal), not
+    // the resolved absolute path: shorter, and the same on every machine.
+    let mut diag = Diag::new(lit.value());
     let desc = xml::parse(&text, &mut diag);
     let built = desc
         .and_then(|d| Builder::new(d, &mut diag).build(u.mimic.map(|m| m.0).unwrap_or_default()));
@@ -293,9 +302,9 @@ fn finish(
 ) -> Option<Tree> {
     let file = raw
         .urdf
-        .resolved
+        .path
         .as_ref()
-        .map(|p| p.display().to_string())
+        .map(syn::LitStr::value)
         .unwrap_or_default();
     let desc = &b.desc;
     for (name, ji) in &b.coords {

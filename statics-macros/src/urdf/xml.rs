@@ -236,10 +236,13 @@ impl Reader<'_, '_> {
                     p.col += whole[..offset].chars().count() as u32;
                 }
                 let tag = node.tag_name().name().to_string();
+                let comma = t.replacen(',', ".", 1);
                 let hint = if t.contains("${") || t.contains("$(") {
-                    "; this is a xacro expression: expand the file with xacro first"
+                    "; this is a xacro expression: expand the file with xacro first".to_string()
+                } else if t.contains(',') && comma.parse::<f64>().is_ok_and(f64::is_finite) {
+                    format!("; write a decimal point, `{comma}`")
                 } else {
-                    ""
+                    String::new()
                 };
                 self.diag.error(
                     p,

@@ -1,0 +1,13 @@
+// Frames and links share one namespace.
+use constrained_statics::ConstrainedStatics;
+
+#[derive(ConstrainedStatics)]
+#[statics(link(base), link(arm, mass = m))]
+#[statics(joint(q1, revolute, parent = base, child = arm, axis = z))]
+#[statics(frame(arm, link = arm, xyz = [l, 0.0, 0.0]))]
+struct Pendulum {
+    m: f64,
+    l: f64,
+}
+
+fn main() {}

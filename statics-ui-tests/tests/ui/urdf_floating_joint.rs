@@ -1,0 +1,8 @@
+// `floating` joints are not supported yet; the message says how to model one.
+use constrained_statics::ConstrainedStatics;
+
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "tests/ui/robots/floating.urdf")]
+struct DroneArm {}
+
+fn main() {}
