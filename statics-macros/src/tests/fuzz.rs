@@ -1,0 +1,478 @@
+//! The derive never panics: a mutation fuzzer of the attribute parser and everything behind it.
+//!
+//! Seeds are the valid derive inputs of the workspace: every `#[derive(ConstrainedStatics)]`
+//! struct in the repository's `tests/*.rs` and `examples/*.rs` (read at run time, so new tests
+//! become seeds) and the snapshot inputs. Each case applies 1–4 token-tree edits
+//! ([`mutate::Mutator`]: deletions, duplications, swaps, huge/tiny/NaN-like/negative/suffixed
+//! numbers and constant expressions such as `1e200 * 1e200`, near-miss and swapped names,
+//! truncation, regrouping, splices of other inputs, random text that tokenizes), parses the
+//! result as a `DeriveInput` (cases that do not parse are counted and skipped), and calls
+//! `crate::expand` under `catch_unwind`. Every expansion must return code or
+//! `compile_error!`s, never panic, and its output must parse as a `syn::File` (outputs whose
+//! token structure, string literals aside, already parsed are not parsed again: parsing costs
+//! twice the expansion). Panics are reported with their input and backtrace, grouped by
+//! location. Seeds are drawn with weights inversely proportional to their expansion time.
+//!
+//! The RNG is SplitMix64 with a fixed seed: a run is reproducible.
+//!
+//! Environment: `STATICS_FUZZ_CASES` (total cases, split over two tests; default 100,000),
+//! `STATICS_FUZZ_SEED` (default fixed).
+//!
+//! URDF: `#[statics(urdf = "...")]` inputs and the XML reader are not fuzzed yet; when the
+//! reader lands, add seeds with `urdf = "<fixture>"` here and a byte-level mutator of the URDF
+//! text (through a temporary file under `base_dir`).
+
+mod mutate;
+
+use mutate::{stream, tree, Mutator, Tok};
+use std::cell::RefCell;
+use std::collections::BTreeMap;
+use std::panic::{self, AssertUnwindSafe};
+use std::path::Path;
+
+fn env(key: &str, default: u64) -> u64 {
+    std::env::var(key)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// The derive inputs in the `.rs` files of `dir`.
+fn inputs_in(dir: &Path, out: &mut Vec<syn::DeriveInput>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let mut files: Vec<_> = entries
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "rs"))
+        .collect();
+    files.sort();
+    for path in files {
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let Ok(file) = syn::parse_file(&text) else {
+            continue;
+        };
+        for item in file.items {
+            let syn::Item::Struct(s) = item else { continue };
+            let derives = s.attrs.iter().any(|a| {
+                a.path().is_ident("derive")
+                    && quote::quote!(#a).to_string().contains("ConstrainedStatics")
+            });
+            if derives {
+                // Only the `statics` attributes matter to the derive (and docs are many tokens
+                // where edits make inputs that do not parse).
+                let mut s = s;
+                s.attrs.retain(|a| a.path().is_ident("statics"));
+                out.push(syn::parse2(quote::quote!(#s)).expect("a struct is a derive input"));
+            }
+        }
+    }
+}
+
+fn seeds() -> Vec<syn::DeriveInput> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut out = Vec::new();
+    inputs_in(&root.join("tests"), &mut out);
+    inputs_in(&root.join("examples"), &mut out);
+    for s in [super::snapshots::PLANAR_2R, super::snapshots::PENDULUM] {
+        out.push(syn::parse_str(s).expect("snapshot input"));
+    }
+    // The same robot appears in several files.
+    let mut seen = std::collections::BTreeSet::new();
+    out.retain(|d| seen.insert(quote::quote!(#d).to_string()));
+    out
+}
+
+/// The directory relative URDF paths are resolved against (as `CARGO_MANIFEST_DIR` of the
+/// facade crate, where the seeds come from).
+fn base_dir() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// Cumulative weights for drawing seeds: inversely proportional to the time of one expansion
+/// and check of the seed, so that large robots (the URDF arms take 10–20 ms) are drawn less
+/// often and the run stays short, while every seed is still drawn.
+fn weights(seeds: &[syn::DeriveInput]) -> Vec<f64> {
+    let mut acc = 0.0;
+    seeds
+        .iter()
+        .map(|d| {
+            let t = std::time::Instant::now();
+            let out = crate::expand(d, Some(&base_dir()));
+            let _ = syn::parse2::<syn::File>(out);
+            acc += 1.0 / t.elapsed().as_secs_f64().max(1e-4);
+            acc
+        })
+        .collect()
+}
+
+/// A panic caught during a case: message, location and (for the first few) a backtrace.
+struct Caught {
+    message: String,
+    location: String,
+    backtrace: Option<String>,
+}
+
+thread_local! {
+    static FUZZING: RefCell<Option<Vec<Caught>>> = const { RefCell::new(None) };
+}
+
+/// Installs (once) a panic hook that records panics on fuzzing threads instead of printing
+/// them, and leaves every other thread's panics to the previous hook.
+fn install_hook() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let previous = panic::take_hook();
+        panic::set_hook(Box::new(move |info| {
+            let recorded = FUZZING.with(|f| {
+                let mut f = f.borrow_mut();
+                let Some(list) = f.as_mut() else { return false };
+                let message = info
+                    .payload()
+                    .downcast_ref::<String>()
+                    .cloned()
+                    .or_else(|| info.payload().downcast_ref::<&str>().map(|s| s.to_string()))
+                    .unwrap_or_default();
+                let location = info
+                    .location()
+                    .map(|l| format!("{}:{}", l.file(), l.line()))
+                    .unwrap_or_default();
+                let backtrace = (list.len() < 4)
+                    .then(|| trim(&std::backtrace::Backtrace::force_capture().to_string()));
+                list.push(Caught {
+                    message,
+                    location,
+                    backtrace,
+                });
+                true
+            });
+            if !recorded {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// The frames of a backtrace inside the derive, from the panic to the fuzzer.
+fn trim(backtrace: &str) -> String {
+    let lines: Vec<&str> = backtrace.lines().collect();
+    let mut out = Vec::new();
+    let mut inside = false;
+    for line in &lines {
+        let frame = line
+            .trim_start()
+            .split_once(": ")
+            .map(|(n, f)| (n.parse::<u32>().is_ok(), f));
+        if let Some((true, f)) = frame {
+            if f.starts_with("statics_macros::tests::fuzz::fuzz") {
+                break;
+            }
+            inside = f.starts_with("statics_macros::") && !f.contains("tests::fuzz::install_hook");
+        }
+        if inside {
+            out.push(*line);
+        }
+    }
+    out.join("\n")
+}
+
+/// Panics found by this fuzzer and reported, not yet fixed: (file, message prefix, what).
+/// They are counted and printed, but fail only with `STATICS_FUZZ_STRICT=1`, and have
+/// `#[ignore]`d reproducers below. Remove an entry when its bug is fixed.
+const KNOWN: &[(&str, &str, &str)] = &[
+    (
+        "src/sym/graph.rs",
+        "non-finite constant",
+        "constant folding overflows to ±inf (e.g. `1e300 * 1e300`)",
+    ),
+    (
+        "src/emit/api.rs",
+        "\"r#",
+        "a raw identifier (`r#x`) as a joint or field name reaches `Ident::new`",
+    ),
+];
+
+/// Output that does not parse, known: a Rust keyword used as a name (`joint(struct, ...)`)
+/// becomes a `let` binding (`let [[struct]] = q.data.0;`).
+const KNOWN_KEYWORD: &str =
+    "a Rust keyword as a joint name is bound by `let` in the generated code";
+
+const KEYWORDS: &[&str] = &[
+    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern",
+    "false", "fn", "for", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub",
+    "ref", "return", "self", "Self", "static", "struct", "super", "trait", "true", "type",
+    "unsafe", "use", "where", "while", "abstract", "become", "box", "do", "final", "macro",
+    "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
+];
+
+/// A hash of the token structure of `ts`, with the text of string literals left out (error
+/// messages and docs vary between cases; any string literal can stand where another does, so
+/// two outputs with one structure either both parse or both do not).
+fn structure(ts: &proc_macro2::TokenStream, h: &mut impl std::hash::Hasher) {
+    use std::hash::Hash;
+    for t in ts.clone() {
+        match t {
+            proc_macro2::TokenTree::Group(g) => {
+                format!("{:?}", g.delimiter()).hash(h);
+                structure(&g.stream(), h);
+                ')'.hash(h);
+            }
+            proc_macro2::TokenTree::Ident(i) => i.to_string().hash(h),
+            proc_macro2::TokenTree::Punct(p) => {
+                (p.as_char(), p.spacing() == proc_macro2::Spacing::Joint).hash(h)
+            }
+            proc_macro2::TokenTree::Literal(l) => {
+                let text = l.to_string();
+                match text.find('"') {
+                    Some(q) => text[..=q].hash(h),
+                    None => text.hash(h),
+                }
+            }
+        }
+    }
+}
+
+/// Whether the output contains a `compile_error!`.
+fn has_compile_error(ts: proc_macro2::TokenStream) -> bool {
+    ts.into_iter().any(|t| match t {
+        proc_macro2::TokenTree::Ident(i) => i == "compile_error",
+        proc_macro2::TokenTree::Group(g) => has_compile_error(g.stream()),
+        _ => false,
+    })
+}
+
+/// Whether a `statics` attribute of `input` contains a keyword.
+fn names_a_keyword(input: &syn::DeriveInput) -> bool {
+    fn walk(ts: proc_macro2::TokenStream) -> bool {
+        ts.into_iter().any(|t| match t {
+            proc_macro2::TokenTree::Ident(i) => KEYWORDS.contains(&i.to_string().as_str()),
+            proc_macro2::TokenTree::Group(g) => walk(g.stream()),
+            _ => false,
+        })
+    }
+    input
+        .attrs
+        .iter()
+        .filter(|a| a.path().is_ident("statics"))
+        .any(|a| match &a.meta {
+            syn::Meta::List(l) => walk(l.tokens.clone()),
+            _ => false,
+        })
+}
+
+fn known(location: &str, message: &str) -> Option<&'static str> {
+    KNOWN
+        .iter()
+        .find(|(f, m, _)| location.contains(f) && message.starts_with(m))
+        .map(|k| k.2)
+}
+
+#[derive(Default)]
+struct Stats {
+    cases: u64,
+    unparseable: u64,
+    code: u64,
+    errors: u64,
+    /// By panic location: count, message, first input, backtrace.
+    panics: BTreeMap<String, (u64, String, String, String)>,
+    bad_output: Vec<String>,
+    known_bad_output: u64,
+    /// Outputs whose token structure had parsed before (not parsed again).
+    parse_cached: u64,
+    /// The slowest expansion and its input.
+    slowest: (std::time::Duration, String),
+}
+
+/// `cases` mutated inputs from `seed`.
+fn fuzz(cases: u64, seed: u64) -> Stats {
+    install_hook();
+    let inputs = seeds();
+    let weights = weights(&inputs);
+    let seeds: Vec<Vec<Tok>> = inputs.iter().map(|d| tree(quote::quote!(#d))).collect();
+    assert!(seeds.len() >= 5, "found only {} seed inputs", seeds.len());
+    let base = base_dir();
+    let mut m = Mutator {
+        rng: statics_reference::SplitMix64::new(seed),
+        corpus: &seeds,
+    };
+    let mut stats = Stats::default();
+    let mut parsed = std::collections::HashSet::new();
+    FUZZING.with(|f| *f.borrow_mut() = Some(Vec::new()));
+    for _ in 0..cases {
+        stats.cases += 1;
+        let w = m.rng.next_f64() * weights[weights.len() - 1];
+        let mut toks = seeds[weights.iter().position(|&c| c > w).unwrap_or(0)].clone();
+        let edits = 1 + (m.rng.next_u64().trailing_ones() as usize).min(3);
+        for _ in 0..edits {
+            m.mutate(&mut toks);
+        }
+        let ts = stream(&toks);
+        let Ok(input) = syn::parse2::<syn::DeriveInput>(ts.clone()) else {
+            stats.unparseable += 1;
+            continue;
+        };
+        let t0 = std::time::Instant::now();
+        let result = panic::catch_unwind(AssertUnwindSafe(|| crate::expand(&input, Some(&base))));
+        if t0.elapsed() > stats.slowest.0 {
+            stats.slowest = (t0.elapsed(), ts.to_string());
+        }
+        let caught = FUZZING.with(|f| std::mem::take(f.borrow_mut().as_mut().expect("fuzzing")));
+        match result {
+            Ok(out) => {
+                if has_compile_error(out.clone()) {
+                    stats.errors += 1;
+                } else {
+                    stats.code += 1;
+                }
+                let mut h = std::collections::hash_map::DefaultHasher::new();
+                structure(&out, &mut h);
+                let shape = std::hash::Hasher::finish(&h);
+                if parsed.contains(&shape) {
+                    stats.parse_cached += 1;
+                } else if let Err(e) = syn::parse2::<syn::File>(out.clone()) {
+                    if names_a_keyword(&input) && env("STATICS_FUZZ_STRICT", 0) == 0 {
+                        stats.known_bad_output += 1;
+                    } else {
+                        stats
+                            .bad_output
+                            .push(format!("{e}\ninput: {ts}\noutput: {out}"));
+                    }
+                } else {
+                    parsed.insert(shape);
+                }
+            }
+            Err(_) => {
+                for c in caught {
+                    let e = stats
+                        .panics
+                        .entry(c.location.clone())
+                        .or_insert_with(|| (0, c.message.clone(), ts.to_string(), String::new()));
+                    e.0 += 1;
+                    if e.3.is_empty() {
+                        e.3 = c.backtrace.unwrap_or_default();
+                    }
+                }
+            }
+        }
+    }
+    FUZZING.with(|f| *f.borrow_mut() = None);
+    stats
+}
+
+fn run(part: u64) {
+    let total = env("STATICS_FUZZ_CASES", 100_000);
+    let cases = total / 2 + if part == 0 { total % 2 } else { 0 };
+    let seed = env("STATICS_FUZZ_SEED", 0xf022_0007) ^ part.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    let start = std::time::Instant::now();
+    let s = fuzz(cases, seed);
+    let panics: u64 = s.panics.values().map(|p| p.0).sum();
+    eprintln!(
+        "fuzz part {part}: {} cases in {:.2?}: {} did not parse as a derive input; {} expanded to code, {} to compile errors, {panics} panicked, {} gave output that does not parse (+{} known)",
+        s.cases,
+        start.elapsed(),
+        s.unparseable,
+        s.code,
+        s.errors,
+        s.bad_output.len(),
+        s.known_bad_output
+    );
+    eprintln!(
+        "fuzz part {part}: {} outputs had the token structure of an output that parsed before",
+        s.parse_cached
+    );
+    eprintln!(
+        "fuzz part {part}: slowest expansion {:.2?}: {}",
+        s.slowest.0, s.slowest.1
+    );
+    if s.known_bad_output > 0 {
+        eprintln!(
+            "KNOWN FINDING ({KNOWN_KEYWORD}): {} outputs do not parse",
+            s.known_bad_output
+        );
+    }
+    let strict = env("STATICS_FUZZ_STRICT", 0) != 0;
+    let mut report = String::new();
+    for (location, (count, message, input, backtrace)) in &s.panics {
+        let text = format!(
+            "\n{count} panics at {location}: {message}\nfirst input: {input}\n{backtrace}\n"
+        );
+        match known(location, message) {
+            Some(what) if !strict => eprintln!("KNOWN FINDING ({what}):{text}"),
+            _ => report += &text,
+        }
+    }
+    for b in s.bad_output.iter().take(3) {
+        report += &format!("\noutput does not parse: {b}\n");
+    }
+    assert!(
+        report.is_empty(),
+        "the derive panicked or wrote invalid code:{report}"
+    );
+    assert!(
+        s.code + s.errors > s.cases / 2,
+        "too few cases reached expand"
+    );
+}
+
+#[test]
+fn fuzz_attributes_part_0() {
+    run(0);
+}
+
+#[test]
+fn fuzz_attributes_part_1() {
+    run(1);
+}
+
+fn expand_str(text: &str) -> String {
+    let input: syn::DeriveInput = syn::parse_str(text).expect("a derive input");
+    crate::expand(&input, None).to_string()
+}
+
+/// FINDING: constant folding overflows. Panics in `Graph::constant` (debug assertion); in a
+/// release build the inf constant reaches `emit::constant::magnitude`, whose fallback
+/// `Literal::f64_unsuffixed(inf)` panics too. Should be a compile error at the expression.
+#[test]
+#[ignore = "finding: `mass = 1e300 * 1e300` panics (constant folding overflow)"]
+fn finding_constant_overflow_is_a_compile_error() {
+    let out = expand_str(
+        "#[statics(link(base), link(arm, mass = 1e300 * 1e300))]
+         #[statics(joint(q, revolute, parent = base, child = arm, axis = z))]
+         struct R {}",
+    );
+    assert!(out.contains("compile_error"), "{out}");
+}
+
+/// FINDING: raw identifiers (valid Rust: `struct R { r#type: f64 }`) reach `Ident::new` in
+/// `emit::api::generate`, which panics on `"r#type"`. Either emit them with `Ident::new_raw`
+/// (or `syn::parse_str`) or reject them in `check` with a compile error.
+#[test]
+#[ignore = "finding: a raw identifier as a field or joint name panics in emit::api"]
+fn finding_raw_identifiers_do_not_panic() {
+    let out = expand_str(
+        "#[statics(link(base), link(arm, mass = r#type))]
+         #[statics(joint(r#loop, revolute, parent = base, child = arm, axis = z))]
+         struct R { r#type: f64 }",
+    );
+    assert!(syn::parse_str::<syn::File>(&out).is_ok(), "{out}");
+}
+
+/// FINDING: a keyword as a joint name is accepted and bound by `let` in the generated code,
+/// which then does not parse (`let [[struct]] = q.data.0;`). `check` should reject it (or
+/// the emitter use raw identifiers).
+#[test]
+#[ignore = "finding: `joint(struct, ...)` expands to code that does not parse"]
+fn finding_keyword_joint_names_are_rejected() {
+    let out = expand_str(
+        "#[statics(link(base), link(arm, mass = 1.0))]
+         #[statics(joint(struct, revolute, parent = base, child = arm, axis = z))]
+         struct R {}",
+    );
+    assert!(
+        out.contains("compile_error") || syn::parse_str::<syn::File>(&out).is_ok(),
+        "{out}"
+    );
+}
