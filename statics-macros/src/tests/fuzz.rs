@@ -16,11 +16,13 @@
 //! The RNG is SplitMix64 with a fixed seed: a run is reproducible.
 //!
 //! Environment: `STATICS_FUZZ_CASES` (total cases, split over two tests; default 100,000),
-//! `STATICS_FUZZ_SEED` (default fixed).
+//! `STATICS_FUZZ_SEED` (default fixed), `STATICS_FUZZ_STRICT=1` (the known findings listed in
+//! [`KNOWN`] fail the run too).
 //!
-//! URDF: `#[statics(urdf = "...")]` inputs and the XML reader are not fuzzed yet; when the
-//! reader lands, add seeds with `urdf = "<fixture>"` here and a byte-level mutator of the URDF
-//! text (through a temporary file under `base_dir`).
+//! URDF: the `urdf = "..."` seeds of `tests/urdf.rs` are fuzzed at the attribute level (paths,
+//! `urdf_mass`, `urdf_mimic`, with relative paths resolved against the repository root), but
+//! the XML text itself is not mutated here; a byte-level mutator of the fixture files (written
+//! to a temporary directory used as `base_dir`) would be the next step.
 
 mod mutate;
 
