@@ -94,7 +94,24 @@ pub fn frame_ref(cx: &mut Ctxt, id: &Ident, names: &Names) -> Option<usize> {
     }
 }
 
+/// Lowers a user expression; a constant part that overflows `f64` (`1e300 * 1e300`) is an
+/// error at that part.
 pub fn expr(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Expr> {
+    let lowered = expr_node(cx, e, names, scope)?;
+    match lowered.as_constant() {
+        Some(v) if !v.is_finite() => {
+            cx.error_between(
+                e.span(),
+                e.end_span(),
+                format!("this constant expression is not a finite number in f64 (it evaluates to {v}); use smaller numbers"),
+            );
+            None
+        }
+        _ => Some(lowered),
+    }
+}
+
+fn expr_node(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Expr> {
     let bx = |x: Option<Expr>| x.map(Box::new);
     Some(match e {
         UExpr::Num(v, _) => Expr::Num(*v),

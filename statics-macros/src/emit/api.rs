@@ -66,18 +66,18 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
             k += 1;
         }
         reserved.insert(n.clone());
-        Ident::new(&n, Span::call_site())
+        user_ident(&n)
     };
     let multiplier_names: Vec<Ident> = model
         .constraints
         .iter()
-        .map(|c| fresh(&mut reserved, format!("lambda_{}", c.name)))
+        .map(|c| fresh(&mut reserved, local_name(&format!("lambda_{}", c.name))))
         .collect();
     let frame_names = model.frame_names();
     let wrench_names: Vec<Ident> = model
         .wrenches
         .iter()
-        .map(|&f| fresh(&mut reserved, format!("w_{}", frame_names[f])))
+        .map(|&f| fresh(&mut reserved, local_name(&format!("w_{}", frame_names[f]))))
         .collect();
 
     let num = fresh(&mut reserved, "num".to_string());
@@ -85,9 +85,9 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
     let mut tokens = vec![TokenStream::new(); v.count()];
     let mut short = vec![String::new(); v.count()];
     for (i, p) in model.params.iter().enumerate() {
-        let id = Ident::new(p, Span::call_site());
+        let id = user_ident(p);
         tokens[v.param(i) as usize] = quote!(#id);
-        short[v.param(i) as usize] = p.clone();
+        short[v.param(i) as usize] = local_name(p);
     }
     // Joint names from URDF files need not be identifiers (`joint-1`): locals get a
     // sanitised, unique name; JOINT_NAMES keeps the file's.
@@ -95,8 +95,8 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
         .coords
         .iter()
         .map(|c| {
-            if is_identifier(c) {
-                Ident::new(c, Span::call_site())
+            if c.starts_with("r#") || is_identifier(c) {
+                user_ident(c)
             } else {
                 fresh(&mut reserved, local_name(c))
             }
@@ -104,7 +104,7 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
         .collect();
     for (i, id) in coord_idents.iter().enumerate() {
         tokens[v.coord(i) as usize] = quote!(#id);
-        short[v.coord(i) as usize] = id.to_string();
+        short[v.coord(i) as usize] = local_name(&id.to_string());
     }
     for (i, m) in multiplier_names.iter().enumerate() {
         tokens[v.multiplier(i) as usize] = quote!(#m);
@@ -166,6 +166,16 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
     }
 }
 
+/// The identifier for a user's name: `r#type` stays raw, a name that is not an identifier
+/// gets [`local_name`].
+fn user_ident(name: &str) -> Ident {
+    match name.strip_prefix("r#") {
+        Some(raw) if is_identifier(&format!("r#{raw}")) => Ident::new_raw(raw, Span::call_site()),
+        _ if is_identifier(name) => Ident::new(name, Span::call_site()),
+        _ => Ident::new(&local_name(name), Span::call_site()),
+    }
+}
+
 /// Whether `name` can be a Rust identifier as it is.
 fn is_identifier(name: &str) -> bool {
     matches!(syn::parse_str::<Ident>(name), Ok(id) if id == name)
@@ -174,10 +184,11 @@ fn is_identifier(name: &str) -> bool {
 /// A readable identifier for any joint name: other characters become `_`, a leading digit gets
 /// a `q_` prefix, a keyword a `_` suffix.
 fn local_name(name: &str) -> String {
+    let name = name.strip_prefix("r#").unwrap_or(name);
     let mut s: String = name
         .chars()
         .map(|c| {
-            if c.is_alphanumeric() || c == '_' {
+            if c.is_ascii_alphanumeric() || c == '_' {
                 c
             } else {
                 '_'
@@ -271,7 +282,7 @@ impl Ctx<'_> {
         let params: Vec<TokenStream> = (0..v.params)
             .filter(|&i| used(v.param(i)))
             .map(|i| {
-                let id = Ident::new(&self.model.params[i], Span::call_site());
+                let id = user_ident(&self.model.params[i]);
                 if self.generic_struct {
                     quote!(let #id = self.#id;)
                 } else {

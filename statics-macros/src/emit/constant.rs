@@ -10,7 +10,14 @@ use quote::quote;
 
 /// Tokens for the non-negative finite constant `v`, converted by the function `num`.
 pub fn magnitude(num: &Ident, v: f64) -> TokenStream {
-    debug_assert!(v.is_finite() && v >= 0.0);
+    if !v.is_finite() {
+        // Unreachable from validated models (non-finite constants are not folded); kept total.
+        return if v.is_nan() {
+            quote!(#num(::core::f64::NAN))
+        } else {
+            quote!(#num(::core::f64::INFINITY))
+        };
+    }
     let mut text = format!("{v:?}");
     if !text.contains('.') && !text.contains('e') {
         text.push_str(".0");

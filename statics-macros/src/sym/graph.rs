@@ -16,7 +16,8 @@ pub type VarId = u32;
 /// One node of the expression DAG. Subtraction is `a + (−1)·b`; negation is `(−1)·x`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Node {
-    /// A finite constant, stored by its bits so that nodes can be hashed.
+    /// A constant (finite for every validated model), stored by its bits so that nodes can be
+    /// hashed.
     Const(u64),
     /// A variable.
     Var(VarId),
@@ -24,7 +25,7 @@ pub enum Node {
     Add(Id, Id),
     /// `a · b`; a constant factor always comes first.
     Mul(Id, Id),
-    /// `a / b` with `b` not a constant.
+    /// `a / b`; `b` is a constant only when folding would not give a finite value (`x / 0`).
     Div(Id, Id),
     /// `sin a`.
     Sin(Id),
@@ -98,10 +99,10 @@ impl Graph {
         }
     }
 
-    /// A constant. Non-finite values are not representable (they are reported by the callers
-    /// before any algebra), and `-0.0` is stored as `0.0`.
+    /// A constant; `-0.0` is stored as `0.0`.
     pub fn constant(&mut self, v: f64) -> Id {
-        debug_assert!(v.is_finite(), "non-finite constant {v}");
+        // The constructors never fold into a non-finite value, and `check` rejects non-finite
+        // input; a non-finite constant is still stored (and emitted) rather than panicking.
         let v = if v == 0.0 { 0.0 } else { v };
         self.intern(Node::Const(v.to_bits()))
     }
@@ -122,6 +123,8 @@ impl Graph {
     }
 
     /// The terms of a sum, each as (coefficient, term), appended to `out`.
+    /// The terms of a sum, each as (coefficient, term), appended to `out`. A scaled sum
+    /// `c·(a + b)` is one term: opening it would lose the sharing of `a + b`.
     fn collect_terms(&self, id: Id, out: &mut Vec<(f64, Id)>) {
         match self.node(id) {
             Node::Add(a, b) => {
@@ -154,13 +157,26 @@ impl Graph {
         if b == Self::ZERO {
             return a;
         }
+        let plain = |g: &mut Self| {
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            g.intern(Node::Add(a, b))
+        };
         if let (Some(x), Some(y)) = (self.as_const(a), self.as_const(b)) {
-            return self.constant(x + y);
+            // A sum that overflows is kept unfolded (it is reported to the user in `check`).
+            return if (x + y).is_finite() {
+                self.constant(x + y)
+            } else {
+                plain(self)
+            };
+        }
+        // Multiples of one expression (a sum included): `(x + y) − (x + y)` is 0.
+        let ((ca, ta), (cb, tb)) = (self.split_coefficient(a), self.split_coefficient(b));
+        if ta == tb && (ca + cb).is_finite() {
+            return self.scale(ca + cb, ta);
         }
         let limit = MAX_COLLECTED_TERMS;
         if self.count_terms(a, limit) + self.count_terms(b, limit) > limit {
-            let (a, b) = if a <= b { (a, b) } else { (b, a) };
-            return self.intern(Node::Add(a, b));
+            return plain(self);
         }
         let mut terms = Vec::new();
         self.collect_terms(a, &mut terms);
@@ -176,6 +192,9 @@ impl Graph {
                 Some(entry) => entry.1 += c,
                 None => merged.push((t, c)),
             }
+        }
+        if merged.iter().any(|&(_, c)| !c.is_finite()) {
+            return plain(self);
         }
         merged.retain(|&(_, c)| c != 0.0);
         // Canonical order: by term index, the constant (index 1) first.
@@ -242,6 +261,11 @@ impl Graph {
             None => (cb, tb),
         };
         let c = ca * cb;
+        if !c.is_finite() {
+            // An overflowing product of constants is kept unfolded (reported in `check`).
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            return self.intern(Node::Mul(a, b));
+        }
         let t = match (ta, tb) {
             (Self::ONE, t) | (t, Self::ONE) => t,
             (x, y) => {
@@ -283,6 +307,9 @@ impl Graph {
         } else {
             self.intern(Node::Div(ta, tb))
         };
+        if !(ca / cb).is_finite() {
+            return self.intern(Node::Div(a, b));
+        }
         let c = self.constant(ca / cb);
         self.mul(c, q)
     }

@@ -182,20 +182,10 @@ fn trim(backtrace: &str) -> String {
 }
 
 /// Panics found by this fuzzer and reported, not yet fixed: (file, message prefix, what).
-/// They are counted and printed, but fail only with `STATICS_FUZZ_STRICT=1`, and have
-/// `#[ignore]`d reproducers below. Remove an entry when its bug is fixed.
-const KNOWN: &[(&str, &str, &str)] = &[
-    (
-        "src/sym/graph.rs",
-        "non-finite constant",
-        "constant folding overflows to ±inf (e.g. `1e300 * 1e300`)",
-    ),
-    (
-        "src/emit/api.rs",
-        "\"r#",
-        "a raw identifier (`r#x`) as a joint or field name reaches `Ident::new`",
-    ),
-];
+/// They are counted and printed, but fail only with `STATICS_FUZZ_STRICT=1`. Each found so far
+/// is fixed and has a reproducer below (constant folding overflow, raw identifiers, keyword
+/// joint names); add an entry here only while a new finding is being fixed.
+const KNOWN: &[(&str, &str, &str)] = &[];
 
 /// Output that does not parse, known: a Rust keyword used as a name (`joint(struct, ...)`)
 /// becomes a `let` binding (`let [[struct]] = q.data.0;`).
@@ -434,11 +424,10 @@ fn expand_str(text: &str) -> String {
     crate::expand(&input, None).to_string()
 }
 
-/// FINDING: constant folding overflows. Panics in `Graph::constant` (debug assertion); in a
+/// Fixed finding (a regression test now): constant folding overflows. Panics in `Graph::constant` (debug assertion); in a
 /// release build the inf constant reaches `emit::constant::magnitude`, whose fallback
 /// `Literal::f64_unsuffixed(inf)` panics too. Should be a compile error at the expression.
 #[test]
-#[ignore = "finding: `mass = 1e300 * 1e300` panics (constant folding overflow)"]
 fn finding_constant_overflow_is_a_compile_error() {
     let out = expand_str(
         "#[statics(link(base), link(arm, mass = 1e300 * 1e300))]
@@ -448,11 +437,10 @@ fn finding_constant_overflow_is_a_compile_error() {
     assert!(out.contains("compile_error"), "{out}");
 }
 
-/// FINDING: raw identifiers (valid Rust: `struct R { r#type: f64 }`) reach `Ident::new` in
+/// Fixed finding (a regression test now): raw identifiers (valid Rust: `struct R { r#type: f64 }`) reach `Ident::new` in
 /// `emit::api::generate`, which panics on `"r#type"`. Either emit them with `Ident::new_raw`
 /// (or `syn::parse_str`) or reject them in `check` with a compile error.
 #[test]
-#[ignore = "finding: a raw identifier as a field or joint name panics in emit::api"]
 fn finding_raw_identifiers_do_not_panic() {
     let out = expand_str(
         "#[statics(link(base), link(arm, mass = r#type))]
@@ -462,11 +450,10 @@ fn finding_raw_identifiers_do_not_panic() {
     assert!(syn::parse_str::<syn::File>(&out).is_ok(), "{out}");
 }
 
-/// FINDING: a keyword as a joint name is accepted and bound by `let` in the generated code,
+/// Fixed finding (a regression test now): a keyword as a joint name is accepted and bound by `let` in the generated code,
 /// which then does not parse (`let [[struct]] = q.data.0;`). `check` should reject it (or
 /// the emitter use raw identifiers).
 #[test]
-#[ignore = "finding: `joint(struct, ...)` expands to code that does not parse"]
 fn finding_keyword_joint_names_are_rejected() {
     let out = expand_str(
         "#[statics(link(base), link(arm, mass = 1.0))]

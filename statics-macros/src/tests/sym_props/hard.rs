@@ -167,13 +167,12 @@ fn cancellation_is_exact() {
     t.report("cancellation");
 }
 
-/// FINDING: `(x + y) − (x + y)` is the node `x + y + (−1)·(x + y)`, not `0`: `neg` keeps
+/// Fixed finding (a regression test now): `(x + y) − (x + y)` is the node `x + y + (−1)·(x + y)`, not `0`: `neg` keeps
 /// `−(a + b)` as one negated sum, and `add` collects like terms of the flattened sums only,
 /// so the negated sum is a different term. Values are still exactly `0.0` at finite points
 /// (`v + (−v) = 0` in IEEE arithmetic), but the zero is not structural: it survives into
 /// Jacobians and emitted code, and `√((x + y) − (x + y))`-like norms keep a `0/0` derivative.
 #[test]
-#[ignore = "finding: the simplifier does not cancel a sum against its negation (graph.rs add/neg)"]
 fn sum_minus_itself_is_the_zero_node() {
     let mut g = Graph::new();
     let (x, y) = (g.var(0), g.var(1));
@@ -244,13 +243,12 @@ fn huge_and_tiny_constants() {
     }
 }
 
-/// FINDING: folding two finite constants into a non-finite one (`1e200 · (1e200 · x)`,
+/// Fixed finding (a regression test now): folding two finite constants into a non-finite one (`1e200 · (1e200 · x)`,
 /// `1e300 + 1e300`, `1e200 / (1e-200 · x)`) reaches `Graph::constant` with inf: a
 /// `debug_assert!` panic in debug builds, and in release an inf constant that
 /// `emit::constant::magnitude` cannot print (`Literal::f64_unsuffixed(inf)` panics).
 /// Reachable from attributes: see the fuzz report (`mass = 1e200 * 1e200`).
 #[test]
-#[ignore = "finding: constant folding overflow panics (graph.rs mul/add/div → constant(inf))"]
 fn folding_overflow_does_not_panic() {
     let cases = [
         E::Mul(c(1e200), bx(E::Mul(c(1e200), x()))),
