@@ -1,0 +1,411 @@
+//! The Panda from URDF: generated gravity torque, flange Jacobian, actuator torque with one
+//! wrench, gravity stiffness and the fused `evaluate`, against dynibo 0.5.3 (on
+//! `panda_nomimic.urdf`: dynibo rejects `<mimic>`; the generated code is benchmarked on the
+//! same file for that comparison), against statics-reference (recursive numeric kinematics),
+//! and against the trigonometric floor (the six `sin_cos` that `g(q)` needs, nothing else).
+//!
+//! `cargo bench -p statics-bench --bench panda` (rounds: `STATICS_BENCH_ROUNDS`, default 7).
+
+mod support;
+
+use constrained_statics::nalgebra::SVector;
+use constrained_statics::{Evaluation, FrameId, Wrench};
+use criterion::{BenchmarkGroup, BenchmarkId, Criterion, Throughput};
+use statics_bench::panda::{
+    evaluate_by_pieces, flange, flange_nomimic, panda_inputs, reference, tcp_on_plane, trig_floor,
+    Panda, PandaInput, PandaNoMimic, PandaOnPlane,
+};
+use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn timed<F: FnMut()>(
+    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    side: &str,
+    round: &str,
+    mut f: F,
+) {
+    g.bench_function(BenchmarkId::new(side, round), |b| b.iter(&mut f));
+}
+
+// The pieces of `evaluate` as calls the optimiser cannot merge (as when they are made from
+// different places of a program).
+#[inline(never)]
+fn potential_alone(r: &PandaOnPlane, q: &SVector<f64, 8>) -> f64 {
+    r.potential(q)
+}
+#[inline(never)]
+fn gravity_alone(r: &PandaOnPlane, q: &SVector<f64, 8>) -> SVector<f64, 8> {
+    r.gravity_torque(q)
+}
+#[inline(never)]
+fn constraints_alone(r: &PandaOnPlane, q: &SVector<f64, 8>) -> SVector<f64, 1> {
+    r.constraints(q)
+}
+#[inline(never)]
+fn constraint_jacobian_alone(
+    r: &PandaOnPlane,
+    q: &SVector<f64, 8>,
+) -> constrained_statics::nalgebra::SMatrix<f64, 1, 8> {
+    r.constraint_jacobian(q)
+}
+#[inline(never)]
+fn jacobian_alone(
+    r: &PandaOnPlane,
+    f: FrameId<PandaOnPlane>,
+    q: &SVector<f64, 8>,
+) -> constrained_statics::nalgebra::SMatrix<f64, 6, 8> {
+    r.frame_jacobian(f, q)
+}
+#[inline(never)]
+fn actuator_alone(
+    r: &PandaOnPlane,
+    q: &SVector<f64, 8>,
+    w: &[Wrench; 1],
+    l: &SVector<f64, 1>,
+) -> SVector<f64, 8> {
+    r.actuator_torque(q, w, l)
+}
+
+fn pieces_separately(
+    r: &PandaOnPlane,
+    tcp: FrameId<PandaOnPlane>,
+    x: &PandaInput,
+) -> Evaluation<f64, 8, 1, 1> {
+    Evaluation {
+        potential: potential_alone(r, &x.q),
+        gravity_torque: gravity_alone(r, &x.q),
+        constraints: constraints_alone(r, &x.q),
+        constraint_jacobian: constraint_jacobian_alone(r, &x.q),
+        site_jacobians: [jacobian_alone(r, tcp, &x.q)],
+        actuator_torque: actuator_alone(r, &x.q, &x.wrenches, &x.lambda),
+    }
+}
+
+fn main() {
+    let session = Session::new(rounds(7));
+    let mut c = Criterion::default()
+        .output_directory(session.criterion_dir())
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1))
+        .sample_size(40)
+        .without_plots()
+        .configure_from_args();
+
+    let inputs = panda_inputs(BATCH, 7);
+    let (mut dyn_robot, dyn_flange, dyn_inputs) = support::panda(&inputs);
+    support::check_panda(&mut dyn_robot, dyn_flange, &inputs, &dyn_inputs);
+    let reference = reference();
+    let reference_q: Vec<Vec<f64>> = inputs.iter().map(|x| x.q.as_slice().to_vec()).collect();
+    let (fl, fl_nm, tcp) = (flange(), flange_nomimic(), tcp_on_plane());
+    let no_lambda = SVector::<f64, 0>::zeros();
+    {
+        // The reference agrees with the generated code on the mimic file.
+        let mut worst = 0.0_f64;
+        for (x, q) in inputs.iter().zip(&reference_q) {
+            let g = reference.gravity_torque(q);
+            worst = worst.max(
+                (Panda.gravity_torque(&x.q) - SVector::<f64, 8>::from_column_slice(g.as_slice()))
+                    .amax(),
+            );
+            let j = reference.frame_jacobian("panda_link8", q).expect("flange");
+            let jg = Panda.frame_jacobian(fl, &x.q);
+            for (a, b) in jg.iter().zip(j.iter()) {
+                worst = worst.max((a - b).abs());
+            }
+            // The fused pass associates some sums differently: equal to rounding.
+            let e = PandaOnPlane.evaluate(&x.q, &x.wrenches, &x.lambda);
+            let p = evaluate_by_pieces(&PandaOnPlane, tcp, x);
+            worst = worst
+                .max((e.potential - p.potential).abs())
+                .max((e.gravity_torque - p.gravity_torque).amax())
+                .max((e.constraints - p.constraints).amax())
+                .max((e.constraint_jacobian - p.constraint_jacobian).amax())
+                .max((e.site_jacobians[0] - p.site_jacobians[0]).amax())
+                .max((e.actuator_torque - p.actuator_torque).amax());
+        }
+        assert!(worst < 1e-10, "reference vs generated: {worst}");
+        println!("statics-reference vs generated (panda.urdf) and evaluate vs its pieces, max |Δ|: {worst:.1e}");
+    }
+    let n = dyn_robot.order.len();
+    let mut out_tau = vec![0.0; n];
+    let mut out_jac = vec![0.0; 6 * n];
+
+    for r in 0..session.rounds() {
+        let round = round_id(r);
+        let round = round.as_str();
+
+        let mut g = c.benchmark_group("panda_gravity");
+        g.throughput(Throughput::Elements(BATCH as u64));
+        timed(&mut g, "generated", round, || {
+            for x in black_box(&inputs) {
+                black_box(Panda.gravity_torque(&x.q));
+            }
+        });
+        timed(&mut g, "generated_nomimic", round, || {
+            for x in black_box(&inputs) {
+                black_box(PandaNoMimic.gravity_torque(&x.q));
+            }
+        });
+        timed(&mut g, "dynibo", round, || {
+            for y in black_box(&dyn_inputs) {
+                dyn_robot
+                    .robot
+                    .gravity(&y.q, &[], &mut out_tau)
+                    .expect("gravity");
+                black_box(&out_tau);
+            }
+        });
+        timed(&mut g, "reference", round, || {
+            for q in black_box(&reference_q) {
+                black_box(reference.gravity_torque(q));
+            }
+        });
+        timed(&mut g, "trig_floor", round, || {
+            for x in black_box(&inputs) {
+                black_box(trig_floor(&x.q));
+            }
+        });
+        g.finish();
+
+        let mut g = c.benchmark_group("panda_jacobian");
+        g.throughput(Throughput::Elements(BATCH as u64));
+        timed(&mut g, "generated", round, || {
+            for x in black_box(&inputs) {
+                black_box(Panda.frame_jacobian(fl, &x.q));
+            }
+        });
+        timed(&mut g, "generated_nomimic", round, || {
+            for x in black_box(&inputs) {
+                black_box(PandaNoMimic.frame_jacobian(fl_nm, &x.q));
+            }
+        });
+        timed(&mut g, "dynibo", round, || {
+            for y in black_box(&dyn_inputs) {
+                dyn_robot
+                    .robot
+                    .jacobian(&y.q, dyn_flange, &mut out_jac)
+                    .expect("jacobian");
+                black_box(&out_jac);
+            }
+        });
+        timed(&mut g, "reference", round, || {
+            for q in black_box(&reference_q) {
+                black_box(reference.frame_jacobian("panda_link8", q).expect("flange"));
+            }
+        });
+        g.finish();
+
+        let mut g = c.benchmark_group("panda_actuator");
+        g.throughput(Throughput::Elements(BATCH as u64));
+        timed(&mut g, "generated", round, || {
+            for x in black_box(&inputs) {
+                black_box(Panda.actuator_torque(&x.q, &x.wrenches, &no_lambda));
+            }
+        });
+        timed(&mut g, "generated_nomimic", round, || {
+            for x in black_box(&inputs) {
+                black_box(PandaNoMimic.actuator_torque(&x.q, &x.wrenches, &no_lambda));
+            }
+        });
+        timed(&mut g, "dynibo", round, || {
+            for y in black_box(&dyn_inputs) {
+                dyn_robot
+                    .robot
+                    .gravity(&y.q, &y.load, &mut out_tau)
+                    .expect("gravity with a load");
+                black_box(&out_tau);
+            }
+        });
+        g.finish();
+
+        let mut g = c.benchmark_group("panda_stiffness");
+        g.throughput(Throughput::Elements(BATCH as u64));
+        timed(&mut g, "generated", round, || {
+            for x in black_box(&inputs) {
+                black_box(Panda.gravity_stiffness(&x.q));
+            }
+        });
+        timed(&mut g, "reference_fd", round, || {
+            for q in black_box(&reference_q) {
+                black_box(reference.gravity_stiffness_fd(q));
+            }
+        });
+        g.finish();
+
+        let mut g = c.benchmark_group("panda_evaluate");
+        g.throughput(Throughput::Elements(BATCH as u64));
+        timed(&mut g, "evaluate", round, || {
+            for x in black_box(&inputs) {
+                black_box(PandaOnPlane.evaluate(&x.q, &x.wrenches, &x.lambda));
+            }
+        });
+        timed(&mut g, "pieces_inlined", round, || {
+            for x in black_box(&inputs) {
+                black_box(evaluate_by_pieces(&PandaOnPlane, tcp, x));
+            }
+        });
+        timed(&mut g, "pieces_separate", round, || {
+            for x in black_box(&inputs) {
+                black_box(pieces_separately(&PandaOnPlane, tcp, x));
+            }
+        });
+        g.finish();
+    }
+    c.final_summary();
+
+    let mut s = Summary::new();
+    let rows = [
+        (
+            "panda_gravity",
+            "g(q) nomimic: generated / dynibo",
+            "generated_nomimic",
+            "dynibo",
+            "<= 0.167 (6x faster)",
+        ),
+        (
+            "panda_gravity",
+            "g(q): generated / statics-reference",
+            "generated",
+            "reference",
+            "-",
+        ),
+        (
+            "panda_gravity",
+            "g(q): generated / trig floor (6 sin_cos)",
+            "generated",
+            "trig_floor",
+            "-> 1",
+        ),
+        (
+            "panda_gravity",
+            "g(q) nomimic: generated / trig floor",
+            "generated_nomimic",
+            "trig_floor",
+            "-> 1",
+        ),
+        (
+            "panda_gravity",
+            "g(q): mimic file / nomimic file (generated)",
+            "generated",
+            "generated_nomimic",
+            "-",
+        ),
+        (
+            "panda_jacobian",
+            "J flange nomimic: generated / dynibo",
+            "generated_nomimic",
+            "dynibo",
+            "<= 0.25 (4x faster)",
+        ),
+        (
+            "panda_jacobian",
+            "J flange: generated / statics-reference",
+            "generated",
+            "reference",
+            "-",
+        ),
+        (
+            "panda_actuator",
+            "tau_a 1 wrench nomimic: generated / dynibo",
+            "generated_nomimic",
+            "dynibo",
+            "-",
+        ),
+        (
+            "panda_stiffness",
+            "dg/dq: generated / reference FD",
+            "generated",
+            "reference_fd",
+            "-",
+        ),
+        (
+            "panda_evaluate",
+            "evaluate / pieces inlined",
+            "evaluate",
+            "pieces_inlined",
+            "< 1",
+        ),
+        (
+            "panda_evaluate",
+            "evaluate / pieces not inlined",
+            "evaluate",
+            "pieces_separate",
+            "< 1",
+        ),
+    ];
+    for (group, what, side, baseline, target) in rows {
+        s.compare(
+            &session,
+            &Comparison {
+                group,
+                what,
+                side,
+                baseline,
+                target,
+            },
+        );
+    }
+    for (group, side) in [
+        ("panda_actuator", "generated"),
+        ("panda_stiffness", "generated"),
+        ("panda_jacobian", "dynibo"),
+    ] {
+        if let Some(t) = session.median_ns(group, side) {
+            s.note(&format!("{group}/{side}: {t:.2} ns per call"));
+        }
+    }
+    // Operation counts of the generated functions (OPERATION_COUNTS), for the table.
+    let pieces = [
+        "potential",
+        "gravity_torque",
+        "constraints",
+        "constraint_jacobian",
+        "frame_jacobian(panda_hand_tcp)",
+        "actuator_torque",
+    ];
+    let count = |table: &[(&str, constrained_statics::OperationCount)], name: &str| {
+        table
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, o)| *o)
+            .unwrap_or_default()
+    };
+    for (robot, table) in [
+        ("Panda", &Panda::OPERATION_COUNTS[..]),
+        ("PandaNoMimic", &PandaNoMimic::OPERATION_COUNTS[..]),
+        ("PandaOnPlane", &PandaOnPlane::OPERATION_COUNTS[..]),
+    ] {
+        for name in [
+            "gravity_torque",
+            "frame_jacobian(panda_link8)",
+            "actuator_torque",
+            "gravity_stiffness",
+            "evaluate",
+        ] {
+            let o = count(table, name);
+            s.note(&format!(
+                "{robot}::{name}: {} arithmetic ({} add, {} mul, {} neg, {} div), {} sin_cos, {} sin/cos",
+                o.arithmetic(),
+                o.adds,
+                o.muls,
+                o.negs,
+                o.divs,
+                o.sin_cos,
+                o.trig
+            ));
+        }
+    }
+    let separate: u32 = pieces
+        .iter()
+        .map(|p| count(&PandaOnPlane::OPERATION_COUNTS, p).arithmetic())
+        .sum();
+    let trig: u32 = pieces
+        .iter()
+        .map(|p| count(&PandaOnPlane::OPERATION_COUNTS, p).sin_cos)
+        .sum();
+    s.note(&format!(
+        "PandaOnPlane pieces of evaluate one by one: {separate} arithmetic, {trig} sin_cos in total"
+    ));
+    s.finish("panda");
+}

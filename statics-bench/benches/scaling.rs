@@ -1,0 +1,422 @@
+//! Scaling with the number of joints: serial chains of 2, 4, 8, 16, 32 and 48 revolute joints
+//! with random axes and origins (`robots/chain_N.urdf`, written by `gen_chains.py`). For each:
+//! the operation counts of `gravity_torque` and of the last link's `frame_jacobian` (from
+//! `OPERATION_COUNTS`), and the time of one `g(q)` and one 6×n Jacobian of the last link,
+//! generated vs dynibo vs statics-reference. Writes `results/scaling.csv` (`plot_scaling.py`
+//! draws it).
+//!
+//! The generated side covers n ≤ 16 by default. With `--features large-chains` it adds the 32-
+//! and 48-joint chains, `g(q)` only: compiling their derive output takes ~4 GB and ~16 GB of
+//! memory, and their `frame_jacobian` (one function holding the Jacobians of all n + 1 links)
+//! did not compile in 17 GB at n = 32 (see docs/performance.md). dynibo and the reference are
+//! measured at every n.
+//!
+//! `cargo bench -p statics-bench --bench scaling [--features large-chains]`
+//! (rounds: `STATICS_BENCH_ROUNDS`, default 1).
+
+mod support;
+
+use constrained_statics::nalgebra::{SMatrix, SVector};
+use constrained_statics::{ConstrainedStatics, FrameId, OperationCount};
+use criterion::{BenchmarkId, Criterion, Throughput};
+use statics_bench::report::{round_id, rounds, write_results, Session, BATCH};
+use statics_reference::{RefRobot, SplitMix64};
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::time::Duration;
+
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "robots/chain_2.urdf")]
+struct Chain2;
+
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "robots/chain_4.urdf")]
+struct Chain4;
+
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "robots/chain_8.urdf")]
+struct Chain8;
+
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "robots/chain_16.urdf")]
+struct Chain16;
+
+#[cfg(feature = "large-chains")]
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "robots/chain_32.urdf")]
+struct Chain32;
+
+#[cfg(feature = "large-chains")]
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "robots/chain_48.urdf")]
+struct Chain48;
+
+const SIZES: [usize; 6] = [2, 4, 8, 16, 32, 48];
+
+fn chain_path(n: usize) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("robots")
+        .join(format!("chain_{n}.urdf"))
+}
+
+fn group(n: usize) -> String {
+    format!("scaling_n{n:02}")
+}
+
+fn ops(table: &[(&str, OperationCount)], name: &str) -> Option<OperationCount> {
+    table.iter().find(|(n, _)| *n == name).map(|(_, o)| *o)
+}
+
+/// The random configurations of chain `n` (the same for every side).
+fn configurations(reference: &RefRobot, n: usize) -> Vec<Vec<f64>> {
+    let mut rng = SplitMix64::new(n as u64);
+    (0..BATCH)
+        .map(|_| reference.random_configuration(&mut rng))
+        .collect()
+}
+
+fn reference(n: usize) -> RefRobot {
+    let text = std::fs::read_to_string(chain_path(n)).expect("chain file");
+    RefRobot::from_urdf(&text).expect("reference reads the chain")
+}
+
+/// dynibo and the reference on chain `n`: g and the last link's Jacobian.
+fn bench_numeric(c: &mut Criterion, session: &Session, n: usize) {
+    let last = format!("link_{n}");
+    let mut reference = reference(n);
+    let qs = configurations(&reference, n);
+    let names: Vec<String> = (1..=n).map(|i| format!("joint_{i}")).collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let mut d = support::Dynibo::load(&chain_path(n), &names);
+    let d_last = d.link(&last);
+    let dq: Vec<Vec<f64>> = qs.iter().map(|q| d.q(q)).collect();
+    {
+        // dynibo agrees with the reference (at dynibo's gravity, 9.80665).
+        reference.set_gravity(constrained_statics::nalgebra::Vector3::new(
+            0.0, 0.0, -9.80665,
+        ));
+        let mut tau = vec![0.0; n];
+        let mut jac = vec![0.0; 6 * n];
+        let mut worst = 0.0_f64;
+        for (q, y) in qs.iter().zip(&dq) {
+            d.robot.gravity(y, &[], &mut tau).expect("dynibo gravity");
+            let g = reference.gravity_torque(q);
+            d.robot
+                .jacobian(y, d_last, &mut jac)
+                .expect("dynibo jacobian");
+            let j = reference.frame_jacobian(&last, q).expect("last link");
+            for (i, &k) in d.order.iter().enumerate() {
+                worst = worst.max((g[k] - tau[i]).abs());
+                for r in 0..3 {
+                    worst = worst
+                        .max((j[(r, k)] - jac[6 * i + 3 + r]).abs())
+                        .max((j[(3 + r, k)] - jac[6 * i + r]).abs());
+                }
+            }
+        }
+        assert!(worst < 1e-9, "chain_{n}: dynibo vs reference {worst}");
+        reference.set_gravity(constrained_statics::nalgebra::Vector3::new(0.0, 0.0, -9.81));
+    }
+    let mut tau = vec![0.0; n];
+    let mut jac = vec![0.0; 6 * n];
+    for r in 0..session.rounds() {
+        let round = round_id(r);
+        let mut g = c.benchmark_group(group(n));
+        g.throughput(Throughput::Elements(BATCH as u64));
+        g.bench_function(BenchmarkId::new("dynibo_g", &round), |b| {
+            b.iter(|| {
+                for q in black_box(&dq) {
+                    d.robot.gravity(q, &[], &mut tau).expect("gravity");
+                    black_box(&tau);
+                }
+            })
+        });
+        g.bench_function(BenchmarkId::new("dynibo_jac", &round), |b| {
+            b.iter(|| {
+                for q in black_box(&dq) {
+                    d.robot.jacobian(q, d_last, &mut jac).expect("jacobian");
+                    black_box(&jac);
+                }
+            })
+        });
+        g.bench_function(BenchmarkId::new("reference_g", &round), |b| {
+            b.iter(|| {
+                for q in black_box(&qs) {
+                    black_box(reference.gravity_torque(q));
+                }
+            })
+        });
+        g.bench_function(BenchmarkId::new("reference_jac", &round), |b| {
+            b.iter(|| {
+                for q in black_box(&qs) {
+                    black_box(reference.frame_jacobian(&last, q).expect("last link"));
+                }
+            })
+        });
+        g.finish();
+    }
+}
+
+/// No Jacobian (for the chains whose `frame_jacobian` is too large to compile).
+#[cfg(feature = "large-chains")]
+type NoJacobian<const N: usize, R> = fn(&R, FrameId<R>, &SVector<f64, N>) -> SMatrix<f64, 6, N>;
+
+/// The generated g of chain `N` and, when `jacobian` is given, the last link's Jacobian
+/// (checked against the reference first). Returns the operation counts.
+fn bench_generated<R, J, const N: usize>(
+    c: &mut Criterion,
+    session: &Session,
+    robot: &R,
+    op_table: &[(&str, OperationCount)],
+    jacobian: Option<J>,
+) -> Counts
+where
+    R: ConstrainedStatics<N, 0, 0>,
+    J: Fn(&R, FrameId<R>, &SVector<f64, N>) -> SMatrix<f64, 6, N> + Copy,
+{
+    let last = format!("link_{N}");
+    let reference = reference(N);
+    let qs = configurations(&reference, N);
+    let qv: Vec<SVector<f64, N>> = qs.iter().map(|q| SVector::from_column_slice(q)).collect();
+    let f = R::frame(&last).expect("last link");
+    let mut worst = 0.0_f64;
+    for (q, v) in qs.iter().zip(&qv) {
+        let g = reference.gravity_torque(q);
+        for k in 0..N {
+            worst = worst.max((robot.gravity_torque(v)[k] - g[k]).abs());
+        }
+        if let Some(jac) = jacobian {
+            let j = reference.frame_jacobian(&last, q).expect("last link");
+            for (a, b) in jac(robot, f, v).iter().zip(j.iter()) {
+                worst = worst.max((a - b).abs());
+            }
+        }
+    }
+    assert!(worst < 1e-9, "chain_{N}: generated vs reference {worst}");
+    for r in 0..session.rounds() {
+        let round = round_id(r);
+        let mut g = c.benchmark_group(group(N));
+        g.throughput(Throughput::Elements(BATCH as u64));
+        g.bench_function(BenchmarkId::new("generated_g", &round), |b| {
+            b.iter(|| {
+                for q in black_box(&qv) {
+                    black_box(robot.gravity_torque(q));
+                }
+            })
+        });
+        if let Some(jac) = jacobian {
+            g.bench_function(BenchmarkId::new("generated_jac", &round), |b| {
+                b.iter(|| {
+                    for q in black_box(&qv) {
+                        black_box(jac(robot, f, q));
+                    }
+                })
+            });
+        }
+        g.finish();
+    }
+    let all_jacobians = op_table
+        .iter()
+        .filter(|(name, _)| name.starts_with("frame_jacobian("))
+        .map(|(_, o)| o.arithmetic())
+        .sum();
+    Counts {
+        n: N,
+        g: ops(op_table, "gravity_torque"),
+        jac: ops(op_table, &format!("frame_jacobian({last})")),
+        all_jacobians,
+        stiffness: ops(op_table, "gravity_stiffness").map(|o| o.arithmetic()),
+    }
+}
+
+/// Operation counts of one derived chain.
+struct Counts {
+    n: usize,
+    g: Option<OperationCount>,
+    jac: Option<OperationCount>,
+    /// Summed over the `frame_jacobian` of every frame (one function holds them all).
+    all_jacobians: u32,
+    stiffness: Option<u32>,
+}
+
+/// Least-squares slope of `ln y` against `ln n` over the points with `n >= from`.
+fn exponent(points: &[(usize, f64)], from: usize) -> Option<f64> {
+    let p: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|(n, y)| *n >= from && y.is_finite() && *y > 0.0)
+        .map(|&(n, y)| ((n as f64).ln(), y.ln()))
+        .collect();
+    if p.len() < 2 {
+        return None;
+    }
+    let k = p.len() as f64;
+    let mx = p.iter().map(|a| a.0).sum::<f64>() / k;
+    let my = p.iter().map(|a| a.1).sum::<f64>() / k;
+    let sxy: f64 = p.iter().map(|a| (a.0 - mx) * (a.1 - my)).sum();
+    let sxx: f64 = p.iter().map(|a| (a.0 - mx).powi(2)).sum();
+    Some(sxy / sxx)
+}
+
+fn main() {
+    let session = Session::new(rounds(1));
+    let mut c = Criterion::default()
+        .output_directory(session.criterion_dir())
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1))
+        .sample_size(40)
+        .without_plots()
+        .configure_from_args();
+
+    // Extended under the `large-chains` feature.
+    #[allow(clippy::useless_vec, unused_mut)]
+    let mut counts = vec![
+        bench_generated(
+            &mut c,
+            &session,
+            &Chain2,
+            &Chain2::OPERATION_COUNTS,
+            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
+        ),
+        bench_generated(
+            &mut c,
+            &session,
+            &Chain4,
+            &Chain4::OPERATION_COUNTS,
+            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
+        ),
+        bench_generated(
+            &mut c,
+            &session,
+            &Chain8,
+            &Chain8::OPERATION_COUNTS,
+            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
+        ),
+        bench_generated(
+            &mut c,
+            &session,
+            &Chain16,
+            &Chain16::OPERATION_COUNTS,
+            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
+        ),
+    ];
+    #[cfg(feature = "large-chains")]
+    {
+        counts.push(bench_generated(
+            &mut c,
+            &session,
+            &Chain32,
+            &Chain32::OPERATION_COUNTS,
+            None::<NoJacobian<32, Chain32>>,
+        ));
+        counts.push(bench_generated(
+            &mut c,
+            &session,
+            &Chain48,
+            &Chain48::OPERATION_COUNTS,
+            None::<NoJacobian<48, Chain48>>,
+        ));
+    }
+    for n in SIZES {
+        bench_numeric(&mut c, &session, n);
+    }
+    c.final_summary();
+
+    let sides = [
+        "generated_g",
+        "generated_jac",
+        "dynibo_g",
+        "dynibo_jac",
+        "reference_g",
+        "reference_jac",
+    ];
+    let mut csv = String::from(
+        "n,g_arith,g_sin_cos,g_trig,jac_arith,jac_sin_cos,jac_trig,all_jac_arith,stiffness_arith,generated_g_ns,generated_jac_ns,dynibo_g_ns,dynibo_jac_ns,reference_g_ns,reference_jac_ns\n",
+    );
+    let mut series: Vec<Vec<(usize, f64)>> = vec![Vec::new(); sides.len() + 2];
+    println!("\n==== scaling: operation counts and medians per call (ns) ====");
+    println!(
+        "{:>3} {:>7} {:>5} {:>7} {:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
+        "n",
+        "g ops",
+        "trig",
+        "J ops",
+        "trig",
+        "gen g",
+        "gen J",
+        "dynibo g",
+        "dynibo J",
+        "ref g",
+        "ref J"
+    );
+    counts.sort_by_key(|c| c.n);
+    for n in SIZES {
+        let t: Vec<f64> = sides
+            .iter()
+            .map(|s| session.median_ns(&group(n), s).unwrap_or(f64::NAN))
+            .collect();
+        let found = counts.iter().find(|c| c.n == n);
+        let (g, j) = found.map(|c| (c.g, c.jac)).unwrap_or((None, None));
+        let all_j = found
+            .map(|c| c.all_jacobians.to_string())
+            .unwrap_or_default();
+        let stiffness = found
+            .and_then(|c| c.stiffness)
+            .map(|s| s.to_string())
+            .unwrap_or_default();
+        let cell = |o: Option<OperationCount>, f: fn(&OperationCount) -> u32| {
+            o.map(|o| f(&o).to_string()).unwrap_or_default()
+        };
+        let _ = write!(
+            csv,
+            "{n},{},{},{},{},{},{},{all_j},{stiffness}",
+            cell(g, OperationCount::arithmetic),
+            cell(g, |o| o.sin_cos),
+            cell(g, |o| o.trig),
+            cell(j, OperationCount::arithmetic),
+            cell(j, |o| o.sin_cos),
+            cell(j, |o| o.trig)
+        );
+        for v in &t {
+            if v.is_finite() {
+                let _ = write!(csv, ",{v:.3}");
+            } else {
+                csv.push(',');
+            }
+        }
+        csv.push('\n');
+        println!(
+            "{n:>3} {:>7} {:>5} {:>7} {:>5} | {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
+            cell(g, OperationCount::arithmetic),
+            cell(g, |o| o.sin_cos + o.trig),
+            cell(j, OperationCount::arithmetic),
+            cell(j, |o| o.sin_cos + o.trig),
+            t[0],
+            t[1],
+            t[2],
+            t[3],
+            t[4],
+            t[5]
+        );
+        if let Some(g) = g {
+            series[0].push((n, g.arithmetic() as f64));
+        }
+        if let Some(j) = j {
+            series[1].push((n, j.arithmetic() as f64));
+        }
+        for (k, v) in t.iter().enumerate() {
+            series[k + 2].push((n, *v));
+        }
+    }
+    println!("\nlog-log slope (exponent of n): all n / n >= 8");
+    let labels = ["g ops", "J ops"]
+        .into_iter()
+        .chain(sides)
+        .collect::<Vec<_>>();
+    for (label, s) in labels.iter().zip(&series) {
+        let all = exponent(s, 0).unwrap_or(f64::NAN);
+        let big = exponent(s, 8).unwrap_or(f64::NAN);
+        println!("  {label:<14} {all:>5.2} / {big:>5.2}");
+    }
+    write_results("scaling.csv", &csv);
+}

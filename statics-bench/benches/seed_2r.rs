@@ -1,0 +1,87 @@
+//! The seed's 2R arm on a wall: `τ_a = g + J_eeᵀ w + J_φᵀ λ` with one wrench and one
+//! constraint, generated vs the hand-written closed form vs the seed's numeric approach
+//! (central differences of the potential, explicit Jacobians), on the same random inputs.
+//!
+//! `cargo bench -p statics-bench --bench seed_2r` (rounds: `STATICS_BENCH_ROUNDS`, default 7).
+
+use criterion::{BenchmarkId, Criterion, Throughput};
+use statics_bench::planar::{agreement, hand_written, planar_inputs, seed_numeric, SEED_ARM};
+use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
+use std::hint::black_box;
+use std::time::Duration;
+
+const GROUP: &str = "seed_2r";
+
+fn main() {
+    let session = Session::new(rounds(7));
+    let mut c = Criterion::default()
+        .output_directory(session.criterion_dir())
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1))
+        .sample_size(40)
+        .without_plots()
+        .configure_from_args();
+
+    let inputs = planar_inputs(BATCH, 2024);
+    let (hand, fd) = agreement(&inputs);
+    assert!(hand < 1e-12, "generated vs hand-written: {hand}");
+    assert!(fd < 1e-6, "generated vs finite differences: {fd}");
+    println!("max |Δτ| over the inputs: hand-written {hand:.1e}, finite differences {fd:.1e}");
+
+    for r in 0..session.rounds() {
+        let round = round_id(r);
+        let mut g = c.benchmark_group(GROUP);
+        g.throughput(Throughput::Elements(BATCH as u64));
+        g.bench_function(BenchmarkId::new("generated", &round), |b| {
+            b.iter(|| {
+                for x in black_box(&inputs) {
+                    black_box(SEED_ARM.actuator_torque(&x.q, &x.wrenches, &x.lambda));
+                }
+            })
+        });
+        g.bench_function(BenchmarkId::new("hand_written", &round), |b| {
+            b.iter(|| {
+                for x in black_box(&inputs) {
+                    black_box(hand_written(&SEED_ARM, &x.q, &x.wrenches[0], x.lambda[0]));
+                }
+            })
+        });
+        g.bench_function(BenchmarkId::new("seed_numeric", &round), |b| {
+            b.iter(|| {
+                for x in black_box(&inputs) {
+                    black_box(seed_numeric::actuator_torque(
+                        &SEED_ARM,
+                        &x.q,
+                        &x.wrenches[0],
+                        x.lambda[0],
+                    ));
+                }
+            })
+        });
+        g.finish();
+    }
+    c.final_summary();
+
+    let mut summary = Summary::new();
+    summary.compare(
+        &session,
+        &Comparison {
+            group: GROUP,
+            what: "2R tau_a: generated / hand-written",
+            side: "generated",
+            baseline: "hand_written",
+            target: "<= 1.05",
+        },
+    );
+    summary.compare(
+        &session,
+        &Comparison {
+            group: GROUP,
+            what: "2R tau_a: generated / seed numeric (FD)",
+            side: "generated",
+            baseline: "seed_numeric",
+            target: "<= 0.333 (3x faster)",
+        },
+    );
+    summary.finish(GROUP);
+}

@@ -1,0 +1,136 @@
+#!/usr/bin/env python3
+"""Checks the machine code of the generated functions for panicking branches.
+
+examples/callgrind_probe.rs wraps each generated function in a `#[no_mangle]
+#[inline(never)] probe_<case>` (the generated function is inlined into it; the frame
+functions take the frame as a run-time argument, so every arm of their `match` is there).
+This script disassembles the release build with objdump and lists every function each
+generated probe calls or jumps to outside itself, directly or through the GOT. It fails if any
+is not in ALLOWED (the libm functions the generated code uses), in particular if any
+`core::panicking::*`, `*_failed`, bounds-check or `abort` symbol is reachable.
+
+    python3 statics-bench/check_no_panic.py
+"""
+
+import os
+import re
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.join(HERE, "..")
+ALLOWED = {"sincos", "sin", "cos", "sqrt", "pow", "powi"}
+
+
+def target_dir():
+    return os.environ.get("CARGO_TARGET_DIR") or os.path.join(ROOT, "target")
+
+
+def base(symbol):
+    """`sincos@GLIBC_2.2.5` -> `sincos`, `foo+0x12` -> `foo`."""
+    return symbol.split("@")[0].split("+")[0]
+
+
+def jump_table_stays_inside(binary, body, jump_line):
+    """Whether `jmp *%reg` is LLVM's switch lowering (`lea table(%rip),%r1; movslq
+    (%r1,%idx,4),%r2; add %r1,%r2; jmp *%r2`, bounded by a `cmp $K` / `ja` before it) and
+    every one of its K + 1 table entries targets an address inside the function."""
+    lines = body.splitlines()
+    i = lines.index(jump_line)
+    window = "\n".join(lines[max(0, i - 3):i + 1])
+    m = re.search(r"lea\s+\S+\(%rip\),(%\w+)\s+# ([0-9a-f]+).*\n.*movslq\s+\(\1,%\w+,4\),(%\w+)"
+                  r"\n.*add\s+\1,\3\n.*jmp\s+\*\3", window)
+    if not m:
+        return False
+    table = int(m[2], 16)
+    bound = None
+    for l in reversed(lines[:i]):
+        c = re.search(r"\bcmp[wlq]?\s+\$0x([0-9a-f]+),", l)
+        if c:
+            bound = int(c[1], 16)
+            break
+    if bound is None:
+        return False
+    addresses = [int(a, 16) for a in re.findall(r"^\s+([0-9a-f]+):", body, re.M)]
+    lo, hi = min(addresses), max(addresses)
+    dump = subprocess.run(
+        ["objdump", "-s", f"--start-address={table:#x}",
+         f"--stop-address={table + 4 * (bound + 1):#x}", binary],
+        capture_output=True, text=True, check=True,
+    ).stdout
+    data = bytearray()
+    for l in dump.splitlines():
+        f = re.match(r"\s*([0-9a-f]+) ((?:[0-9a-f]{2,8} ?){1,4})", l)
+        if f and int(f[1], 16) >= table - 16:
+            data += bytes.fromhex(f[2].replace(" ", ""))
+    entries = [int.from_bytes(data[k:k + 4], "little", signed=True)
+               for k in range(0, 4 * (bound + 1), 4)]
+    return len(entries) == bound + 1 and all(lo <= table + e <= hi for e in entries)
+
+
+def main():
+    subprocess.run(
+        ["cargo", "build", "--release", "-p", "statics-bench", "--example", "callgrind_probe"],
+        cwd=ROOT, check=True,
+    )
+    probe = os.path.join(target_dir(), "release", "examples", "callgrind_probe")
+    listing = subprocess.run([probe], capture_output=True, text=True, check=True).stdout
+    generated = [l.split()[0] for l in listing.splitlines()[1:] if l.endswith(" true")]
+    asm = subprocess.run(
+        ["objdump", "-d", "-C", "--no-show-raw-insn", probe],
+        capture_output=True, text=True, check=True,
+    ).stdout
+    functions = {}
+    for block in asm.split("\n\n"):
+        m = re.search(r"^[0-9a-f]+ <([^>]+)>:", block, re.M)
+        if m:
+            functions[m[1]] = block
+    failures = 0
+    for case in generated:
+        name = f"probe_{case}"
+        body = functions.get(name)
+        if body is None:
+            print(f"{name}: not found in the binary")
+            failures += 1
+            continue
+        callees, indirect_unresolved, tables = set(), 0, 0
+        registers = {}
+        for line in body.splitlines():
+            # A GOT load: mov 0x...(%rip),%reg   # addr <symbol>
+            m = re.search(r"mov\s+\S+\(%rip\),(%\w+)\s+# [0-9a-f]+ <([^>]+)>", line)
+            if m:
+                registers[m[1]] = base(m[2])
+            m = re.search(r"\b(call|jmp)\s+([0-9a-f]+) <([^>]+)>", line)
+            if m and base(m[3]) != name:
+                callees.add(base(m[3]))
+            m = re.search(r"\bcall\s+\*\S*\(%rip\)\s+# [0-9a-f]+ <([^>]+)>", line)
+            if m:
+                callees.add(base(m[1]))
+            m = re.search(r"\b(call|jmp)\s+\*(%\w+)$", line.strip())
+            if m:
+                if m[2] in registers:
+                    callees.add(registers[m[2]])
+                elif m[1] == "jmp" and jump_table_stays_inside(probe, body, line):
+                    tables += 1
+                else:
+                    indirect_unresolved += 1
+        instructions = sum(1 for l in body.splitlines() if re.match(r"\s+[0-9a-f]+:\t", l))
+        branches = sum(1 for l in body.splitlines() if re.search(r"\tj(?!mp)[a-z]+\s", l))
+        bad = sorted(c for c in callees if c not in ALLOWED)
+        verdict = "ok" if not bad and not indirect_unresolved else "FAIL"
+        if verdict != "ok":
+            failures += 1
+        print(
+            f"{name:<30} {verdict}: {instructions} instructions, {branches} conditional "
+            f"branches, calls {sorted(callees) or '-'}"
+            + (f", {tables} jump table(s) within the function (the match on the frame)" if tables else "")
+            + (f", unresolved indirect calls {indirect_unresolved}" if indirect_unresolved else "")
+            + (f", NOT ALLOWED {bad}" if bad else "")
+        )
+    if failures:
+        sys.exit(f"{failures} generated function(s) can reach something other than libm")
+    print("no generated function calls anything but libm: no panicking branch")
+
+
+if __name__ == "__main__":
+    main()

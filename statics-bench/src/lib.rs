@@ -1,0 +1,13 @@
+//! Benchmarks of constrained-statics (`cargo bench -p statics-bench`); see
+//! `docs/performance.md` for the results and how to reproduce them.
+//!
+//! This library holds what the benchmarks, the callgrind probe and the zero-allocation test
+//! share: the robots (derived once here), the competing hand-written and numeric
+//! implementations, the random inputs, and the reporting of criterion's medians as ratios.
+//!
+//! The derive's expansion time is measured on a crate of its own, `expansion/`, that holds one
+//! derive per feature and nothing else (`expansion_time.py`).
+
+pub mod panda;
+pub mod planar;
+pub mod report;
