@@ -65,8 +65,12 @@ pub struct Kinematics {
     frame_pose: Vec<(M3, V3)>,
     /// For each link, the joints from the root down to it.
     ancestors: Vec<Vec<usize>>,
-    /// World axis and origin of each joint (after its own motion).
+    /// World axis of each joint (after its own motion).
     joint_axis: Vec<V3>,
+    /// World vector from the parent link's origin to the child link's origin, per joint.
+    joint_segment: Vec<V3>,
+    /// World vector from its link's origin to each declared frame's origin.
+    frame_offset: Vec<V3>,
     /// World centre of mass of each link.
     pub com: Vec<V3>,
 }
@@ -291,6 +295,7 @@ impl Kinematics {
         let mut link_pose = vec![root; n_links];
         let mut ancestors: Vec<Vec<usize>> = vec![Vec::new(); n_links];
         let mut joint_axis = vec![[Graph::ZERO; 3]; model.joints.len()];
+        let mut joint_segment = vec![[Graph::ZERO; 3]; model.joints.len()];
         for (ji, j) in model.joints.iter().enumerate() {
             let parent = link_pose[j.parent];
             let t = j.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
@@ -346,6 +351,7 @@ impl Kinematics {
                     let axis = j.axis.map(|a| g.constant(a));
                     let along = pose.rotate(g, &axis);
                     let shift = along.map(|a| g.mul(a, d));
+                    joint_segment[ji] = add3(g, &offset, &shift);
                     Pose {
                         position: add3(g, &origin, &shift),
                         ..pose
@@ -367,9 +373,18 @@ impl Kinematics {
                     }
                 }
             };
-            if j.kind != JointKind::Fixed {
-                let axis = j.axis.map(|a| g.constant(a));
-                joint_axis[ji] = child.rotate(g, &axis);
+            if j.kind != JointKind::Prismatic {
+                joint_segment[ji] = offset;
+            }
+            let axis = j.axis.map(|a| g.constant(a));
+            match (j.kind, child.pending) {
+                (JointKind::Fixed, _) => {}
+                // A rotation about the joint's own axis leaves that axis alone: the world axis
+                // is the fixed part applied to it, exactly.
+                (JointKind::Revolute, Some((pending_axis, _))) if pending_axis == j.axis => {
+                    joint_axis[ji] = mat_vec(g, &child.fixed, &axis);
+                }
+                _ => joint_axis[ji] = child.rotate(g, &axis),
             }
             link_pose[j.child] = child;
             let mut chain = ancestors[j.parent].clone();
@@ -387,10 +402,12 @@ impl Kinematics {
             })
             .collect();
         let mut frame_pose = Vec::new();
+        let mut frame_offset = Vec::new();
         for f in &model.frames {
             let pose = link_pose[f.link];
             let t = f.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
             let off = pose.rotate(g, &t);
+            frame_offset.push(off);
             let position = add3(g, &pose.position, &off);
             let r_o = rpy_rotation(g, vars, &f.rpy);
             let rl = pose.rotation(g);
@@ -401,6 +418,8 @@ impl Kinematics {
             frame_pose,
             ancestors,
             joint_axis,
+            joint_segment,
+            frame_offset,
             com,
         }
     }
@@ -438,5 +457,18 @@ impl Kinematics {
     /// World axis of joint `j`.
     pub fn joint_axis(&self, j: usize) -> V3 {
         self.joint_axis[j]
+    }
+
+    /// World vector from the origin of joint `j`'s parent link to its child link's origin.
+    pub fn joint_segment(&self, j: usize) -> V3 {
+        self.joint_segment[j]
+    }
+
+    /// World vector from the origin of frame `f`'s link to the frame's origin (zero for a link).
+    pub fn frame_offset(&self, f: usize) -> V3 {
+        match f.checked_sub(self.link_pose.len()) {
+            Some(i) => self.frame_offset[i],
+            None => [Graph::ZERO; 3],
+        }
     }
 }

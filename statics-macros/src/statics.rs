@@ -2,7 +2,7 @@
 //! stiffness, frame poses and Jacobians, constraints, their Jacobian and curvature, wrench
 //! torques and the actuator torque.
 
-use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
+use crate::kinematics::{add3, lower, Env, Kinematics, Vars, M3, V3};
 use crate::model::{ConstraintKind, JointKind, Model};
 use crate::sym::{gradient, hessian, substitute, Graph, Id};
 use std::collections::BTreeMap;
@@ -42,8 +42,12 @@ fn dot(g: &mut Graph, a: &V3, b: &V3) -> Id {
     acc
 }
 
-/// The frame Jacobian: linear rows by differentiating the origin, angular rows from the world
-/// axes of the revolute joints between the root and the frame.
+/// The geometric frame Jacobian, column by column from the joints between the root and the
+/// frame: a revolute joint with world axis `z` through `o` contributes `z × (p − o)` (linear) and
+/// `z` (angular), a prismatic joint `z` (linear), each scaled by the joint's multiplier of its
+/// coordinate. The lever arms `p − o` are accumulated from the frame back to the root out of
+/// the per-joint segments, so the axes and segments that the pose already computes are shared
+/// (cheaper than differentiating the position, which expands the same products again).
 pub fn frame_jacobian(
     g: &mut Graph,
     vars: &Vars,
@@ -52,26 +56,44 @@ pub fn frame_jacobian(
     f: usize,
 ) -> Vec<Vec<Id>> {
     let n = vars.coords;
-    let coords = vars.coord_vars();
     let mut jac = vec![vec![Graph::ZERO; n]; 6];
-    let p = kin.position(f);
-    for k in 0..3 {
-        jac[k] = gradient(g, p[k], &coords);
-    }
-    for &j in kin.ancestors(kin.link_of(model, f)) {
+    // p − (origin of the frame's link), then of each joint's child link on the way down.
+    let mut lever = kin.frame_offset(f);
+    for &j in kin.ancestors(kin.link_of(model, f)).iter().rev() {
         let joint = &model.joints[j];
-        if joint.kind != JointKind::Revolute {
-            continue;
+        if let Some(m) = &joint.motion {
+            let axis = kin.joint_axis(j);
+            let k = g.constant(m.multiplier);
+            let (linear, angular) = match joint.kind {
+                JointKind::Revolute => (cross(g, &axis, &lever), Some(axis)),
+                JointKind::Prismatic => (axis, None),
+                JointKind::Fixed => ([Graph::ZERO; 3], None),
+            };
+            for r in 0..3 {
+                let t = g.mul(k, linear[r]);
+                jac[r][m.coord] = g.add(jac[r][m.coord], t);
+                if let Some(a) = angular {
+                    let t = g.mul(k, a[r]);
+                    jac[3 + r][m.coord] = g.add(jac[3 + r][m.coord], t);
+                }
+            }
         }
-        let Some(m) = &joint.motion else { continue };
-        let axis = kin.joint_axis(j);
-        let k = g.constant(m.multiplier);
-        for r in 0..3 {
-            let t = g.mul(k, axis[r]);
-            jac[3 + r][m.coord] = g.add(jac[3 + r][m.coord], t);
-        }
+        let segment = kin.joint_segment(j);
+        lever = add3(g, &lever, &segment);
     }
     jac
+}
+
+/// `a × b`.
+fn cross(g: &mut Graph, a: &V3, b: &V3) -> V3 {
+    let mut out = [Graph::ZERO; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let x = g.mul(a[j], b[k]);
+        let y = g.mul(a[k], b[j]);
+        *o = g.sub(x, y);
+    }
+    out
 }
 
 /// Builds every quantity for `model`.
@@ -117,11 +139,11 @@ pub fn build(model: &Model) -> Symbolic {
         })
         .collect();
 
-    let (constraints, contact_normals) = constraint_rows(&mut g, &vars, model, &frames);
-    let constraint_jacobian: Vec<Vec<Id>> = constraints
-        .iter()
-        .map(|&c| gradient(&mut g, c, &coords))
-        .collect();
+    let ConstraintRows {
+        values: constraints,
+        normals: contact_normals,
+        jacobian: constraint_jacobian,
+    } = constraint_rows(&mut g, &vars, model, &frames);
     // Σ λᵢ φᵢ, whose Hessian is the curvature term of the equilibrium Jacobian.
     let mut weighted = Graph::ZERO;
     for (i, &c) in constraints.iter().enumerate() {
@@ -175,16 +197,53 @@ pub fn build(model: &Model) -> Symbolic {
     }
 }
 
-/// `φ` and the contact normal of every constraint row.
+/// The constraint rows: `φ`, the contact normals and `J_φ`.
+struct ConstraintRows {
+    values: Vec<Id>,
+    normals: Vec<V3>,
+    jacobian: Vec<Vec<Id>>,
+}
+
+/// Placeholder variables for the pose entries of every frame (12 per frame: position, then
+/// the rotation row by row), numbered after everything else.
+struct PosePlaceholders {
+    first: u32,
+}
+
+impl PosePlaceholders {
+    fn position(&self, f: usize, k: usize) -> u32 {
+        self.first + (12 * f + k) as u32
+    }
+    fn rotation(&self, f: usize, i: usize, j: usize) -> u32 {
+        self.first + (12 * f + 3 + 3 * i + j) as u32
+    }
+}
+
+/// `φ`, the contact normal and `J_φ` of every constraint row.
+///
+/// Each row is first built over placeholder variables standing for the frame poses it reads;
+/// `J_φ` is then the chain rule `∂φ/∂q + Σ ∂φ/∂p · J_p + Σ ∂φ/∂R · ∂R/∂q`, with the frames'
+/// geometric Jacobians (`∂R[:, m]/∂q_c = ω_c × R[:, m]`). This shares the lever arms and axes
+/// with the frame Jacobians instead of differentiating the poses again.
 fn constraint_rows(
     g: &mut Graph,
     vars: &Vars,
     model: &Model,
     frames: &[FrameSym],
-) -> (Vec<Id>, Vec<V3>) {
-    let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
+) -> ConstraintRows {
+    let surface_first = vars.count() as u32;
+    let holders = PosePlaceholders {
+        first: surface_first + 3,
+    };
+    let placeholder_poses: Vec<(V3, M3)> = (0..frames.len())
+        .map(|f| {
+            let p = [0, 1, 2].map(|k| g.var(holders.position(f, k)));
+            let r = [0, 1, 2].map(|i| [0, 1, 2].map(|j| g.var(holders.rotation(f, i, j))));
+            (p, r)
+        })
+        .collect();
     let env = Env {
-        frames: &poses,
+        frames: &placeholder_poses,
         point: [Graph::ZERO; 3],
     };
     let mut rows = Vec::new();
@@ -201,12 +260,11 @@ fn constraint_rows(
             }
             ConstraintKind::Surface { frame, psi } => {
                 // ψ over placeholder point variables, its gradient there, then the point
-                // substituted by the frame origin: φ = −ψ/|∇ψ|, n̂ = ∇ψ/|∇ψ|.
-                let first = vars.count() as u32;
-                let placeholders = [first, first + 1, first + 2];
+                // replaced by the frame's origin: φ = −ψ/|∇ψ|, n̂ = ∇ψ/|∇ψ|.
+                let placeholders = [surface_first, surface_first + 1, surface_first + 2];
                 let point = placeholders.map(|v| g.var(v));
                 let local = Env {
-                    frames: &poses,
+                    frames: &placeholder_poses,
                     point,
                 };
                 let psi = lower(g, vars, psi, &local);
@@ -220,13 +278,73 @@ fn constraint_rows(
                 let ratio = g.div(psi, length);
                 let phi = g.neg(ratio);
                 let n: Vec<Id> = grad.iter().map(|&d| g.div(d, length)).collect();
-                let map: BTreeMap<u32, Id> =
-                    placeholders.iter().copied().zip(poses[*frame].0).collect();
+                let map: BTreeMap<u32, Id> = placeholders
+                    .iter()
+                    .copied()
+                    .zip(placeholder_poses[*frame].0)
+                    .collect();
                 let out = substitute(g, &[phi, n[0], n[1], n[2]], &map);
                 rows.push(out[0]);
                 normals.push([out[1], out[2], out[3]]);
             }
         }
     }
-    (rows, normals)
+
+    let n = vars.coords;
+    let mut wrt: Vec<u32> = vars.coord_vars();
+    for f in 0..frames.len() {
+        wrt.extend((0..3).map(|k| holders.position(f, k)));
+        wrt.extend((0..9).map(|e| holders.rotation(f, e / 3, e % 3)));
+    }
+    let mut map: BTreeMap<u32, Id> = BTreeMap::new();
+    for (f, frame) in frames.iter().enumerate() {
+        for k in 0..3 {
+            map.insert(holders.position(f, k), frame.position[k]);
+            for j in 0..3 {
+                map.insert(holders.rotation(f, k, j), frame.rotation[k][j]);
+            }
+        }
+    }
+    let mut jacobian = Vec::with_capacity(rows.len());
+    for &row in &rows {
+        let partial = gradient(g, row, &wrt);
+        let partial = substitute(g, &partial, &map);
+        let mut jrow: Vec<Id> = partial[..n].to_vec();
+        for (f, frame) in frames.iter().enumerate() {
+            let base = n + 12 * f;
+            let dp = &partial[base..base + 3];
+            let dr = &partial[base + 3..base + 12];
+            if dp.iter().chain(dr).all(|&d| d == Graph::ZERO) {
+                continue;
+            }
+            let jac = &frame.jacobian;
+            for (c, entry) in jrow.iter_mut().enumerate() {
+                for k in 0..3 {
+                    let t = g.mul(dp[k], jac[k][c]);
+                    *entry = g.add(*entry, t);
+                }
+                if dr.iter().all(|&d| d == Graph::ZERO) {
+                    continue;
+                }
+                let omega = [jac[3][c], jac[4][c], jac[5][c]];
+                for m in 0..3 {
+                    let column = [0, 1, 2].map(|i| frame.rotation[i][m]);
+                    let rate = cross(g, &omega, &column);
+                    for i in 0..3 {
+                        let t = g.mul(dr[3 * i + m], rate[i]);
+                        *entry = g.add(*entry, t);
+                    }
+                }
+            }
+        }
+        jacobian.push(jrow);
+    }
+    let everything = [rows.as_slice(), &normals.concat()].concat();
+    let resolved = substitute(g, &everything, &map);
+    let (values, flat_normals) = resolved.split_at(rows.len());
+    ConstraintRows {
+        values: values.to_vec(),
+        normals: flat_normals.chunks(3).map(|c| [c[0], c[1], c[2]]).collect(),
+        jacobian,
+    }
 }

@@ -4,21 +4,29 @@
 use super::block::{emit, Block, OpCount, VarNames};
 use crate::model::Model;
 use crate::statics::Symbolic;
-use crate::sym::Id;
+use crate::sym::{Graph, Id};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::BTreeSet;
 
 /// Which inputs a generated function takes.
 #[derive(Clone, Copy)]
-struct Inputs {
+pub struct Inputs {
     multipliers: bool,
     wrenches: bool,
 }
 
-struct Ctx<'a> {
-    model: &'a Model,
-    sym: &'a Symbolic,
+impl Inputs {
+    /// `q` only.
+    pub const NONE: Inputs = Inputs {
+        multipliers: false,
+        wrenches: false,
+    };
+}
+
+pub struct Ctx<'a> {
+    pub model: &'a Model,
+    pub sym: &'a Symbolic,
     names: VarNames,
     reserved: BTreeSet<String>,
     /// Local names of multipliers and wrench sites.
@@ -32,6 +40,8 @@ struct Ctx<'a> {
     generic_struct: bool,
     /// Local names of the joint coordinates.
     coord_idents: Vec<Ident>,
+    /// The local name of zero, for results with several zero entries.
+    zero: Ident,
     /// The formulas as plain text and as LaTeX.
     formulas: (String, String),
 }
@@ -81,6 +91,7 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
         .collect();
 
     let num = fresh(&mut reserved, "num".to_string());
+    let zero = fresh(&mut reserved, "zero".to_string());
     let v = &sym.vars;
     let mut tokens = vec![TokenStream::new(); v.count()];
     let mut short = vec![String::new(); v.count()];
@@ -140,6 +151,7 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
             .unwrap_or_else(|| Ident::new("T", Span::call_site())),
         generic_struct: scalar.is_some(),
         coord_idents,
+        zero,
         formulas: (String::new(), String::new()),
     };
     let text = super::formulas::document(
@@ -204,13 +216,13 @@ fn local_name(name: &str) -> String {
     s
 }
 
-fn usize_lit(n: usize) -> Literal {
+pub fn usize_lit(n: usize) -> Literal {
     Literal::usize_unsuffixed(n)
 }
 
 impl Ctx<'_> {
     /// A function body computing `roots`, wrapped by `finish` into the return value.
-    fn body(
+    pub fn body(
         &mut self,
         fname: &str,
         roots: &[Id],
@@ -291,8 +303,22 @@ impl Ctx<'_> {
                 }
             })
             .collect();
-        let statements = &block.statements;
-        let result = finish(&block.roots);
+        let mut statements = block.statements;
+        // Several zero entries (sparse Jacobians) read one `zero` instead of converting 0 each.
+        let zeros = roots.iter().filter(|&&r| r == Graph::ZERO).count();
+        let mut root_tokens = block.roots;
+        if zeros > 1 {
+            let (zero, num) = (&self.zero, &self.names.num);
+            statements.push(quote!(let #zero = #num(0.0);));
+            for (tokens, _) in root_tokens
+                .iter_mut()
+                .zip(roots)
+                .filter(|(_, &r)| r == Graph::ZERO)
+            {
+                *tokens = quote!(#zero);
+            }
+        }
+        let result = finish(&root_tokens);
         let convert = if block.uses_constants {
             let (num, t) = (&self.names.num, &self.scalar);
             quote!(let #num = __cs::math::num::<#t>;)
@@ -364,61 +390,8 @@ impl Ctx<'_> {
         let actuator_torque = self.body("actuator_torque", &sym.actuator_torque, all, vector);
         let evaluate = self.evaluate_body(all);
 
-        let frame_count = frame_names.len();
-        let arms =
-            |this: &mut Self, fname: &str, per_frame: &dyn Fn(&mut Self, usize) -> TokenStream| {
-                let arms: Vec<TokenStream> = (0..frame_count)
-                    .map(|f| {
-                        let body = per_frame(this, f);
-                        if f + 1 == frame_count {
-                            quote!(_ => { #body })
-                        } else {
-                            let i = usize_lit(f);
-                            quote!(#i => { #body })
-                        }
-                    })
-                    .collect();
-                let _ = fname;
-                quote!(match f.index() { #(#arms)* })
-            };
-        let frame_position = arms(self, "frame_position", &|this, f| {
-            this.body(
-                &format!("frame_position({})", frame_names[f]),
-                &sym.frames[f].position,
-                none,
-                |r| quote!(__cs::math::vector([#(#r),*])),
-            )
-        });
-        let frame_rotation = arms(self, "frame_rotation", &|this, f| {
-            let roots: Vec<Id> = sym.frames[f].rotation.iter().flatten().copied().collect();
-            this.body(
-                &format!("frame_rotation({})", frame_names[f]),
-                &roots,
-                none,
-                |r| {
-                    let rows = r.chunks(3).map(|row| quote!([#(#row),*]));
-                    quote!(__cs::math::matrix([#(#rows),*]))
-                },
-            )
-        });
-        let frame_jacobian = arms(self, "frame_jacobian", &|this, f| {
-            this.matrix(
-                &format!("frame_jacobian({})", frame_names[f]),
-                &sym.frames[f].jacobian,
-                6,
-                n,
-                none,
-            )
-        });
-
-        let (formulas_text, formulas_latex) = (&self.formulas.0, &self.formulas.1);
-        let op_counts = self.ops.iter().map(|(name, o)| {
-            let [adds, muls, divs, negs, sqrts, powi, sin_cos, trig] =
-                [o.adds, o.muls, o.divs, o.negs, o.sqrts, o.powi, o.sin_cos, o.trig].map(|x| Literal::u32_unsuffixed(x as u32));
-            quote!((#name, __cs::OperationCount { adds: #adds, muls: #muls, divs: #divs, negs: #negs, sqrts: #sqrts, powi: #powi, sin_cos: #sin_cos, trig: #trig }))
-        });
-        let op_len = usize_lit(self.ops.len());
-        let t = &self.scalar;
+        let scalar = self.scalar.clone();
+        let t = &scalar;
         let q_ty = quote!(&__cs::nalgebra::SVector<#t, #nl>);
         let l_ty = quote!(&__cs::nalgebra::SVector<#t, #kl>);
         let w_ty = quote!(&[__cs::Wrench<#t>; #wl]);
@@ -435,8 +408,30 @@ impl Ctx<'_> {
         } else {
             quote!(#name)
         };
+        let frames = self.frame_functions(&super::frames::Signature {
+            method_generics: &method_generics,
+            scalar: t,
+        });
+        let frame_aliases = super::frames::aliases(&nl);
+        let (frame_position, frame_rotation, frame_jacobian, frame_methods) = (
+            frames.position,
+            frames.rotation,
+            frames.jacobian,
+            frames.methods,
+        );
+        let (formulas_text, formulas_latex) = (&self.formulas.0, &self.formulas.1);
+        let op_counts = self.ops.iter().map(|(name, o)| {
+            let c = [
+                o.adds, o.muls, o.divs, o.negs, o.sqrts, o.powi, o.sin_cos, o.trig,
+            ]
+            .map(|x| Literal::u32_unsuffixed(x as u32));
+            quote!(__cs::count(#name, [#(#c),*]))
+        });
+        let op_len = usize_lit(self.ops.len());
         let doc_pot = "Gravitational potential energy `V(q)`, joules.";
         quote! {
+            #frame_aliases
+
             #[automatically_derived]
             #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
             impl #impl_generics #self_ty {
@@ -538,6 +533,8 @@ impl Ctx<'_> {
                 /// Required actuator torques `τ_a = g(q) + Σᵢ Jᵢᵀ wᵢ + J_φᵀ λ` (wrenches exerted by the robot).
                 #[inline]
                 pub fn actuator_torque #method_generics(&self, q: #q_ty, wrenches: #w_ty, lambda: #l_ty) -> #vec_n { #actuator_torque }
+
+                #frame_methods
             }
 
             #[automatically_derived]
@@ -629,7 +626,7 @@ impl Ctx<'_> {
     }
 
     /// A row-major `rows × cols` matrix of expressions as an `SMatrix`.
-    fn matrix(
+    pub fn matrix(
         &mut self,
         fname: &str,
         m: &[Vec<Id>],
@@ -637,8 +634,11 @@ impl Ctx<'_> {
         cols: usize,
         inputs: Inputs,
     ) -> TokenStream {
-        let roots: Vec<Id> = m.iter().flatten().copied().collect();
+        let mut roots: Vec<Id> = m.iter().flatten().copied().collect();
         debug_assert_eq!(roots.len(), rows * cols);
+        if roots.iter().all(|&r| r == Graph::ZERO) {
+            roots.clear();
+        }
         let t = self.scalar.clone();
         self.body(fname, &roots, inputs, move |r| {
             // An empty matrix (no constraints) still needs its shape.

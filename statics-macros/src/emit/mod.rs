@@ -8,4 +8,5 @@ pub mod block;
 pub mod constant;
 pub mod dummy;
 pub mod formulas;
+pub mod frames;
 pub mod plan;
