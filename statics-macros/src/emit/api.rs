@@ -456,8 +456,10 @@ impl Ctx<'_> {
                 /// The same formulas as LaTeX (`aligned` environments).
                 pub const FORMULAS_LATEX: &'static str = #formulas_latex;
 
-                /// Arithmetic of each generated function, counted on the emitted code (frame
-                /// functions per frame, as `frame_jacobian(name)`).
+                /// Arithmetic of each generated function, counted on the emitted code. Frame
+                /// functions are counted per frame: `frame_jacobian(name)`, and `frame_pose(name)`
+                /// for the orientation and origin, which `frame_rotation` and `frame_position`
+                /// compute together (inlined, the unused part is optimised away).
                 pub const OPERATION_COUNTS: [(&'static str, __cs::OperationCount); #op_len] = [#(#op_counts),*];
 
                 /// The robot's formulas in the chosen notation.

@@ -1,10 +1,13 @@
-//! The frame functions: one hidden method per frame and quantity (origin, orientation,
-//! Jacobian), and the public `frame_position`, `frame_rotation` and `frame_jacobian`, which
-//! dispatch on the frame.
+//! The frame functions: two hidden methods per frame, its pose (orientation and origin
+//! together) and its Jacobian, and the public `frame_position`, `frame_rotation` and
+//! `frame_jacobian`, which dispatch on the frame.
 //!
 //! One function per frame keeps every function the compiler checks and optimises as large as
 //! one frame's expressions: a single `match` holding all frames of an n-joint chain grows as n²
-//! and, at n = 32, needs more memory to compile than a workstation has.
+//! and, at n = 32, needs more memory to compile than a workstation has. Origin and orientation
+//! share one function because the origin needs the orientations of the links before it anyway
+//! (the frame's own costs one more rotation product), which halves what the compiler reads for
+//! a long chain; once inlined, the part a caller does not use is removed by the optimiser.
 
 use super::api::{usize_lit, Ctx, Inputs};
 use crate::sym::Id;
@@ -45,51 +48,46 @@ impl Ctx<'_> {
         let (generics, t) = (sig.method_generics, sig.scalar);
         let n = sym.vars.coords;
         let count = frame_names.len();
-        // Origins of every frame, then orientations, then Jacobians (the order of
-        // OPERATION_COUNTS).
-        let mut bodies: [Vec<TokenStream>; 3] = Default::default();
+        // Poses of every frame, then Jacobians (the order of OPERATION_COUNTS).
+        let mut poses = Vec::with_capacity(count);
         for (f, name) in frame_names.iter().enumerate() {
-            let position = &sym.frames[f].position;
-            bodies[0].push(self.body(
-                &format!("frame_position({name})"),
-                position,
-                none,
-                |r| quote!(__cs::math::vector([#(#r),*])),
-            ));
-        }
-        for (f, name) in frame_names.iter().enumerate() {
-            let roots: Vec<Id> = sym.frames[f].rotation.iter().flatten().copied().collect();
-            bodies[1].push(
-                self.body(&format!("frame_rotation({name})"), &roots, none, |r| {
-                    let rows = r.chunks(3).map(|row| quote!([#(#row),*]));
-                    quote!(__cs::math::matrix([#(#rows),*]))
+            let frame = &sym.frames[f];
+            let mut roots: Vec<Id> = frame.rotation.iter().flatten().copied().collect();
+            roots.extend(frame.position);
+            poses.push(
+                self.body(&format!("frame_pose({name})"), &roots, none, |r| {
+                    let rows = r[..9].chunks(3).map(|row| quote!([#(#row),*]));
+                    let p = &r[9..];
+                    quote!((__cs::math::matrix([#(#rows),*]), __cs::math::vector([#(#p),*])))
                 }),
             );
         }
+        let mut jacobians = Vec::with_capacity(count);
         for (f, name) in frame_names.iter().enumerate() {
             let jacobian = &sym.frames[f].jacobian;
-            bodies[2].push(self.matrix(&format!("frame_jacobian({name})"), jacobian, 6, n, none));
+            jacobians.push(self.matrix(&format!("frame_jacobian({name})"), jacobian, 6, n, none));
         }
-        let returns = [quote!(__P<#t>), quote!(__R<#t>), quote!(__J<#t>)];
         let mut methods = TokenStream::new();
         let mut arms: [Vec<TokenStream>; 3] = Default::default();
-        for (k, what) in ["position", "rotation", "jacobian"].iter().enumerate() {
-            for (f, body) in bodies[k].iter().enumerate() {
-                let method = format_ident!("__frame_{}_{}", what, f);
-                let ret = &returns[k];
-                methods.extend(quote! {
-                    #[inline]
-                    fn #method #generics(&self, q: &__Q<#t>) -> #ret { #body }
-                });
-                // The last frame is the `_` arm: there is no unreachable default.
-                let pattern = if f + 1 == count {
-                    quote!(_)
-                } else {
-                    let i = usize_lit(f);
-                    quote!(#i)
-                };
-                arms[k].push(quote!(#pattern => self.#method(q),));
-            }
+        for (f, (pose, jacobian)) in poses.iter().zip(&jacobians).enumerate() {
+            let pose_fn = format_ident!("__frame_pose_{}", f);
+            let jacobian_fn = format_ident!("__frame_jacobian_{}", f);
+            methods.extend(quote! {
+                #[inline]
+                fn #pose_fn #generics(&self, q: &__Q<#t>) -> (__R<#t>, __P<#t>) { #pose }
+                #[inline]
+                fn #jacobian_fn #generics(&self, q: &__Q<#t>) -> __J<#t> { #jacobian }
+            });
+            // The last frame is the `_` arm: there is no unreachable default.
+            let pattern = if f + 1 == count {
+                quote!(_)
+            } else {
+                let i = usize_lit(f);
+                quote!(#i)
+            };
+            arms[0].push(quote!(#pattern => self.#pose_fn(q).1,));
+            arms[1].push(quote!(#pattern => self.#pose_fn(q).0,));
+            arms[2].push(quote!(#pattern => self.#jacobian_fn(q),));
         }
         let [position, rotation, jacobian] = arms.map(|a| quote!(match f.index() { #(#a)* }));
         FrameFunctions {
