@@ -300,7 +300,21 @@ impl Kinematics {
             let parent = link_pose[j.parent];
             let t = j.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
             let r_o = rpy_rotation(g, vars, &j.rpy);
-            let offset = parent.rotate(g, &t);
+            // When the child's pose needs the parent's rotation as a matrix anyway, the offset
+            // reads its columns (a multiple of one column for an offset along one axis);
+            // otherwise the pending joint rotation is applied to the offset first.
+            let materialized = match (j.kind, j.motion.is_some()) {
+                (JointKind::Revolute, true) => {
+                    !is_identity(&r_o) || parent.pending.is_some_and(|(axis, _)| axis != j.axis)
+                }
+                _ => !is_identity(&r_o),
+            };
+            let offset = if materialized {
+                let rp = parent.rotation(g);
+                mat_vec(g, &rp, &t)
+            } else {
+                parent.rotate(g, &t)
+            };
             let origin = add3(g, &parent.position, &offset);
             let amount = j.motion.as_ref().map(|m| {
                 let q = g.var(vars.coord(m.coord));

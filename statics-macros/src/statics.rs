@@ -2,7 +2,7 @@
 //! stiffness, frame poses and Jacobians, constraints, their Jacobian and curvature, wrench
 //! torques and the actuator torque.
 
-use crate::kinematics::{add3, lower, Env, Kinematics, Vars, M3, V3};
+use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
 use crate::model::{ConstraintKind, JointKind, Model};
 use crate::sym::{gradient, hessian, substitute, Graph, Id};
 use std::collections::BTreeMap;
@@ -79,7 +79,7 @@ pub fn frame_jacobian(
             }
         }
         let segment = kin.joint_segment(j);
-        lever = add3(g, &lever, &segment);
+        lever = [0, 1, 2].map(|k| g.add_grouped(segment[k], lever[k]));
     }
     jac
 }

@@ -39,7 +39,26 @@ pub fn aliases(dof: &proc_macro2::Literal) -> TokenStream {
     }
 }
 
+/// Frame functions up to this many operations are always inlined into the dispatching
+/// function, which then compiles to the one `match` a hand-written version would be (a call
+/// per frame costs a Panda's flange Jacobian ~10%); larger ones are left to the optimiser, so
+/// that a long chain's functions stay apart.
+const ALWAYS_INLINE_OPERATIONS: usize = 2_000;
+
 impl Ctx<'_> {
+    /// `#[inline(always)]` for a small function, `#[inline]` otherwise.
+    fn inline_hint(&self, fname: &str) -> TokenStream {
+        let ops = self
+            .ops
+            .iter()
+            .find(|(n, _)| n == fname)
+            .map(|(_, o)| o.arithmetic());
+        match ops {
+            Some(ops) if ops <= ALWAYS_INLINE_OPERATIONS => quote!(#[inline(always)]),
+            _ => quote!(#[inline]),
+        }
+    }
+
     /// The frame functions of every frame (links, then declared frames).
     pub fn frame_functions(&mut self, sig: &Signature) -> FrameFunctions {
         let sym = self.sym;
@@ -72,10 +91,13 @@ impl Ctx<'_> {
         for (f, (pose, jacobian)) in poses.iter().zip(&jacobians).enumerate() {
             let pose_fn = format_ident!("__frame_pose_{}", f);
             let jacobian_fn = format_ident!("__frame_jacobian_{}", f);
+            let name = &frame_names[f];
+            let pose_inline = self.inline_hint(&format!("frame_pose({name})"));
+            let jacobian_inline = self.inline_hint(&format!("frame_jacobian({name})"));
             methods.extend(quote! {
-                #[inline]
+                #pose_inline
                 fn #pose_fn #generics(&self, q: &__Q<#t>) -> (__R<#t>, __P<#t>) { #pose }
-                #[inline]
+                #jacobian_inline
                 fn #jacobian_fn #generics(&self, q: &__Q<#t>) -> __J<#t> { #jacobian }
             });
             // The last frame is the `_` arm: there is no unreachable default.

@@ -215,6 +215,24 @@ impl Graph {
         acc
     }
 
+    /// `a + b` without opening either sum (zeros and constants still folded): for running sums
+    /// whose partial sums are themselves used, such as the lever arms of a Jacobian, which
+    /// grow by terms that sort before the existing ones and would otherwise be rebuilt term by
+    /// term at every step.
+    pub fn add_grouped(&mut self, a: Id, b: Id) -> Id {
+        if a == Self::ZERO {
+            return b;
+        }
+        if b == Self::ZERO {
+            return a;
+        }
+        if self.as_const(a).is_some() && self.as_const(b).is_some() {
+            return self.add(a, b);
+        }
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        self.intern(Node::Add(a, b))
+    }
+
     /// `c · t` for a constant `c` and a non-constant `t` that carries no coefficient.
     fn scale(&mut self, c: f64, t: Id) -> Id {
         if c == 0.0 {
