@@ -98,9 +98,37 @@ pub fn plan(g: &Graph, roots: &[Id], short: &[String], reserved: &BTreeSet<Strin
         }
     }
     Plan {
-        bindings,
+        bindings: trigonometry_first(g, bindings),
         used_vars,
     }
+}
+
+/// Moves every `sin_cos` whose argument reads no other binding to the front. On x86-64 and
+/// AArch64 every floating-point register is caller-saved, so each libm call in the middle of the
+/// arithmetic spills and reloads the values live across it; with the calls first, only the
+/// results are live across them.
+fn trigonometry_first(g: &Graph, bindings: Vec<Binding>) -> Vec<Binding> {
+    let bound: BTreeSet<Id> = bindings
+        .iter()
+        .map(|b| match b {
+            Binding::Value { id, .. } => *id,
+            Binding::SinCos { sin, .. } => *sin,
+        })
+        .collect();
+    let reads_a_binding = |arg: Id| {
+        let mut stack = vec![arg];
+        while let Some(id) = stack.pop() {
+            if bound.contains(&id) || matches!(g.node(id), Node::Sin(_) | Node::Cos(_)) {
+                return true;
+            }
+            stack.extend(g.children(id));
+        }
+        false
+    };
+    let (first, rest): (Vec<Binding>, Vec<Binding>) = bindings
+        .into_iter()
+        .partition(|b| matches!(b, Binding::SinCos { arg, .. } if !reads_a_binding(*arg)));
+    first.into_iter().chain(rest).collect()
 }
 
 /// `base`, or `base_2`, `base_3`, ... : the first name not yet taken.
