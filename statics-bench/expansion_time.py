@@ -18,7 +18,7 @@ Medians over the repeats. Usage, from anywhere:
 
     python3 statics-bench/expansion_time.py [--repeat 3] [--cases chain-2,...,panda]
 
-The 48-joint chain needs ~16 GB of memory: it is only measured when listed in --cases.
+Every chain (2 to 48 joints) and the Panda by default; the 48-joint check needs ~1.8 GB.
 """
 
 import argparse
@@ -32,7 +32,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 CRATE = os.path.join(HERE, "expansion")
 MANIFEST = os.path.join(CRATE, "Cargo.toml")
-DEFAULT_CASES = ["chain-2", "chain-4", "chain-8", "chain-16", "chain-32", "panda"]
+DEFAULT_CASES = ["chain-2", "chain-4", "chain-8", "chain-16", "chain-32", "chain-48", "panda"]
 
 
 def target_dir(kind):

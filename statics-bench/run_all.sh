@@ -2,7 +2,7 @@
 # Every measurement of docs/performance.md, in order, from the workspace root:
 #
 #   statics-bench/run_all.sh            # n <= 16 on the generated side of the scaling curve
-#   LARGE=1 statics-bench/run_all.sh    # also the 32- and 48-joint chains (needs ~17 GB RAM)
+#   LARGE=1 statics-bench/run_all.sh    # also the 32- and 48-joint chains (~2.5 GB, minutes)
 #
 # Writes statics-bench/results/*.csv, copies them to docs/bench/ and draws docs/scaling.svg.
 # On a shared machine, run it when the load is low; the ratios are taken within one run.
@@ -15,14 +15,10 @@ cargo bench -p statics-bench --bench seed_2r
 cargo bench -p statics-bench --bench panda
 if [ "${LARGE:-0}" = 1 ]; then
   STATICS_BENCH_ROUNDS=3 cargo bench -p statics-bench --bench scaling --features large-chains
-  python3 statics-bench/expansion_time.py --repeat 3
-  python3 statics-bench/expansion_time.py --repeat 1 --cases chain-48 \
-    --out statics-bench/results/expansion48.csv
-  tail -n 1 statics-bench/results/expansion48.csv >> statics-bench/results/expansion.csv
 else
   STATICS_BENCH_ROUNDS=3 cargo bench -p statics-bench --bench scaling
-  python3 statics-bench/expansion_time.py --repeat 3
 fi
+python3 statics-bench/expansion_time.py --repeat 3
 python3 statics-bench/callgrind.py
 mkdir -p docs/bench
 cp statics-bench/results/{seed_2r,panda,scaling,expansion,callgrind}.csv docs/bench/

@@ -6,10 +6,9 @@
 //! draws it).
 //!
 //! The generated side covers n ≤ 16 by default. With `--features large-chains` it adds the 32-
-//! and 48-joint chains, `g(q)` only: compiling their derive output takes ~4 GB and ~16 GB of
-//! memory, and their `frame_jacobian` (one function holding the Jacobians of all n + 1 links)
-//! did not compile in 17 GB at n = 32 (see docs/performance.md). dynibo and the reference are
-//! measured at every n.
+//! and 48-joint chains, whose release build takes minutes (one function per frame keeps each
+//! function bounded, but there are n + 1 of them, each O(n); see docs/performance.md). dynibo
+//! and the reference are measured at every n.
 //!
 //! `cargo bench -p statics-bench --bench scaling [--features large-chains]`
 //! (rounds: `STATICS_BENCH_ROUNDS`, default 1).
@@ -158,10 +157,6 @@ fn bench_numeric(c: &mut Criterion, session: &Session, n: usize) {
     }
 }
 
-/// No Jacobian (for the chains whose `frame_jacobian` is too large to compile).
-#[cfg(feature = "large-chains")]
-type NoJacobian<const N: usize, R> = fn(&R, FrameId<R>, &SVector<f64, N>) -> SMatrix<f64, 6, N>;
-
 /// The generated g of chain `N` and, when `jacobian` is given, the last link's Jacobian
 /// (checked against the reference first). Returns the operation counts.
 fn bench_generated<R, J, const N: usize>(
@@ -307,14 +302,14 @@ fn main() {
             &session,
             &Chain32,
             &Chain32::OPERATION_COUNTS,
-            None::<NoJacobian<32, Chain32>>,
+            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
         ));
         counts.push(bench_generated(
             &mut c,
             &session,
             &Chain48,
             &Chain48::OPERATION_COUNTS,
-            None::<NoJacobian<48, Chain48>>,
+            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
         ));
     }
     for n in SIZES {
