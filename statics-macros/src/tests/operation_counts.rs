@@ -82,3 +82,72 @@ fn panda_operation_counts_meet_the_targets() {
     let separate: usize = parts.iter().map(|p| get(&ops, p).arithmetic()).sum();
     assert!(get(&ops, "evaluate").arithmetic() <= separate);
 }
+
+/// The functions of every `fn` in the generated impls, by name (`const _: () = { … }` opened).
+fn generated_functions(input: &str) -> Vec<syn::ImplItemFn> {
+    let input: syn::DeriveInput = syn::parse_str(input).expect("test input parses");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let file: syn::File = syn::parse2(crate::expand(&input, Some(&root))).expect("output parses");
+    let mut fns = Vec::new();
+    for item in file.items {
+        let syn::Item::Const(c) = item else { continue };
+        let syn::Expr::Block(block) = *c.expr else {
+            continue;
+        };
+        for stmt in block.block.stmts {
+            if let syn::Stmt::Item(syn::Item::Impl(imp)) = stmt {
+                for it in imp.items {
+                    if let syn::ImplItem::Fn(f) = it {
+                        fns.push(f);
+                    }
+                }
+            }
+        }
+    }
+    fns
+}
+
+/// Each frame's pose and Jacobian is a function of its own, and the public frame functions
+/// only dispatch: no function grows with the number of frames (a 32-joint chain's single
+/// `match` did not compile in 17 GB).
+#[test]
+fn frame_functions_are_one_per_frame() {
+    let fns = generated_functions(
+        r#"#[statics(urdf = "statics-bench/robots/chain_16.urdf")] struct Chain16;"#,
+    );
+    let find = |name: &str| fns.iter().find(|f| f.sig.ident == name);
+    for k in 0..=16 {
+        for kind in ["pose", "jacobian"] {
+            let name = format!("__frame_{kind}_{k}");
+            assert!(find(&name).is_some(), "no {name}");
+        }
+    }
+    for public in ["frame_position", "frame_rotation", "frame_jacobian"] {
+        let f = find(public).unwrap_or_else(|| panic!("no {public}"));
+        let [syn::Stmt::Expr(syn::Expr::Match(m), None)] = f.block.stmts.as_slice() else {
+            panic!("{public} is not a single match");
+        };
+        assert_eq!(m.arms.len(), 17, "{public}: one arm per link");
+        for arm in &m.arms {
+            assert!(
+                matches!(&*arm.body, syn::Expr::MethodCall(_) | syn::Expr::Field(_)),
+                "{public}: an arm does more than call its frame's function"
+            );
+        }
+    }
+    // The last link's Jacobian is the largest frame function and stays O(n): a few thousand
+    // statements at most, against the ~19 000 operations of all links' Jacobians together.
+    let ops = counts(r#"#[statics(urdf = "statics-bench/robots/chain_16.urdf")] struct Chain16;"#);
+    let last = get(&ops, "frame_jacobian(link_16)").arithmetic();
+    let all: usize = ops
+        .iter()
+        .filter(|(n, _)| n.starts_with("frame_jacobian("))
+        .map(|(_, o)| o.arithmetic())
+        .sum();
+    assert!(all > 5 * last, "all {all}, last {last}");
+    let statements = find("__frame_jacobian_16").map_or(0, |f| f.block.stmts.len());
+    assert!(
+        statements < last,
+        "{statements} statements for {last} operations"
+    );
+}

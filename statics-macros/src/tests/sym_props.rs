@@ -7,7 +7,8 @@
 //! Samples where a value is not finite (a division by a vanishing expression, `sqrt` of a
 //! negative number, overflow) are skipped and counted; the counts are printed.
 //!
-//! Properties: the simplifier preserves value; substitution (identity, and by expressions)
+//! Properties: the simplifier preserves value; grouped running sums (`add_grouped`) keep the
+//! value of flattened ones with one node per step; substitution (identity, and by expressions)
 //! preserves value; emitted code binds every name once and before use and evaluates to the
 //! DAG's values (it is interpreted by `emitted::run`); `gradient` agrees with forward-mode dual
 //! numbers and with central differences, `hessian` with duals of the gradient; sums, products,
@@ -134,6 +135,45 @@ fn simplifier_preserves_value() {
         },
     );
     t.report("simplifier");
+}
+
+/// `add_grouped` (the lever arms of frame Jacobians): a running sum built from the last term
+/// back to the first has the value of the flattened sum, and each step adds at most one node,
+/// so every partial sum stays a shared node.
+#[test]
+fn grouped_running_sums_keep_value_and_partial_sums() {
+    let t = Tally::default();
+    run(
+        "grouped sums",
+        800,
+        (
+            prop::collection::vec(expr(NVARS, 4, 16), 1..10),
+            points(3, 3),
+        ),
+        |(terms, pts)| {
+            let mut g = Graph::new();
+            let ids: Vec<Id> = terms.iter().map(|e| e.build(&mut g)).collect();
+            let (mut grouped, mut flat) = (Graph::ZERO, Graph::ZERO);
+            for &id in ids.iter().rev() {
+                let before = g.len();
+                grouped = g.add_grouped(id, grouped);
+                prop_assert!(
+                    g.len() <= before + 1,
+                    "a step added {} nodes",
+                    g.len() - before
+                );
+                flat = g.add(id, flat);
+            }
+            for p in &pts {
+                let v = eval_graph(&g, &[grouped, flat], &bpoint(p));
+                if t.keep(&v[0], &v[1]) {
+                    prop_assert!(agree(&v[0], &v[1], FOLD), "{:?} vs {:?}", v[0], v[1]);
+                }
+            }
+            Ok(())
+        },
+    );
+    t.report("grouped sums");
 }
 
 #[test]
