@@ -230,7 +230,7 @@ struct Counts {
     n: usize,
     g: Option<OperationCount>,
     jac: Option<OperationCount>,
-    /// Summed over the `frame_jacobian` of every frame (one function holds them all).
+    /// Summed over the `frame_jacobian` of every frame (one generated function per frame).
     all_jacobians: u32,
     stiffness: Option<u32>,
 }
