@@ -2,6 +2,7 @@
 //! `ConstrainedStatics` impl that forwards to them.
 
 use super::block::{emit, Block, OpCount, VarNames};
+use super::names::{is_identifier, local_name, user_ident};
 use crate::model::Model;
 use crate::statics::Symbolic;
 use crate::sym::{Graph, Id};
@@ -176,44 +177,6 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
         formulas: cx.formulas,
         krate: quote!(::constrained_statics),
     }
-}
-
-/// The identifier for a user's name: `r#type` stays raw, a name that is not an identifier
-/// gets [`local_name`].
-fn user_ident(name: &str) -> Ident {
-    match name.strip_prefix("r#") {
-        Some(raw) if is_identifier(&format!("r#{raw}")) => Ident::new_raw(raw, Span::call_site()),
-        _ if is_identifier(name) => Ident::new(name, Span::call_site()),
-        _ => Ident::new(&local_name(name), Span::call_site()),
-    }
-}
-
-/// Whether `name` can be a Rust identifier as it is.
-fn is_identifier(name: &str) -> bool {
-    matches!(syn::parse_str::<Ident>(name), Ok(id) if id == name)
-}
-
-/// A readable identifier for any joint name: other characters become `_`, a leading digit gets
-/// a `q_` prefix, a keyword a `_` suffix.
-fn local_name(name: &str) -> String {
-    let name = name.strip_prefix("r#").unwrap_or(name);
-    let mut s: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '_' {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if !s.starts_with(|c: char| c.is_alphabetic() || c == '_') {
-        s.insert_str(0, "q_");
-    }
-    if !is_identifier(&s) {
-        s.push('_');
-    }
-    s
 }
 
 pub fn usize_lit(n: usize) -> Literal {
