@@ -6,18 +6,18 @@
 //!
 //! `cargo bench -p statics-bench --bench panda` (rounds: `STATICS_BENCH_ROUNDS`, default 7).
 
+mod common;
 mod support;
 
 use constrained_statics::nalgebra::SVector;
 use constrained_statics::{Evaluation, FrameId, Wrench};
-use criterion::{BenchmarkGroup, BenchmarkId, Criterion, Throughput};
+use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
 use statics_bench::panda::{
     evaluate_by_pieces, flange, flange_nomimic, panda_inputs, reference, tcp_on_plane, trig_floor,
     Panda, PandaInput, PandaNoMimic, PandaOnPlane,
 };
 use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
 use std::hint::black_box;
-use std::time::Duration;
 
 fn timed<F: FnMut()>(
     g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
@@ -84,13 +84,7 @@ fn pieces_separately(
 
 fn main() {
     let session = Session::new(rounds(7));
-    let mut c = Criterion::default()
-        .output_directory(session.criterion_dir())
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(40)
-        .without_plots()
-        .configure_from_args();
+    let mut c = common::criterion(&session);
 
     let inputs = panda_inputs(BATCH, 7);
     let (mut dyn_robot, dyn_flange, dyn_inputs) = support::panda(&inputs);

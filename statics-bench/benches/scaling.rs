@@ -13,6 +13,7 @@
 //! `cargo bench -p statics-bench --bench scaling [--features large-chains]`
 //! (rounds: `STATICS_BENCH_ROUNDS`, default 1).
 
+mod common;
 mod support;
 
 use constrained_statics::nalgebra::{SMatrix, SVector};
@@ -23,7 +24,6 @@ use statics_reference::{RefRobot, SplitMix64};
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::path::PathBuf;
-use std::time::Duration;
 
 #[derive(ConstrainedStatics)]
 #[statics(urdf = "robots/chain_2.urdf")]
@@ -255,13 +255,7 @@ fn exponent(points: &[(usize, f64)], from: usize) -> Option<f64> {
 
 fn main() {
     let session = Session::new(rounds(1));
-    let mut c = Criterion::default()
-        .output_directory(session.criterion_dir())
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(40)
-        .without_plots()
-        .configure_from_args();
+    let mut c = common::criterion(&session);
 
     // Extended under the `large-chains` feature.
     #[allow(clippy::useless_vec, unused_mut)]

@@ -4,23 +4,18 @@
 //!
 //! `cargo bench -p statics-bench --bench seed_2r` (rounds: `STATICS_BENCH_ROUNDS`, default 7).
 
-use criterion::{BenchmarkId, Criterion, Throughput};
+mod common;
+
+use criterion::{BenchmarkId, Throughput};
 use statics_bench::planar::{agreement, hand_written, planar_inputs, seed_numeric, SEED_ARM};
 use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
 use std::hint::black_box;
-use std::time::Duration;
 
 const GROUP: &str = "seed_2r";
 
 fn main() {
     let session = Session::new(rounds(7));
-    let mut c = Criterion::default()
-        .output_directory(session.criterion_dir())
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(40)
-        .without_plots()
-        .configure_from_args();
+    let mut c = common::criterion(&session);
 
     let inputs = planar_inputs(BATCH, 2024);
     let (hand, fd) = agreement(&inputs);

@@ -318,12 +318,13 @@ fn constraint_rows(
                 continue;
             }
             let jac = &frame.jacobian;
+            let reads_rotation = dr.iter().any(|&d| d != Graph::ZERO);
             for (c, entry) in jrow.iter_mut().enumerate() {
                 for k in 0..3 {
                     let t = g.mul(dp[k], jac[k][c]);
                     *entry = g.add(*entry, t);
                 }
-                if dr.iter().all(|&d| d == Graph::ZERO) {
+                if !reads_rotation {
                     continue;
                 }
                 let omega = [jac[3][c], jac[4][c], jac[5][c]];

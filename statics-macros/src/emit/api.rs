@@ -23,6 +23,21 @@ impl Inputs {
         multipliers: false,
         wrenches: false,
     };
+    /// `q` and the multipliers `λ`.
+    const MULTIPLIERS: Inputs = Inputs {
+        multipliers: true,
+        wrenches: false,
+    };
+    /// `q` and the wrenches.
+    const WRENCHES: Inputs = Inputs {
+        multipliers: false,
+        wrenches: true,
+    };
+    /// `q`, the wrenches and the multipliers.
+    const ALL: Inputs = Inputs {
+        multipliers: true,
+        wrenches: true,
+    };
 }
 
 pub struct Ctx<'a> {
@@ -314,10 +329,12 @@ impl Ctx<'_> {
             let i = Literal::u16_unsuffixed(i as u16);
             quote!(#f => ::core::option::Option::Some(__cs::FrameId::__new(#i)),)
         });
-        let none = Inputs {
-            multipliers: false,
-            wrenches: false,
-        };
+        let (none, with_lambda, with_wrenches, all) = (
+            Inputs::NONE,
+            Inputs::MULTIPLIERS,
+            Inputs::WRENCHES,
+            Inputs::ALL,
+        );
         let vector = |rows: &[TokenStream]| quote!(__cs::math::vector([#(#rows),*]));
 
         let potential = self.body("potential", &[sym.potential], none, |r| r[0].clone());
@@ -330,18 +347,6 @@ impl Ctx<'_> {
         let contact_normals = self.matrix("contact_normals", &normal_rows, 3, k, none);
         let constraint_jacobian =
             self.matrix("constraint_jacobian", &sym.constraint_jacobian, k, n, none);
-        let with_lambda = Inputs {
-            multipliers: true,
-            wrenches: false,
-        };
-        let with_wrenches = Inputs {
-            multipliers: false,
-            wrenches: true,
-        };
-        let all = Inputs {
-            multipliers: true,
-            wrenches: true,
-        };
         let constraint_curvature = self.square(
             "constraint_curvature",
             &sym.constraint_curvature,

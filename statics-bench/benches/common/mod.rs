@@ -1,0 +1,17 @@
+//! The criterion configuration every benchmark uses: short warm-up and measurement, because
+//! each comparison is repeated in interleaved rounds (`Session`) instead of one long sample.
+
+use criterion::Criterion;
+use statics_bench::report::Session;
+use std::time::Duration;
+
+/// Criterion writing into the session's directory, 40 samples of ~1 s after 0.3 s of warm-up.
+pub fn criterion(session: &Session) -> Criterion {
+    Criterion::default()
+        .output_directory(session.criterion_dir())
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1))
+        .sample_size(40)
+        .without_plots()
+        .configure_from_args()
+}
