@@ -396,7 +396,6 @@ impl Ctx<'_> {
             quote!(__cs::count(#name, [#(#c),*]))
         });
         let op_len = usize_lit(self.ops.len());
-        let doc_pot = "Gravitational potential energy `V(q)`, joules.";
         quote! {
             #frame_aliases
 
@@ -446,7 +445,7 @@ impl Ctx<'_> {
                     }
                 }
 
-                #[doc = #doc_pot]
+                /// Gravitational potential energy `V(q)`, joules.
                 #[inline]
                 pub fn potential #method_generics(&self, q: #q_ty) -> #t { #potential }
 

@@ -69,8 +69,8 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 pub fn constraint_curvature #gk(&self, #q, #l) -> #mat_nn { #unreachable }
                 pub fn wrench_torque #gw(&self, #q, #w) -> #vec_n { #unreachable }
                 pub fn wrench_stiffness #gw(&self, #q, #w) -> #mat_nn { #unreachable }
-                pub fn actuator_torque #gkw(&self, #q, #w, #l) -> #vec_n { #unreachable }
                 pub fn evaluate #gkw(&self, #q, #w, #l) -> #p::Evaluation<__T, __N, __K, __W> { #unreachable }
+                pub fn actuator_torque #gkw(&self, #q, #w, #l) -> #vec_n { #unreachable }
             }
 
             impl #trait_impl_generics #p::ConstrainedStatics<__N, __K, __W, __T> for #name #ty_generics #where_clause {
@@ -92,6 +92,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 fn constraint_curvature(&self, #q, #l) -> #mat_nn { #unreachable }
                 fn wrench_torque(&self, #q, #w) -> #vec_n { #unreachable }
                 fn wrench_stiffness(&self, #q, #w) -> #mat_nn { #unreachable }
+                fn evaluate(&self, #q, #w, #l) -> #p::Evaluation<__T, __N, __K, __W> { #unreachable }
                 fn actuator_torque(&self, #q, #w, #l) -> #vec_n { #unreachable }
             }
         };

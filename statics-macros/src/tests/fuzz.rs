@@ -24,7 +24,7 @@
 //! the XML text itself is not mutated here; a byte-level mutator of the fixture files (written
 //! to a temporary directory used as `base_dir`) would be the next step.
 
-mod mutate;
+pub(super) mod mutate;
 
 use mutate::{stream, tree, Mutator, Tok};
 use std::cell::RefCell;
@@ -40,7 +40,7 @@ fn env(key: &str, default: u64) -> u64 {
 }
 
 /// The derive inputs in the `.rs` files of `dir`.
-fn inputs_in(dir: &Path, out: &mut Vec<syn::DeriveInput>) {
+pub(super) fn inputs_in(dir: &Path, out: &mut Vec<syn::DeriveInput>) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
@@ -74,7 +74,7 @@ fn inputs_in(dir: &Path, out: &mut Vec<syn::DeriveInput>) {
     }
 }
 
-fn seeds() -> Vec<syn::DeriveInput> {
+pub(super) fn seeds() -> Vec<syn::DeriveInput> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let mut out = Vec::new();
     inputs_in(&root.join("tests"), &mut out);
@@ -90,7 +90,7 @@ fn seeds() -> Vec<syn::DeriveInput> {
 
 /// The directory relative URDF paths are resolved against (as `CARGO_MANIFEST_DIR` of the
 /// facade crate, where the seeds come from).
-fn base_dir() -> std::path::PathBuf {
+pub(super) fn base_dir() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 

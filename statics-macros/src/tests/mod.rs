@@ -13,6 +13,7 @@ pub fn expand_pretty(input: &str) -> String {
     }
 }
 mod example_snapshots;
+mod fingerprints;
 mod fuzz;
 mod operation_counts;
 mod random_robots;

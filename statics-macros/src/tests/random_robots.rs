@@ -21,7 +21,7 @@
 //! Environment: `STATICS_RANDOM_ROBOTS` (default 2000), `STATICS_RANDOM_CONFIGS` (default 10),
 //! `STATICS_RANDOM_SEED` (default fixed).
 
-mod gen;
+pub(super) mod gen;
 
 use super::sym_props::num::{Dual, Num};
 use crate::model::{Expr, JointKind, Model};
