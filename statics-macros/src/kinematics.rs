@@ -4,15 +4,12 @@
 //! Consecutive revolute joints about the same axis (with no rotation between them) are merged
 //! into one rotation by the sum of their angles, so a planar arm reads `sin(q1 + q2)` as in a
 //! hand derivation instead of a product of rotations. Constant rotation entries within
-//! [`SNAP_TOLERANCE`] of 0 or ±1 (the rounding noise of `cos(π/2)` written as
+//! [`SNAP_TOLERANCE`](crate::geometry::SNAP_TOLERANCE) of 0 or ±1 (the rounding noise of `cos(π/2)` written as
 //! `1.5707963267948966`) are snapped to exact values.
 
+use crate::geometry::{rpy_matrix, snap};
 use crate::model::{Expr, JointKind, Model};
 use crate::sym::{Graph, Id};
-
-/// Constant rotation entries closer than this to 0, 1 or −1 are snapped to it. Real angles
-/// smaller than about 1e-14 rad are not distinguishable from rounding noise in `f64`.
-pub const SNAP_TOLERANCE: f64 = 1e-14;
 
 /// A symbolic 3-vector.
 pub type V3 = [Id; 3];
@@ -73,15 +70,6 @@ pub struct Kinematics {
     frame_offset: Vec<V3>,
     /// World centre of mass of each link.
     pub com: Vec<V3>,
-}
-
-fn snap(v: f64) -> f64 {
-    for t in [0.0, 1.0, -1.0] {
-        if (v - t).abs() < SNAP_TOLERANCE {
-            return t;
-        }
-    }
-    v
 }
 
 /// What frame coordinates and surface points stand for while lowering an expression.
@@ -241,15 +229,7 @@ fn rpy_rotation(g: &mut Graph, vars: &Vars, rpy: &[Expr; 3]) -> M3 {
         if r == 0.0 && p == 0.0 && y == 0.0 {
             return identity();
         }
-        let (sr, cr) = r.sin_cos();
-        let (sp, cp) = p.sin_cos();
-        let (sy, cy) = y.sin_cos();
-        let m = [
-            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-            [-sp, cp * sr, cp * cr],
-        ];
-        return m.map(|row| row.map(|v| g.constant(snap(v))));
+        return rpy_matrix([r, p, y]).map(|row| row.map(|v| g.constant(snap(v))));
     }
     let angles = rpy.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
     let rx = axis_rotation(g, [1.0, 0.0, 0.0], angles[0]);

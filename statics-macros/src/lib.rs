@@ -4,16 +4,15 @@
 //! `kinematics` and `statics` (symbolic expressions on the `sym` engine) → `emit` (Rust code).
 //! Use the facade crate `constrained-statics`, which documents the attribute grammar.
 
-mod attr;
 mod check;
-mod constraint_attr;
 mod ctxt;
 mod emit;
+mod geometry;
 mod kinematics;
 mod model;
+mod parse;
 mod statics;
 mod sym;
-mod uexpr;
 mod urdf;
 
 #[cfg(test)]
@@ -61,11 +60,18 @@ pub(crate) fn generate(
     base_dir: Option<&std::path::Path>,
 ) -> Result<(emit::api::Generated, TokenStream), TokenStream> {
     let mut cx = ctxt::Ctxt::new();
-    let mut raw = attr::parse_input(&mut cx, input);
-    urdf::resolve(&mut raw.urdf, base_dir);
+    let raw = parse::robot(&mut cx, input);
+    let source = raw
+        .urdf
+        .path
+        .as_ref()
+        .map(|path| urdf::read(&path.value(), base_dir));
     // Makes Cargo rebuild when the URDF file changes (also after an error in it).
-    let track = urdf::tracking(&raw.urdf);
-    let model = check::check(&mut cx, &raw, input.ident.span());
+    let track = source
+        .as_ref()
+        .map(|s| urdf::tracking(&s.resolved))
+        .unwrap_or_default();
+    let model = check::check(&mut cx, &raw, source.as_ref(), input.ident.span());
     if let Some(errors) = cx.into_compile_errors() {
         return Err(quote!(#errors #track));
     }

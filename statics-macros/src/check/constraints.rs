@@ -6,7 +6,7 @@
 //! the robot pushes into the surface with a force of `λ` newtons: `λ ≥ 0` is compressive.
 
 use super::resolve::{declare, expr, frame_ref, vec_expr, Names, Scope};
-use crate::constraint_attr::{RawKind, RawSurface};
+use crate::parse::constraint::{RawConstraint, RawSurface};
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Constraint, ConstraintKind, Expr};
 use std::collections::BTreeMap;
@@ -83,7 +83,7 @@ fn radial(v: [Expr; 3], r: Expr, inside: bool) -> (Expr, [Expr; 3]) {
 }
 
 /// All constraint rows, in declaration order.
-pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constraint> {
+pub fn resolve(cx: &mut Ctxt, kinds: &[RawConstraint], names: &Names) -> Vec<Constraint> {
     let mut declared = BTreeMap::new();
     let mut rows = Vec::new();
     let mut push = |cx: &mut Ctxt,
@@ -103,12 +103,12 @@ pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constrain
     };
     for k in kinds {
         match k {
-            RawKind::Plain { name, expr: e } => {
+            RawConstraint::Plain { name, expr: e } => {
                 if let Some(e) = expr(cx, e, names, Scope::Configuration) {
                     push(cx, name, "", e, false, ConstraintKind::Plain);
                 }
             }
-            RawKind::Contact {
+            RawConstraint::Contact {
                 name,
                 frame,
                 surface,
@@ -209,7 +209,7 @@ pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constrain
                     }
                 }
             }
-            RawKind::Closure {
+            RawConstraint::Closure {
                 name,
                 frames,
                 axes,
@@ -250,7 +250,7 @@ pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constrain
                     );
                 }
             }
-            RawKind::Distance {
+            RawConstraint::Distance {
                 name,
                 frames,
                 length,
@@ -265,7 +265,7 @@ pub fn resolve(cx: &mut Ctxt, kinds: &[RawKind], names: &Names) -> Vec<Constrain
                 let v: [Expr; 3] = [0, 1, 2].map(|k| sub(pa[k].clone(), pb[k].clone()));
                 push(cx, name, "", sub(norm(&v), d), false, ConstraintKind::Plain);
             }
-            RawKind::Coupling {
+            RawConstraint::Coupling {
                 name,
                 joint,
                 source,

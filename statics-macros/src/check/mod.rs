@@ -1,18 +1,25 @@
 //! Validation of the raw description as a whole, before any algebra: names resolved, the links
 //! form one tree, expressions name only what exists. Every problem is reported with a span and
-//! a hint, and as many problems as can be found are reported at once.
+//! a hint, and as many problems as can be found are reported at once. The result is the
+//! validated [`Model`].
+//!
+//! One module per part: `tree` (the tree of `link`/`joint` items) or `urdf` (the tree of a
+//! URDF file's description, with `merge` for fixed-joint masses), `resolve` (names and
+//! expressions), `constraints` (one resolver per constraint kind); this module checks frames,
+//! gravity and wrench sites and puts the model together.
 
 mod constraints;
+mod merge;
 mod resolve;
 mod tree;
+mod urdf;
 
-pub use resolve::{expr, Names, Scope};
-
-use crate::attr::RawRobot;
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Expr, Frame, Joint, Link, Model};
+use crate::parse::RawRobot;
+use crate::urdf::Source;
 use proc_macro2::Span;
-use resolve::{declare, frame_ref, vec_expr};
+use resolve::{declare, frame_ref, vec_expr, Names, Scope};
 use std::collections::BTreeMap;
 
 /// The kinematic tree of a robot, from attributes or from a URDF file.
@@ -25,15 +32,21 @@ pub struct Tree {
     pub coords: Vec<String>,
 }
 
-/// Turns the raw description into a validated [`Model`]; `None` when errors were reported.
-pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
+/// Turns the raw description (and the URDF file it names, read) into a validated [`Model`];
+/// `None` when errors were reported.
+pub fn check(
+    cx: &mut Ctxt,
+    raw: &RawRobot,
+    source: Option<&Source>,
+    span: Span,
+) -> Option<Model> {
     let mut names = Names::default();
     for (i, p) in raw.params.iter().enumerate() {
         names.params.insert(p.name.to_string(), i);
     }
     let mut urdf_rows = Vec::new();
     let tree = if raw.urdf.is_used() {
-        crate::urdf::tree(cx, raw, &mut names, span, &mut urdf_rows)?
+        urdf::tree(cx, raw, source, &mut names, span, &mut urdf_rows)?
     } else {
         tree::attribute_tree(cx, raw, &mut names, span)?
     };
@@ -43,13 +56,43 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
         root,
         coords,
     } = tree;
+    let frames = frames(cx, raw, &links, &mut names);
+    let gravity = match &raw.gravity {
+        Some(v) => {
+            vec_expr(cx, v, &names, Scope::Parameters).unwrap_or_else(|| Expr::vec3([0.0; 3]))
+        }
+        None => Expr::vec3([0.0, 0.0, -9.81]),
+    };
+    let wrenches = wrench_sites(cx, raw, &names);
+    let mut constraints = constraints::resolve(cx, &raw.constraints, &names);
+    urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
+    if coords.is_empty() && !cx.has_errors() {
+        no_moving_joint(cx, raw, span);
+    }
+    if cx.has_errors() {
+        return None;
+    }
+    Some(Model {
+        params: raw.params.iter().map(|p| p.name.to_string()).collect(),
+        coords,
+        links,
+        joints,
+        root,
+        frames,
+        gravity,
+        wrenches,
+        constraints,
+    })
+}
+
+/// The declared frames, which share the namespace of links (registered in `names`).
+fn frames(cx: &mut Ctxt, raw: &RawRobot, links: &[Link], names: &mut Names) -> Vec<Frame> {
     let link_names: Vec<String> = links.iter().map(|l| l.name.clone()).collect();
     let link_index: BTreeMap<String, usize> = link_names
         .iter()
         .enumerate()
         .map(|(i, l)| (l.clone(), i))
         .collect();
-    // Declared frames share the namespace of links.
     let mut frame_decl: BTreeMap<String, Span> = BTreeMap::new();
     for (i, f) in raw.frames.iter().enumerate() {
         if link_index.contains_key(&f.name.to_string()) {
@@ -97,16 +140,13 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
                 None
             }
         };
-        let xyz = f
-            .xyz
-            .as_ref()
-            .map(|v| vec_expr(cx, v, &names, Scope::Parameters))
-            .unwrap_or_else(|| Some(Expr::vec3([0.0; 3])));
-        let rpy = f
-            .rpy
-            .as_ref()
-            .map(|v| vec_expr(cx, v, &names, Scope::Parameters))
-            .unwrap_or_else(|| Some(Expr::vec3([0.0; 3])));
+        let offset = |v: &Option<crate::parse::Vec3>, cx: &mut Ctxt| {
+            v.as_ref()
+                .map(|v| vec_expr(cx, v, names, Scope::Parameters))
+                .unwrap_or_else(|| Some(Expr::vec3([0.0; 3])))
+        };
+        let xyz = offset(&f.xyz, cx);
+        let rpy = offset(&f.rpy, cx);
         if let (Some(link), Some(xyz), Some(rpy)) = (link, xyz, rpy) {
             frames.push(Frame {
                 name: f.name.to_string(),
@@ -116,15 +156,14 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
             });
         }
     }
-    let gravity = match &raw.gravity {
-        Some(v) => {
-            vec_expr(cx, v, &names, Scope::Parameters).unwrap_or_else(|| Expr::vec3([0.0; 3]))
-        }
-        None => Expr::vec3([0.0, 0.0, -9.81]),
-    };
+    frames
+}
+
+/// The frame of each `wrench(...)` site, each declared once.
+fn wrench_sites(cx: &mut Ctxt, raw: &RawRobot, names: &Names) -> Vec<usize> {
     let mut wrenches = Vec::new();
     for w in &raw.wrenches {
-        if let Some(f) = frame_ref(cx, w, &names) {
+        if let Some(f) = frame_ref(cx, w, names) {
             if wrenches.contains(&f) {
                 cx.error(
                     w.span(),
@@ -134,37 +173,24 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, span: Span) -> Option<Model> {
             wrenches.push(f);
         }
     }
-    let mut constraints = constraints::resolve(cx, &raw.constraint_kinds, &names);
-    crate::urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
-    if coords.is_empty() && !cx.has_errors() {
-        let fixed = raw.joints.iter().find_map(|j| j.kind.as_ref());
-        match (&raw.urdf.path, fixed) {
-            (Some(path), _) => cx.error(
-                path.span(),
-                "the robot has no moving joint: the URDF file's joints are all fixed (or mimic joints); a robot needs a revolute, continuous or prismatic joint",
-            ),
-            (None, Some(kind)) => cx.error(
-                kind.span(),
-                "the robot has no moving joint, every joint is `fixed`: make one `revolute` or `prismatic` (with an `axis`)",
-            ),
-            (None, None) => cx.error(
-                span,
-                "the robot has no joint: add one, e.g. `joint(q1, revolute, parent = base, child = arm, axis = z)`",
-            ),
-        }
+    wrenches
+}
+
+/// The error for a robot without a coordinate, at what made every joint fixed.
+fn no_moving_joint(cx: &mut Ctxt, raw: &RawRobot, span: Span) {
+    let fixed = raw.joints.iter().find_map(|j| j.kind.as_ref());
+    match (&raw.urdf.path, fixed) {
+        (Some(path), _) => cx.error(
+            path.span(),
+            "the robot has no moving joint: the URDF file's joints are all fixed (or mimic joints); a robot needs a revolute, continuous or prismatic joint",
+        ),
+        (None, Some(kind)) => cx.error(
+            kind.span(),
+            "the robot has no moving joint, every joint is `fixed`: make one `revolute` or `prismatic` (with an `axis`)",
+        ),
+        (None, None) => cx.error(
+            span,
+            "the robot has no joint: add one, e.g. `joint(q1, revolute, parent = base, child = arm, axis = z)`",
+        ),
     }
-    if cx.has_errors() {
-        return None;
-    }
-    Some(Model {
-        params: raw.params.iter().map(|p| p.name.to_string()).collect(),
-        coords,
-        links,
-        joints,
-        root,
-        frames,
-        gravity,
-        wrenches,
-        constraints,
-    })
 }

@@ -1,10 +1,10 @@
 //! Name resolution shared by the checks: what an expression may refer to, and the lowering of
 //! user expressions into model expressions.
 
-use crate::attr::{AxisSpec, Vec3};
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::Expr;
-use crate::uexpr::{BinOp, Func, UExpr};
+use crate::parse::expr::{BinOp, Func, RawExpr};
+use crate::parse::{AxisSpec, Vec3};
 use proc_macro2::Span;
 use std::collections::BTreeMap;
 use syn::Ident;
@@ -38,13 +38,6 @@ pub fn declare(cx: &mut Ctxt, seen: &mut BTreeMap<String, Span>, name: &Ident, w
             name.span(),
             format!("duplicate {what} name `{s}`: {what} names must be unique; rename one of them"),
         );
-    }
-}
-
-pub fn axis_span(ax: &AxisSpec) -> Span {
-    match ax {
-        AxisSpec::Named(_, _, s) => *s,
-        AxisSpec::Vector(v) => v.span,
     }
 }
 
@@ -96,7 +89,7 @@ pub fn frame_ref(cx: &mut Ctxt, id: &Ident, names: &Names) -> Option<usize> {
 
 /// Lowers a user expression; a constant part that overflows `f64` (`1e300 * 1e300`) is an
 /// error at that part.
-pub fn expr(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Expr> {
+pub fn expr(cx: &mut Ctxt, e: &RawExpr, names: &Names, scope: Scope) -> Option<Expr> {
     let lowered = expr_node(cx, e, names, scope)?;
     match lowered.as_constant() {
         Some(v) if !v.is_finite() => {
@@ -111,11 +104,11 @@ pub fn expr(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Exp
     }
 }
 
-fn expr_node(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Expr> {
+fn expr_node(cx: &mut Ctxt, e: &RawExpr, names: &Names, scope: Scope) -> Option<Expr> {
     let bx = |x: Option<Expr>| x.map(Box::new);
     Some(match e {
-        UExpr::Num(v, _) => Expr::Num(*v),
-        UExpr::Name(id) => {
+        RawExpr::Num(v, _) => Expr::Num(*v),
+        RawExpr::Name(id) => {
             let s = id.to_string();
             let point = ["x", "y", "z"].iter().position(|c| *c == s);
             if let (Scope::Surface, Some(k)) = (scope, point) {
@@ -164,15 +157,15 @@ fn expr_node(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Ex
                 return None;
             }
         }
-        UExpr::Coord(frame, axis, span) => {
+        RawExpr::Coord(frame, axis, span) => {
             if scope != Scope::Configuration {
                 cx.error(*span, "frame coordinates can only be used in constraints");
                 return None;
             }
             Expr::FramePos(frame_ref(cx, frame, names)?, *axis)
         }
-        UExpr::Neg(a, _) => Expr::Neg(bx(expr(cx, a, names, scope))?),
-        UExpr::Bin(op, a, b, _) => {
+        RawExpr::Neg(a, _) => Expr::Neg(bx(expr(cx, a, names, scope))?),
+        RawExpr::Bin(op, a, b, _) => {
             let a = expr(cx, a, names, scope);
             let b = expr(cx, b, names, scope);
             let (a, b) = (Box::new(a?), Box::new(b?));
@@ -183,7 +176,7 @@ fn expr_node(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Ex
                 BinOp::Div => Expr::Div(a, b),
             }
         }
-        UExpr::Call(f, a, _) => {
+        RawExpr::Call(f, a, _) => {
             let a = bx(expr(cx, a, names, scope))?;
             match f {
                 Func::Sin => Expr::Sin(a),
@@ -191,6 +184,6 @@ fn expr_node(cx: &mut Ctxt, e: &UExpr, names: &Names, scope: Scope) -> Option<Ex
                 Func::Sqrt => Expr::Sqrt(a),
             }
         }
-        UExpr::Powi(a, n, _) => Expr::Powi(bx(expr(cx, a, names, scope))?, *n),
+        RawExpr::Powi(a, n, _) => Expr::Powi(bx(expr(cx, a, names, scope))?, *n),
     })
 }

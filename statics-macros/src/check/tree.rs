@@ -1,9 +1,9 @@
 //! The kinematic tree described by `link(...)` and `joint(...)` attributes: joint kinds,
 //! parent and child links, axes and origins, and the tree property (one root, no cycle).
 
-use super::resolve::{axis_span, constant_axis, declare, expr, vec_expr, Names, Scope};
+use super::resolve::{constant_axis, declare, expr, vec_expr, Names, Scope};
 use super::Tree;
-use crate::attr::RawRobot;
+use crate::parse::{keys, RawRobot};
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Expr, Joint, JointKind, Link, Motion};
 use proc_macro2::Span;
@@ -68,7 +68,7 @@ pub fn attribute_tree(
                     "continuous" | "hinge" => "; write `revolute`: a revolute joint's coordinate is the angle itself, without limits (as a URDF `continuous` joint)".to_string(),
                     "slider" | "linear" => "; write `prismatic` for a sliding joint".to_string(),
                     "floating" | "planar" => "; a floating or planar base can be modelled as a chain of prismatic and revolute joints".to_string(),
-                    _ => suggestion(&ks, ["revolute", "prismatic", "fixed"]),
+                    _ => suggestion(&ks, keys::JOINT_KINDS),
                 };
                 cx.error(
                     k.span(),
@@ -168,7 +168,7 @@ pub fn attribute_tree(
         let kind = kinds[ji];
         let axis = match (kind, &j.axis) {
             (Some(JointKind::Fixed), Some(ax)) => {
-                cx.error(axis_span(ax), "a fixed joint has no axis; remove `axis`");
+                cx.error(ax.span(), "a fixed joint has no axis; remove `axis`");
                 None
             }
             (Some(JointKind::Fixed), None) | (None, _) => Some([0.0, 0.0, 1.0]),

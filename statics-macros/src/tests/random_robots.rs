@@ -376,8 +376,8 @@ fn random_robots_match_the_reference() {
         let input: syn::DeriveInput =
             syn::parse_str(text).unwrap_or_else(|e| panic!("{}: {e}\n{text}", label()));
         let mut cx = crate::ctxt::Ctxt::new();
-        let raw = crate::attr::parse_input(&mut cx, &input);
-        let model = crate::check::check(&mut cx, &raw, input.ident.span());
+        let raw = crate::parse::robot(&mut cx, &input);
+        let model = crate::check::check(&mut cx, &raw, None, input.ident.span());
         if let Some(errors) = cx.into_compile_errors() {
             panic!("{}: rejected: {errors}\n{text}", label());
         }

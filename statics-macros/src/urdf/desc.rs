@@ -25,8 +25,9 @@ pub struct Inertial {
     pub rpy: [f64; 3],
 }
 
+/// `<link>`.
 #[derive(Clone, Debug)]
-pub struct ULink {
+pub struct Link {
     pub name: String,
     pub pos: Pos,
     pub inertial: Option<Inertial>,
@@ -34,40 +35,42 @@ pub struct ULink {
 
 /// The joint types read.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum UKind {
+pub enum JointType {
     Revolute,
     Continuous,
     Prismatic,
     Fixed,
 }
 
+/// `<mimic joint multiplier offset>`.
 #[derive(Clone, Debug)]
-pub struct UMimic {
+pub struct Mimic {
     pub joint: String,
     pub pos: Pos,
     pub multiplier: f64,
     pub offset: f64,
 }
 
+/// `<joint>`.
 #[derive(Clone, Debug)]
-pub struct UJoint {
+pub struct Joint {
     pub name: String,
     pub pos: Pos,
-    pub kind: UKind,
+    pub kind: JointType,
     pub parent: Named,
     pub child: Named,
     pub xyz: [f64; 3],
     pub rpy: [f64; 3],
     /// Unit axis (`1 0 0` when `<axis>` is absent; unused for fixed joints).
     pub axis: [f64; 3],
-    pub mimic: Option<UMimic>,
+    pub mimic: Option<Mimic>,
 }
 
 /// The links and joints of a URDF file, in document order.
 #[derive(Clone, Debug, Default)]
 pub struct Description {
-    pub links: Vec<ULink>,
-    pub joints: Vec<UJoint>,
+    pub links: Vec<Link>,
+    pub joints: Vec<Joint>,
 }
 
 /// Error messages, each `file:line:col: message`.

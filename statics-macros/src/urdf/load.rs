@@ -2,7 +2,6 @@
 //! directory, a size cap checked before anything is read into memory, and the
 //! `include_bytes!` that makes Cargo rebuild when the file changes.
 
-use super::RawUrdf;
 use proc_macro2::TokenStream;
 use quote::quote;
 use std::io::Read;
@@ -11,12 +10,11 @@ use std::path::{Path, PathBuf};
 /// Files larger than this are rejected unread (a URDF without meshes is a few hundred KiB).
 pub const MAX_URDF_BYTES: u64 = 16 * 1024 * 1024;
 
-/// Resolves the `urdf = "..."` path: relative paths are relative to `base_dir` (the
+/// The `urdf = "..."` path resolved: relative paths are relative to `base_dir` (the
 /// `CARGO_MANIFEST_DIR` of the crate being compiled), or to the working directory without it.
-pub fn resolve(raw: &mut RawUrdf, base_dir: Option<&Path>) {
-    let Some(lit) = &raw.path else { return };
-    let written = PathBuf::from(lit.value());
-    let resolved = if written.is_absolute() {
+pub fn resolve(written: &str, base_dir: Option<&Path>) -> PathBuf {
+    let written = PathBuf::from(written);
+    if written.is_absolute() {
         written
     } else {
         match base_dir {
@@ -25,21 +23,20 @@ pub fn resolve(raw: &mut RawUrdf, base_dir: Option<&Path>) {
                 .map(|d| d.join(&written))
                 .unwrap_or(written),
         }
-    };
-    raw.resolved = Some(resolved);
+    }
 }
 
 /// `const _: &[u8] = include_bytes!("<absolute path>");` for an existing file, so that Cargo
 /// tracks it and rebuilds the crate when it changes; nothing otherwise.
-pub fn tracking(raw: &RawUrdf) -> TokenStream {
-    match &raw.resolved {
-        Some(path) if path.is_absolute() && path.is_file() => match path.to_str() {
-            Some(s) => quote!(
-                const _: &[u8] = ::core::include_bytes!(#s);
-            ),
-            None => TokenStream::new(),
-        },
-        _ => TokenStream::new(),
+pub fn tracking(path: &Path) -> TokenStream {
+    if !(path.is_absolute() && path.is_file()) {
+        return TokenStream::new();
+    }
+    match path.to_str() {
+        Some(s) => quote!(
+            const _: &[u8] = ::core::include_bytes!(#s);
+        ),
+        None => TokenStream::new(),
     }
 }
 

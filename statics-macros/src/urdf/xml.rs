@@ -4,7 +4,7 @@
 //! no entity declarations, hence no entity expansion), with a cap on the number of nodes.
 //! Every problem is reported with its `line:col`, and as many as can be found at once.
 
-pub use super::desc::*;
+use super::desc::*;
 use crate::ctxt::suggestion;
 use roxmltree::{Document, Node, ParsingOptions};
 use std::collections::BTreeMap;
@@ -292,14 +292,14 @@ impl Reader<'_, '_> {
         Some((xyz?.unwrap_or([0.0; 3]), rpy?.unwrap_or([0.0; 3])))
     }
 
-    fn link(&mut self, node: Node) -> Option<ULink> {
+    fn link(&mut self, node: Node) -> Option<Link> {
         let name = self.name(node, "link");
         let pos = self.node_pos(node);
         let inertial = match child(node, "inertial") {
             None => Some(None),
             Some(i) => self.inertial(i).map(Some),
         };
-        Some(ULink {
+        Some(Link {
             name: name?,
             pos,
             inertial: inertial?,
@@ -356,7 +356,7 @@ impl Reader<'_, '_> {
         })
     }
 
-    fn joint(&mut self, node: Node) -> Option<UJoint> {
+    fn joint(&mut self, node: Node) -> Option<Joint> {
         let pos = self.node_pos(node);
         let name = self.name(node, "joint")?;
         let kind = match self.required(
@@ -365,10 +365,10 @@ impl Reader<'_, '_> {
             "type=\"revolute\" (or continuous, prismatic, fixed)",
         ) {
             None => None,
-            Some("revolute") => Some(UKind::Revolute),
-            Some("continuous") => Some(UKind::Continuous),
-            Some("prismatic") => Some(UKind::Prismatic),
-            Some("fixed") => Some(UKind::Fixed),
+            Some("revolute") => Some(JointType::Revolute),
+            Some("continuous") => Some(JointType::Continuous),
+            Some("prismatic") => Some(JointType::Prismatic),
+            Some("fixed") => Some(JointType::Fixed),
             Some(t @ ("floating" | "planar")) => {
                 let p = self.value_pos(node, "type");
                 self.diag.error(p, format!("joint `{name}`: `{t}` joints are not supported yet (revolute, continuous, prismatic and fixed are); a floating base can be modelled as a chain of prismatic and revolute joints"));
@@ -399,7 +399,7 @@ impl Reader<'_, '_> {
             Some(m) => self.mimic(m, &name, kind).map(Some),
         };
         let (xyz, rpy) = origin?;
-        Some(UJoint {
+        Some(Joint {
             name,
             pos,
             kind: kind?,
@@ -418,10 +418,10 @@ impl Reader<'_, '_> {
         node: Node,
         v: [f64; 3],
         joint: &str,
-        kind: Option<UKind>,
+        kind: Option<JointType>,
     ) -> Option<[f64; 3]> {
         let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        if kind == Some(UKind::Fixed) {
+        if kind == Some(JointType::Fixed) {
             return Some([1.0, 0.0, 0.0]);
         }
         if !(norm.is_finite() && norm > 1e-12) {
@@ -435,19 +435,19 @@ impl Reader<'_, '_> {
         Some(v.map(|x| x / norm))
     }
 
-    fn mimic(&mut self, node: Node, joint: &str, kind: Option<UKind>) -> Option<UMimic> {
+    fn mimic(&mut self, node: Node, joint: &str, kind: Option<JointType>) -> Option<Mimic> {
         let pos = self.node_pos(node);
         let source = self.required(node, "joint", "<mimic joint=\"...\"/>");
         let multiplier = self.number(node, "multiplier");
         let offset = self.number(node, "offset");
-        if kind == Some(UKind::Fixed) {
+        if kind == Some(JointType::Fixed) {
             self.diag.error(
                 pos,
                 format!("joint `{joint}` is fixed and cannot mimic another joint: remove <mimic> or give the joint a moving type"),
             );
             return None;
         }
-        Some(UMimic {
+        Some(Mimic {
             joint: source?.to_string(),
             pos,
             multiplier: multiplier?.unwrap_or(1.0),

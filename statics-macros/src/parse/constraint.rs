@@ -1,6 +1,7 @@
-//! Parsing of the constraint kinds beyond plain `constraint(name = expr)`:
+//! The constraint items:
 //!
 //! ```text
+//! constraint(NAME = e, ...)                                               φ = e
 //! contact(NAME, frame = F, plane = [nx, ny, nz], offset = d)            n̂·x = d
 //! contact(NAME, frame = F, sphere = [cx, cy, cz], radius = r [, inside]) |x − c| = r
 //! contact(NAME, frame = F, cylinder = [ax, ay, az], through = [px, py, pz], radius = r [, inside])
@@ -11,12 +12,11 @@
 //! coupling(NAME, joint = J, source = I, ratio = a, offset = b)            q_J = a·q_I + b
 //! ```
 
-use crate::attr::{
-    arg_span, ident_value, known_key, leading_name, set_once, unknown_key, vec3, Arg, RawRobot,
-    Vec3,
-};
+use super::args::{arg_span, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot};
+use super::args::Vec3;
+use super::expr::{self, RawExpr};
+use super::{keys, RawRobot};
 use crate::ctxt::Ctxt;
-use crate::uexpr::{self, UExpr};
 use proc_macro2::Span;
 use syn::{Expr, Ident};
 
@@ -26,26 +26,26 @@ pub enum RawSurface {
     /// Outward normal and offset: `n̂·x = d`.
     Plane {
         normal: Vec3,
-        offset: Option<UExpr>,
+        offset: Option<RawExpr>,
     },
     Sphere {
         center: Vec3,
-        radius: UExpr,
+        radius: RawExpr,
     },
     Cylinder {
         axis: Vec3,
         through: Option<Vec3>,
-        radius: UExpr,
+        radius: RawExpr,
     },
     /// `ψ(x, y, z)`, positive on the robot's side.
-    General(UExpr),
+    General(RawExpr),
 }
 
-/// One declared constraint of a structured kind.
+/// One declared constraint item.
 #[derive(Clone, Debug)]
-pub enum RawKind {
+pub enum RawConstraint {
     /// `constraint(name = expr)`.
-    Plain { name: Ident, expr: UExpr },
+    Plain { name: Ident, expr: RawExpr },
     Contact {
         name: Ident,
         frame: Ident,
@@ -65,19 +65,36 @@ pub enum RawKind {
     Distance {
         name: Ident,
         frames: (Ident, Ident),
-        length: UExpr,
+        length: RawExpr,
     },
     Coupling {
         name: Ident,
         joint: Ident,
         source: Ident,
-        ratio: Option<UExpr>,
-        offset: Option<UExpr>,
+        ratio: Option<RawExpr>,
+        offset: Option<RawExpr>,
     },
 }
 
+/// `constraint(NAME = e, ...)`: one plain row per name.
+pub fn plain(cx: &mut Ctxt, args: Vec<Arg>, raw: &mut RawRobot) {
+    for a in args {
+        match a {
+            Arg::KeyValue(name, e) => {
+                if let Some(expr) = expr::parse(cx, &e) {
+                    raw.constraints.push(RawConstraint::Plain { name, expr });
+                }
+            }
+            other => cx.error(
+                arg_span(&other),
+                "expected `name = expression`, e.g. `constraint(wall = ee.x - x0)`",
+            ),
+        }
+    }
+}
+
 /// Parses `contact(...)`, `closure(...)`, `distance(...)` or `coupling(...)`.
-pub fn parse(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
+pub fn structured(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
     let kind = item.to_string();
     let example = match kind.as_str() {
         "contact" => "contact(tip_on_table, frame = tip, plane = [0.0, 0.0, 1.0], offset = 0.0)",
@@ -94,78 +111,68 @@ pub fn parse(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
         _ => coupling(cx, name, rest, example),
     };
     if let Some(k) = parsed {
-        raw.constraint_kinds.push(k);
+        raw.constraints.push(k);
     }
 }
 
-fn expr(cx: &mut Ctxt, v: &Expr) -> Option<UExpr> {
-    uexpr::parse(cx, v)
+fn expr(cx: &mut Ctxt, v: &Expr) -> Option<RawExpr> {
+    expr::parse(cx, v)
 }
 
-fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<RawKind> {
-    const KEYS: [&str; 10] = [
-        "frame",
-        "plane",
-        "offset",
-        "sphere",
-        "cylinder",
-        "through",
-        "radius",
-        "surface",
-        "inside",
-        "bilateral",
-    ];
-    let (mut frame, mut offset, mut through, mut radius) = (None, None, None, None);
-    let mut shape: Option<(Ident, Expr)> = None;
-    let (mut inside, mut bilateral) = (false, false);
-    // A setting given with a value that was reported as wrong is not also reported as missing.
-    let mut frame_given = false;
+/// The settings of a contact as written; the surface's value is read once its kind is known.
+#[derive(Default)]
+struct ContactSettings {
+    frame: Slot<Ident>,
+    offset: Slot<RawExpr>,
+    through: Slot<Vec3>,
+    radius: Slot<RawExpr>,
+    /// `plane = ...`, `sphere = ...`, `cylinder = ...` or `surface = ...`.
+    shape: Option<(Ident, Expr)>,
+    inside: bool,
+    bilateral: bool,
+}
+
+fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<RawConstraint> {
+    let mut s = ContactSettings::default();
     for a in args {
-        let Some(a) = known_key(cx, "contact", a, &KEYS) else {
+        let Some(a) = known_key(cx, "contact", a, &keys::CONTACT) else {
             continue;
         };
         match a {
             Arg::KeyValue(k, v) if k == "frame" => {
-                frame_given = true;
                 let id = ident_value(cx, &v, "a frame or link name");
-                set_once(cx, &mut frame, id, &k);
+                s.frame.set(cx, &k, id);
             }
-            Arg::KeyValue(k, v) if k == "offset" => {
+            Arg::KeyValue(k, v) if k == "offset" || k == "radius" => {
                 let e = expr(cx, &v);
-                set_once(cx, &mut offset, e, &k);
-            }
-            Arg::KeyValue(k, v) if k == "radius" => {
-                let e = expr(cx, &v);
-                set_once(cx, &mut radius, e, &k);
+                let slot = if k == "offset" { &mut s.offset } else { &mut s.radius };
+                slot.set(cx, &k, e);
             }
             Arg::KeyValue(k, v) if k == "through" => {
                 let e = vec3(cx, &v);
-                set_once(cx, &mut through, e, &k);
+                s.through.set(cx, &k, e);
             }
-            Arg::KeyValue(k, v)
-                if ["plane", "sphere", "cylinder", "surface"]
-                    .iter()
-                    .any(|s| k == s) =>
-            {
-                if let Some((prev, _)) = &shape {
+            Arg::KeyValue(k, v) if keys::SURFACES.iter().any(|s| k == s) => {
+                if let Some((prev, _)) = &s.shape {
                     cx.error(
                         k.span(),
                         format!("a contact has one surface, and `{prev}` is already given"),
                     );
                 } else {
-                    shape = Some((k, v));
+                    s.shape = Some((k, v));
                 }
             }
-            Arg::Flag(k) if k == "inside" => inside = true,
-            Arg::Flag(k) if k == "bilateral" => bilateral = true,
-            Arg::KeyValue(k, _) | Arg::Flag(k) => unknown_key(cx, "contact", &k, &KEYS),
+            Arg::Flag(k) if k == "inside" => s.inside = true,
+            Arg::Flag(k) if k == "bilateral" => s.bilateral = true,
+            Arg::KeyValue(k, _) | Arg::Flag(k) => unknown_key(cx, "contact", &k, &keys::CONTACT),
             Arg::Positional(e) => cx.error(
                 arg_span(&Arg::Positional(e)),
                 format!("unexpected value; a contact reads `{example}`"),
             ),
         }
     }
-    let Some(frame) = frame else {
+    let frame_given = s.frame.given();
+    let Some(frame) = s.frame.get() else {
         if !frame_given {
             cx.error(
                 name.span(),
@@ -174,11 +181,34 @@ fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<
         }
         return None;
     };
-    let Some((shape, value)) = shape else {
+    let Some((shape, value)) = s.shape else {
         cx.error(name.span(), format!("contact `{name}` needs a surface: `plane = [nx, ny, nz]`, `sphere = [cx, cy, cz]`, `cylinder = [ax, ay, az]` or `surface = ψ(x, y, z)`"));
         return None;
     };
-    let need_radius = |cx: &mut Ctxt, radius: Option<UExpr>| {
+    let (offset, through, radius) = (s.offset.get(), s.through.get(), s.radius.get());
+    let surface = surface(cx, &shape, &value, offset, through, radius)?;
+    if s.inside && matches!(surface, RawSurface::Plane { .. } | RawSurface::General(_)) {
+        cx.error(shape.span(), "`inside` applies to sphere and cylinder contacts; for a plane or surface, orient the normal (ψ > 0 on the robot's side)");
+    }
+    Some(RawConstraint::Contact {
+        name,
+        frame,
+        surface,
+        inside: s.inside,
+        bilateral: s.bilateral,
+    })
+}
+
+/// The surface `shape = value` with the settings it takes.
+fn surface(
+    cx: &mut Ctxt,
+    shape: &Ident,
+    value: &Expr,
+    offset: Option<RawExpr>,
+    through: Option<Vec3>,
+    radius: Option<RawExpr>,
+) -> Option<RawSurface> {
+    let need_radius = |cx: &mut Ctxt, radius: Option<RawExpr>| {
         if radius.is_none() {
             cx.error(
                 shape.span(),
@@ -187,31 +217,21 @@ fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<
         }
         radius
     };
-    let surface = match shape.to_string().as_str() {
+    Some(match shape.to_string().as_str() {
         "plane" => RawSurface::Plane {
-            normal: vec3(cx, &value)?,
+            normal: vec3(cx, value)?,
             offset,
         },
         "sphere" => RawSurface::Sphere {
-            center: vec3(cx, &value)?,
+            center: vec3(cx, value)?,
             radius: need_radius(cx, radius)?,
         },
         "cylinder" => RawSurface::Cylinder {
-            axis: vec3(cx, &value)?,
+            axis: vec3(cx, value)?,
             through,
             radius: need_radius(cx, radius)?,
         },
-        _ => RawSurface::General(expr(cx, &value)?),
-    };
-    if inside && matches!(surface, RawSurface::Plane { .. } | RawSurface::General(_)) {
-        cx.error(shape.span(), "`inside` applies to sphere and cylinder contacts; for a plane or surface, orient the normal (ψ > 0 on the robot's side)");
-    }
-    Some(RawKind::Contact {
-        name,
-        frame,
-        surface,
-        inside,
-        bilateral,
+        _ => RawSurface::General(expr(cx, value)?),
     })
 }
 
@@ -226,7 +246,7 @@ fn axis_list(cx: &mut Ctxt, v: &Expr) -> Vec<(u8, Span)> {
             Expr::Path(p) => p
                 .path
                 .get_ident()
-                .and_then(|id| ["x", "y", "z"].iter().position(|n| id == n)),
+                .and_then(|id| keys::AXES.iter().position(|n| id == n)),
             _ => None,
         };
         match k {
@@ -246,37 +266,35 @@ fn closure(
     name: Ident,
     args: Vec<Arg>,
     example: &str,
-) -> Option<RawKind> {
+) -> Option<RawConstraint> {
     let keys: &[&str] = if kind == "closure" {
-        &["frames", "axes", "align"]
+        &keys::CLOSURE
     } else {
-        &["frames", "length"]
+        &keys::DISTANCE
     };
-    let (mut frames, mut axes, mut align, mut length) = (None, None, None, None);
-    // A setting given with a value that was reported as wrong is not also reported as missing.
-    let (mut frames_given, mut length_given) = (false, false);
+    let (mut frames, mut axes, mut align, mut length) = (
+        Slot::default(),
+        Slot::default(),
+        Slot::default(),
+        Slot::default(),
+    );
     for a in args {
         let Some(a) = known_key(cx, kind, a, keys) else {
             continue;
         };
         match a {
             Arg::KeyValue(k, v) if k == "frames" => {
-                frames_given = true;
                 let pair = frame_pair(cx, &v);
-                set_once(cx, &mut frames, pair, &k);
+                frames.set(cx, &k, pair);
             }
-            Arg::KeyValue(k, v) if k == "axes" && kind == "closure" => {
+            Arg::KeyValue(k, v) if (k == "axes" || k == "align") && kind == "closure" => {
                 let l = Some(axis_list(cx, &v));
-                set_once(cx, &mut axes, l, &k);
-            }
-            Arg::KeyValue(k, v) if k == "align" && kind == "closure" => {
-                let l = Some(axis_list(cx, &v));
-                set_once(cx, &mut align, l, &k);
+                let slot = if k == "axes" { &mut axes } else { &mut align };
+                slot.set(cx, &k, l);
             }
             Arg::KeyValue(k, v) if k == "length" && kind == "distance" => {
-                length_given = true;
                 let e = expr(cx, &v);
-                set_once(cx, &mut length, e, &k);
+                length.set(cx, &k, e);
             }
             Arg::KeyValue(k, _) | Arg::Flag(k) => unknown_key(cx, kind, &k, keys),
             Arg::Positional(e) => {
@@ -284,7 +302,8 @@ fn closure(
             }
         }
     }
-    let Some(frames) = frames else {
+    let frames_given = frames.given();
+    let Some(frames) = frames.get() else {
         if !frames_given {
             cx.error(
                 name.span(),
@@ -294,25 +313,28 @@ fn closure(
         return None;
     };
     if kind == "distance" {
-        let Some(length) = length else {
+        let length_given = length.given();
+        let Some(length) = length.get() else {
             if !length_given {
                 cx.error(name.span(), format!("distance `{name}` needs `length = d`"));
             }
             return None;
         };
-        return Some(RawKind::Distance {
+        return Some(RawConstraint::Distance {
             name,
             frames,
             length,
         });
     }
-    let axes = axes.unwrap_or_else(|| vec![(0, name.span()), (1, name.span()), (2, name.span())]);
-    let align = align.unwrap_or_default();
+    let axes = axes
+        .get()
+        .unwrap_or_else(|| vec![(0, name.span()), (1, name.span()), (2, name.span())]);
+    let align = align.get().unwrap_or_default();
     if axes.is_empty() && align.is_empty() {
         cx.error(name.span(), format!("closure `{name}` constrains nothing: give `axes = [x, y, z]` and/or `align = [...]`"));
         return None;
     }
-    Some(RawKind::Closure {
+    Some(RawConstraint::Closure {
         name,
         frames,
         axes,
@@ -346,49 +368,43 @@ fn frame_pair(cx: &mut Ctxt, v: &Expr) -> Option<(Ident, Ident)> {
     None
 }
 
-fn coupling(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<RawKind> {
-    const KEYS: [&str; 4] = ["joint", "source", "ratio", "offset"];
-    let (mut joint, mut source, mut ratio, mut offset) = (None, None, None, None);
-    // A setting given with a value that was reported as wrong is not also reported as missing.
-    let mut joints_given = 0;
+fn coupling(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<RawConstraint> {
+    let (mut joint, mut source) = (Slot::default(), Slot::default());
+    let (mut ratio, mut offset) = (Slot::default(), Slot::default());
     for a in args {
-        let Some(a) = known_key(cx, "coupling", a, &KEYS) else {
+        let Some(a) = known_key(cx, "coupling", a, &keys::COUPLING) else {
             continue;
         };
         match a {
             Arg::KeyValue(k, v) if k == "joint" || k == "source" => {
-                joints_given += 1;
                 let id = ident_value(cx, &v, "a joint name");
-                if k == "joint" {
-                    set_once(cx, &mut joint, id, &k);
-                } else {
-                    set_once(cx, &mut source, id, &k);
-                }
+                let slot = if k == "joint" { &mut joint } else { &mut source };
+                slot.set(cx, &k, id);
             }
             Arg::KeyValue(k, v) if k == "ratio" || k == "offset" => {
                 let e = expr(cx, &v);
-                if k == "ratio" {
-                    set_once(cx, &mut ratio, e, &k);
-                } else {
-                    set_once(cx, &mut offset, e, &k);
-                }
+                let slot = if k == "ratio" { &mut ratio } else { &mut offset };
+                slot.set(cx, &k, e);
             }
-            Arg::KeyValue(k, _) | Arg::Flag(k) => unknown_key(cx, "coupling", &k, &KEYS),
+            Arg::KeyValue(k, _) | Arg::Flag(k) => unknown_key(cx, "coupling", &k, &keys::COUPLING),
             Arg::Positional(e) => {
                 cx.error_spanned(&e, format!("unexpected value; write `{example}`"))
             }
         }
     }
-    match (joint, source) {
-        (Some(joint), Some(source)) => Some(RawKind::Coupling {
+    // Either joint written, even twice or with a wrong value, counts: only a missing one is
+    // reported here.
+    let written = joint.times() + source.times();
+    match (joint.get(), source.get()) {
+        (Some(joint), Some(source)) => Some(RawConstraint::Coupling {
             name,
             joint,
             source,
-            ratio,
-            offset,
+            ratio: ratio.get(),
+            offset: offset.get(),
         }),
         _ => {
-            if joints_given < 2 {
+            if written < 2 {
                 cx.error(
                     name.span(),
                     format!(

@@ -7,7 +7,7 @@
 //! one's mass is symbolic, see `urdf_mass`). The potential then has one term per group instead
 //! of one per link. Links with a symbolic mass keep their own term; all links stay frames.
 
-use crate::kinematics::SNAP_TOLERANCE;
+use crate::geometry::{rpy_matrix, snap};
 use crate::model::{Expr, Joint, JointKind, Link};
 
 /// A constant rigid transform: `x ↦ r·x + t`.
@@ -21,28 +21,6 @@ const IDENTITY: Iso = Iso {
     r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
     t: [0.0; 3],
 };
-
-fn snap(v: f64) -> f64 {
-    for t in [0.0, 1.0, -1.0] {
-        if (v - t).abs() < SNAP_TOLERANCE {
-            return t;
-        }
-    }
-    v
-}
-
-/// `Rz(y)·Ry(p)·Rx(r)`, snapped like the kinematics' constant rotations.
-fn rpy_matrix([r, p, y]: [f64; 3]) -> [[f64; 3]; 3] {
-    let (sr, cr) = r.sin_cos();
-    let (sp, cp) = p.sin_cos();
-    let (sy, cy) = y.sin_cos();
-    [
-        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-        [-sp, cp * sr, cp * cr],
-    ]
-    .map(|row| row.map(snap))
-}
 
 impl Iso {
     fn apply(&self, v: [f64; 3]) -> [f64; 3] {
@@ -95,8 +73,9 @@ pub fn merge_fixed(links: &mut [Link], joints: &[Joint], root: usize) {
             let (Some(xyz), Some(rpy)) = (constants(&j.xyz), constants(&j.rpy)) else {
                 continue;
             };
+            // Snapped like the kinematics' constant rotations.
             let origin = Iso {
-                r: rpy_matrix(rpy),
+                r: rpy_matrix(rpy).map(|row| row.map(snap)),
                 t: xyz,
             };
             top[j.child] = top[j.parent];

@@ -1,5 +1,5 @@
-//! The user's expressions (in masses, offsets, gravity, constraints), parsed from Rust syntax
-//! into a small AST that keeps spans for error messages.
+//! The expression language of every value (masses, offsets, gravity, constraints), parsed
+//! from Rust syntax into a small AST that keeps spans for error messages.
 //!
 //! Grammar: numbers, names (parameters and joint coordinates), frame coordinates `frame.x`
 //! (`.y`, `.z`), `+ - * /`, unary `-`, parentheses, `sin(e) cos(e) sqrt(e)` (or the method
@@ -33,9 +33,9 @@ pub enum Func {
     Sqrt,
 }
 
-/// A user expression, with spans.
+/// An expression as written, with spans; names are resolved in `check`.
 #[derive(Clone, Debug)]
-pub enum UExpr {
+pub enum RawExpr {
     /// A numeric literal.
     Num(f64, Span),
     /// A parameter or joint coordinate name.
@@ -43,44 +43,43 @@ pub enum UExpr {
     /// A coordinate (0 = x, 1 = y, 2 = z) of a frame's origin in world axes.
     Coord(syn::Ident, u8, Span),
     /// `-e`.
-    Neg(Box<UExpr>, Span),
+    Neg(Box<RawExpr>, Span),
     /// `a op b`.
-    Bin(BinOp, Box<UExpr>, Box<UExpr>, Span),
+    Bin(BinOp, Box<RawExpr>, Box<RawExpr>, Span),
     /// `f(e)`.
-    Call(Func, Box<UExpr>, Span),
+    Call(Func, Box<RawExpr>, Span),
     /// `eⁿ`.
-    Powi(Box<UExpr>, i32, Span),
+    Powi(Box<RawExpr>, i32, Span),
 }
 
-impl UExpr {
+impl RawExpr {
     /// The span of the whole expression.
     pub fn span(&self) -> Span {
         match self {
-            UExpr::Num(_, s)
-            | UExpr::Coord(_, _, s)
-            | UExpr::Neg(_, s)
-            | UExpr::Bin(_, _, _, s)
-            | UExpr::Call(_, _, s)
-            | UExpr::Powi(_, _, s) => *s,
-            UExpr::Name(i) => i.span(),
+            RawExpr::Num(_, s)
+            | RawExpr::Coord(_, _, s)
+            | RawExpr::Neg(_, s)
+            | RawExpr::Bin(_, _, _, s)
+            | RawExpr::Call(_, _, s)
+            | RawExpr::Powi(_, _, s) => *s,
+            RawExpr::Name(i) => i.span(),
         }
     }
 
     /// The span of the expression's last token (`1.5` in `-1.5`, `b` in `a * b`): with
-    /// [`UExpr::span`], what [`Ctxt::error_between`] underlines.
+    /// [`RawExpr::span`], what [`Ctxt::error_between`] underlines.
     pub fn end_span(&self) -> Span {
         match self {
-            UExpr::Neg(a, _) => a.end_span(),
-            UExpr::Bin(_, _, b, _) => b.end_span(),
+            RawExpr::Neg(a, _) => a.end_span(),
+            RawExpr::Bin(_, _, b, _) => b.end_span(),
             other => other.span(),
         }
     }
 }
 
-const FUNCTIONS: [&str; 4] = ["sin", "cos", "sqrt", "powi"];
 
 /// Parses a Rust expression as a user expression; reports what it cannot accept.
-pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<UExpr> {
+pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
     let span = e.span();
     match e {
         syn::Expr::Lit(lit) => match &lit.lit {
@@ -95,7 +94,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<UExpr> {
             }
         },
         syn::Expr::Path(p) => match p.path.get_ident() {
-            Some(id) if p.qself.is_none() => Some(UExpr::Name(id.clone())),
+            Some(id) if p.qself.is_none() => Some(RawExpr::Name(id.clone())),
             _ => {
                 cx.error_spanned(p, "expected a plain name (a struct field or a joint)");
                 None
@@ -104,7 +103,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<UExpr> {
         syn::Expr::Paren(p) => parse(cx, &p.expr),
         syn::Expr::Group(g) => parse(cx, &g.expr),
         syn::Expr::Unary(u) => match u.op {
-            syn::UnOp::Neg(_) => Some(UExpr::Neg(Box::new(parse(cx, &u.expr)?), span)),
+            syn::UnOp::Neg(_) => Some(RawExpr::Neg(Box::new(parse(cx, &u.expr)?), span)),
             _ => {
                 cx.error_spanned(&u.op, "only `-` is supported as a unary operator");
                 None
@@ -127,7 +126,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<UExpr> {
             };
             let l = parse(cx, &b.left);
             let r = parse(cx, &b.right);
-            Some(UExpr::Bin(op, Box::new(l?), Box::new(r?), span))
+            Some(RawExpr::Bin(op, Box::new(l?), Box::new(r?), span))
         }
         syn::Expr::Field(f) => {
             let frame = match &*f.base {
@@ -150,7 +149,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<UExpr> {
                     return None;
                 }
             };
-            Some(UExpr::Coord(frame, axis, span))
+            Some(RawExpr::Coord(frame, axis, span))
         }
         syn::Expr::Call(c) => {
             let name = match &*c.func {
@@ -209,7 +208,7 @@ fn caret_message(left: &syn::Expr, right: &syn::Expr) -> String {
     }
 }
 
-fn number(cx: &mut Ctxt, v: syn::Result<f64>, suffix: &str, span: Span) -> Option<UExpr> {
+fn number(cx: &mut Ctxt, v: syn::Result<f64>, suffix: &str, span: Span) -> Option<RawExpr> {
     if !suffix.is_empty() && suffix != "f64" && suffix != "f32" {
         cx.error(
             span,
@@ -218,7 +217,7 @@ fn number(cx: &mut Ctxt, v: syn::Result<f64>, suffix: &str, span: Span) -> Optio
         return None;
     }
     match v {
-        Ok(v) if v.is_finite() => Some(UExpr::Num(v, span)),
+        Ok(v) if v.is_finite() => Some(RawExpr::Num(v, span)),
         Ok(_) => {
             cx.error(span, "this number is too large to be represented as an f64");
             None
@@ -230,7 +229,7 @@ fn number(cx: &mut Ctxt, v: syn::Result<f64>, suffix: &str, span: Span) -> Optio
     }
 }
 
-fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> Option<UExpr> {
+fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> Option<RawExpr> {
     let fname = name.to_string();
     let func = match fname.as_str() {
         "sin" => Some(Func::Sin),
@@ -246,7 +245,7 @@ fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> 
                 _ => "",
             };
             let hint = if instead.is_empty() {
-                crate::ctxt::suggestion(&fname, FUNCTIONS)
+                crate::ctxt::suggestion(&fname, super::keys::FUNCTIONS)
             } else {
                 instead.to_string()
             };
@@ -265,7 +264,7 @@ fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> 
                 cx.error(span, format!("`{fname}` takes one argument"));
                 return None;
             }
-            Some(UExpr::Call(func, Box::new(parse(cx, args[0])?), span))
+            Some(RawExpr::Call(func, Box::new(parse(cx, args[0])?), span))
         }
         None => {
             if args.len() != 2 {
@@ -318,7 +317,7 @@ fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> 
                 cx.error_spanned(args[1], message);
                 return None;
             };
-            Some(UExpr::Powi(Box::new(base?), exp, span))
+            Some(RawExpr::Powi(Box::new(base?), exp, span))
         }
     }
 }

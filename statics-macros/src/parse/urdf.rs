@@ -6,17 +6,55 @@
 //! urdf_mimic = substitute | constraint        how <mimic> joints are modelled
 //! ```
 
-use super::{MimicMode, RawMass, RawUrdf};
-use crate::attr::Arg;
+use super::args::Arg;
+use super::expr::{self, RawExpr};
 use crate::ctxt::Ctxt;
-use crate::uexpr;
+use proc_macro2::Span;
 use syn::spanned::Spanned;
 use syn::{Expr, Ident, Lit};
+
+/// How `<mimic>` joints are modelled.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum MimicMode {
+    /// No coordinate; the mimic's value is substituted (the default).
+    #[default]
+    Substitute,
+    /// A coordinate of its own, plus a coupling constraint row.
+    Constraint,
+}
+
+/// A link whose mass is given by an expression of parameters instead of the file's value.
+#[derive(Clone, Debug)]
+pub struct RawMass {
+    /// The URDF link name.
+    pub link: String,
+    /// Span of the link name in the attribute.
+    pub span: Span,
+    pub mass: RawExpr,
+}
+
+/// The URDF items of the attributes, unresolved.
+#[derive(Clone, Debug, Default)]
+pub struct RawUrdf {
+    /// The file, as written (`urdf = "..."`).
+    pub path: Option<syn::LitStr>,
+    /// `urdf_mass(link = expr, ...)`.
+    pub masses: Vec<RawMass>,
+    /// `urdf_mimic = substitute | constraint`, with the span of the value.
+    pub mimic: Option<(MimicMode, Span)>,
+}
+
+impl RawUrdf {
+    /// Whether any URDF item was given (the robot is then read from the file).
+    pub fn is_used(&self) -> bool {
+        self.path.is_some() || !self.masses.is_empty() || self.mimic.is_some()
+    }
+}
 
 const MASS_EXAMPLE: &str = "urdf_mass(panda_hand = m_hand)";
 
 /// Parses one URDF item (`key` is `urdf`, `urdf_mass` or `urdf_mimic`).
-pub fn parse_item(
+pub fn item(
     cx: &mut Ctxt,
     key: &Ident,
     value: Option<Expr>,
@@ -114,7 +152,7 @@ fn parse_mass(cx: &mut Ctxt, a: Arg, raw: &mut RawUrdf) {
         cx.error(span, format!("the mass of link `{link}` is given twice"));
         return;
     }
-    if let Some(mass) = uexpr::parse(cx, &value) {
+    if let Some(mass) = expr::parse(cx, &value) {
         raw.masses.push(RawMass { link, span, mass });
     }
 }

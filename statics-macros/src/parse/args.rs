@@ -1,0 +1,234 @@
+//! The shapes every item shares: `key = value` and `item(arg, ...)` syntax, the leading name,
+//! settings given at most once ([`Slot`]), unknown settings with a suggestion, names and
+//! `[x, y, z]` values.
+
+use super::expr::{self, RawExpr};
+use crate::ctxt::{did_you_mean, suggestion, Ctxt};
+use proc_macro2::Span;
+use syn::parse::{Parse, ParseStream};
+use syn::punctuated::Punctuated;
+use syn::spanned::Spanned;
+use syn::{Expr, Ident, Token};
+
+/// Three expressions, e.g. a position, with the span of the brackets.
+#[derive(Clone, Debug)]
+pub struct Vec3 {
+    pub items: [RawExpr; 3],
+    pub span: Span,
+}
+
+/// One argument inside `item(...)`.
+pub enum Arg {
+    /// A bare name: `base`, `revolute`.
+    Flag(Ident),
+    /// `key = value`.
+    KeyValue(Ident, Expr),
+    /// Any other expression.
+    Positional(Expr),
+}
+
+impl Parse for Arg {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        use syn::ext::IdentExt;
+        if input.peek(Ident::peek_any) {
+            // A bare name may be a Rust keyword (`loop`, `type`): names are not expressions.
+            let fork = input.fork();
+            fork.call(Ident::parse_any)?;
+            if fork.is_empty() || fork.peek(Token![,]) {
+                return Ok(Arg::Flag(input.call(Ident::parse_any)?));
+            }
+        }
+        if input.peek(Ident::peek_any) && input.peek2(Token![=]) && !input.peek2(Token![==]) {
+            let key: Ident = input.call(Ident::parse_any)?;
+            input.parse::<Token![=]>()?;
+            let value: Expr = input.parse()?;
+            return Ok(Arg::KeyValue(key, value));
+        }
+        let e: Expr = input.parse()?;
+        if let Expr::Path(p) = &e {
+            if let Some(id) = p.path.get_ident() {
+                return Ok(Arg::Flag(id.clone()));
+            }
+        }
+        Ok(Arg::Positional(e))
+    }
+}
+
+/// One item of a `#[statics(...)]` list: `key`, `key = value` or `key(args)`.
+pub struct Item {
+    pub key: Ident,
+    pub value: Option<Expr>,
+    pub args: Option<Vec<Arg>>,
+}
+
+impl Parse for Item {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let key: Ident = input.call(syn::ext::IdentExt::parse_any)?;
+        if input.peek(Token![=]) {
+            input.parse::<Token![=]>()?;
+            let value: Expr = input.parse()?;
+            return Ok(Item {
+                key,
+                value: Some(value),
+                args: None,
+            });
+        }
+        if input.peek(syn::token::Paren) {
+            let content;
+            syn::parenthesized!(content in input);
+            let args = Punctuated::<Arg, Token![,]>::parse_terminated(&content)?;
+            return Ok(Item {
+                key,
+                value: None,
+                args: Some(args.into_iter().collect()),
+            });
+        }
+        Ok(Item {
+            key,
+            value: None,
+            args: None,
+        })
+    }
+}
+
+/// A setting that may be given once: its value when it was read, and how often it was written
+/// (after serde's `Attr<T>`). A setting written with a wrong value is reported there, and then
+/// counts as given, so that it is not also reported as missing.
+pub struct Slot<T> {
+    value: Option<T>,
+    times: usize,
+}
+
+impl<T> Default for Slot<T> {
+    fn default() -> Self {
+        Slot {
+            value: None,
+            times: 0,
+        }
+    }
+}
+
+impl<T> Slot<T> {
+    /// Records the setting `key` with its value (`None` when the value was wrong and reported);
+    /// a second value is an error at `key`.
+    pub fn set(&mut self, cx: &mut Ctxt, key: &Ident, value: Option<T>) {
+        self.times += 1;
+        if self.value.is_some() {
+            cx.error(key.span(), format!("`{key}` is given twice"));
+        }
+        if value.is_some() {
+            self.value = value;
+        }
+    }
+
+    /// Whether the setting was written at all (with a right or a wrong value).
+    pub fn given(&self) -> bool {
+        self.times > 0
+    }
+
+    /// How many times the setting was written.
+    pub fn times(&self) -> usize {
+        self.times
+    }
+
+    /// The value, when one was read.
+    pub fn get(self) -> Option<T> {
+        self.value
+    }
+}
+
+/// The span of an argument's first token.
+pub fn arg_span(a: &Arg) -> Span {
+    match a {
+        Arg::Flag(i) => i.span(),
+        Arg::KeyValue(k, _) => k.span(),
+        Arg::Positional(e) => e.span(),
+    }
+}
+
+/// Splits `item(NAME, ...)` into its name and the remaining arguments.
+pub fn leading_name(
+    cx: &mut Ctxt,
+    item: &Ident,
+    args: Vec<Arg>,
+    example: &str,
+) -> Option<(Ident, Vec<Arg>)> {
+    let mut it = args.into_iter();
+    match it.next() {
+        Some(Arg::Flag(name)) => Some((name, it.collect())),
+        Some(other) => {
+            cx.error(
+                arg_span(&other),
+                format!("the first setting of `{item}` is its name: `{example}`"),
+            );
+            None
+        }
+        None => {
+            cx.error(item.span(), format!("`{item}` needs a name: `{example}`"));
+            None
+        }
+    }
+}
+
+/// "unknown setting `k` for `item`: expected one of ...", with a suggestion.
+pub fn unknown_key(cx: &mut Ctxt, item: &str, key: &Ident, allowed: &[&str]) {
+    let k = key.to_string();
+    cx.error(
+        key.span(),
+        format!(
+            "unknown setting `{k}` for `{item}`: expected one of {}{}",
+            allowed.join(", "),
+            suggestion(&k, allowed.iter().copied())
+        ),
+    );
+}
+
+/// `arg`, or for a `key = value` whose key is not in `allowed` the error and, when the key is a
+/// likely typo of an allowed one, the argument under that key (so the item is read as meant and
+/// does not also report the setting as missing).
+pub fn known_key(cx: &mut Ctxt, item: &str, arg: Arg, allowed: &[&str]) -> Option<Arg> {
+    match arg {
+        Arg::KeyValue(k, v) if !allowed.iter().any(|a| k == a) => {
+            unknown_key(cx, item, &k, allowed);
+            let meant = did_you_mean(&k.to_string(), allowed.iter().copied())?;
+            Some(Arg::KeyValue(Ident::new(meant, k.span()), v))
+        }
+        arg => Some(arg),
+    }
+}
+
+/// A plain name given as a value (`parent = base`); `what` names what is expected.
+pub fn ident_value(cx: &mut Ctxt, v: &Expr, what: &str) -> Option<Ident> {
+    if let Expr::Path(p) = v {
+        if let Some(id) = p.path.get_ident() {
+            return Some(id.clone());
+        }
+    }
+    cx.error_spanned(v, format!("expected {what}"));
+    None
+}
+
+/// `[a, b, c]`.
+pub fn vec3(cx: &mut Ctxt, v: &Expr) -> Option<Vec3> {
+    let Expr::Array(arr) = v else {
+        cx.error_spanned(v, "expected three values in brackets: `[x, y, z]`");
+        return None;
+    };
+    if arr.elems.len() != 3 {
+        cx.error_spanned(
+            arr,
+            format!(
+                "expected three values `[x, y, z]`, found {}",
+                arr.elems.len()
+            ),
+        );
+        return None;
+    }
+    let parsed: Vec<Option<RawExpr>> = arr.elems.iter().map(|e| expr::parse(cx, e)).collect();
+    let mut it = parsed.into_iter();
+    let (a, b, c) = (it.next()??, it.next()??, it.next()??);
+    Some(Vec3 {
+        items: [a, b, c],
+        span: arr.span(),
+    })
+}

@@ -1,0 +1,83 @@
+//! The words of the attribute grammar, each list written once: the parsers match against
+//! these, and "expected one of ..." messages and did-you-mean suggestions are built from them.
+
+/// The items of a `#[statics(...)]` list, in the order messages list them.
+pub const ITEMS: [&str; 14] = [
+    "gravity",
+    "link",
+    "joint",
+    "frame",
+    "wrench",
+    "constraint",
+    "contact",
+    "closure",
+    "distance",
+    "coupling",
+    "urdf",
+    "urdf_mass",
+    "urdf_mimic",
+    "crate",
+];
+
+/// Items written `item(...)`.
+pub const LIST_ITEMS: [&str; 9] = [
+    "link",
+    "joint",
+    "frame",
+    "wrench",
+    "constraint",
+    "contact",
+    "closure",
+    "distance",
+    "coupling",
+];
+
+/// The structured constraint items (besides `constraint(NAME = e)`).
+pub const CONSTRAINT_ITEMS: [&str; 4] = ["contact", "closure", "distance", "coupling"];
+
+/// The items that read a robot from a URDF file.
+pub const URDF_ITEMS: [&str; 3] = ["urdf", "urdf_mass", "urdf_mimic"];
+
+/// Settings of `link(NAME, ...)`.
+pub const LINK: [&str; 2] = ["mass", "com"];
+
+/// Settings of `joint(NAME, KIND, ...)`.
+pub const JOINT: [&str; 5] = ["parent", "child", "axis", "xyz", "rpy"];
+
+/// The joint kinds of the attribute grammar.
+pub const JOINT_KINDS: [&str; 3] = ["revolute", "prismatic", "fixed"];
+
+/// Settings of `frame(NAME, ...)`.
+pub const FRAME: [&str; 3] = ["link", "xyz", "rpy"];
+
+/// Settings of `contact(NAME, ...)`.
+pub const CONTACT: [&str; 10] = [
+    "frame",
+    "plane",
+    "offset",
+    "sphere",
+    "cylinder",
+    "through",
+    "radius",
+    "surface",
+    "inside",
+    "bilateral",
+];
+
+/// The surfaces a contact can be on (one of them per contact).
+pub const SURFACES: [&str; 4] = ["plane", "sphere", "cylinder", "surface"];
+
+/// Settings of `closure(NAME, ...)`.
+pub const CLOSURE: [&str; 3] = ["frames", "axes", "align"];
+
+/// Settings of `distance(NAME, ...)`.
+pub const DISTANCE: [&str; 2] = ["frames", "length"];
+
+/// Settings of `coupling(NAME, ...)`.
+pub const COUPLING: [&str; 4] = ["joint", "source", "ratio", "offset"];
+
+/// World axes, as written in `axis = x` and `axes = [x, y]`.
+pub const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// The functions of the expression language.
+pub const FUNCTIONS: [&str; 4] = ["sin", "cos", "sqrt", "powi"];

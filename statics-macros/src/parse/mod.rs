@@ -1,0 +1,147 @@
+//! The front end: the struct and its `#[statics(...)]` attributes read into a [`RawRobot`]
+//! that keeps every span. Nothing is resolved here (names are checked in `check`), and this
+//! module imports nothing from the later stages.
+//!
+//! Grammar (each attribute holds a comma-separated list of items):
+//!
+//! ```text
+//! gravity = [gx, gy, gz]
+//! link(NAME, mass = e, com = [x, y, z])
+//! joint(NAME, revolute | prismatic | fixed, parent = LINK, child = LINK,
+//!       axis = x | y | z | -x | -y | -z | [ax, ay, az], xyz = [x, y, z], rpy = [r, p, y])
+//! frame(NAME, link = LINK, xyz = [x, y, z], rpy = [r, p, y])
+//! wrench(FRAME, ...)
+//! constraint(NAME = e, ...)
+//! contact(...), closure(...), distance(...), coupling(...)     see `constraint`
+//! urdf = "robot.urdf", urdf_mass(LINK = e, ...), urdf_mimic = substitute | constraint
+//! crate = "path::to::constrained_statics"
+//! ```
+//!
+//! One module per part: [`args`] (shared argument shapes), [`keys`] (the grammar's words),
+//! [`fields`] (the struct), [`tree`] (links, joints, frames, wrenches), [`constraint`],
+//! [`urdf`], and [`expr`] (the expression language of every value).
+
+pub mod args;
+pub mod constraint;
+pub mod expr;
+mod fields;
+pub mod keys;
+pub mod tree;
+pub mod urdf;
+
+pub use args::Vec3;
+pub use tree::{AxisSpec, RawFrame, RawJoint, RawLink};
+
+use crate::ctxt::{did_you_mean, suggestion, Ctxt};
+use args::{vec3, Item};
+use constraint::RawConstraint;
+use syn::punctuated::Punctuated;
+use syn::{Expr, Ident, Token};
+
+/// A struct field used as a parameter.
+#[derive(Clone, Debug)]
+pub struct RawParam {
+    pub name: Ident,
+}
+
+/// Everything the attributes and the struct say, unresolved.
+#[derive(Default)]
+pub struct RawRobot {
+    /// `crate = "path"`: where the facade crate is, when the user renamed it.
+    pub krate: Option<syn::Path>,
+    /// The struct's scalar type parameter, if it is generic (`struct Arm<T>`).
+    pub scalar: Option<Ident>,
+    pub params: Vec<RawParam>,
+    pub gravity: Option<Vec3>,
+    pub links: Vec<RawLink>,
+    pub joints: Vec<RawJoint>,
+    pub frames: Vec<RawFrame>,
+    pub wrenches: Vec<Ident>,
+    /// Constraints, contacts, loop closures, distances and couplings, in declaration order.
+    pub constraints: Vec<RawConstraint>,
+    /// `urdf = "..."`, `urdf_mass(...)`, `urdf_mimic = ...`: the robot read from a URDF file.
+    pub urdf: urdf::RawUrdf,
+}
+
+/// Reads the struct's fields and every `#[statics(...)]` attribute.
+pub fn robot(cx: &mut Ctxt, input: &syn::DeriveInput) -> RawRobot {
+    let mut raw = RawRobot::default();
+    fields::fields(cx, input, &mut raw);
+    // On an enum, a union or a tuple struct every name in the attributes would be unknown:
+    // the one error about the item's shape is the one that matters.
+    let named =
+        matches!(&input.data, syn::Data::Struct(s) if !matches!(s.fields, syn::Fields::Unnamed(_)));
+    for attr in input.attrs.iter().filter(|_| named) {
+        if !attr.path().is_ident("statics") {
+            continue;
+        }
+        let items = attr.parse_args_with(Punctuated::<Item, Token![,]>::parse_terminated);
+        match items {
+            Ok(items) => {
+                for it in items {
+                    item(cx, it, &mut raw);
+                }
+            }
+            Err(e) => cx.syn_error(e),
+        }
+    }
+    raw
+}
+
+/// One item, dispatched on its key and shape.
+fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
+    let key = item.key.to_string();
+    let list = keys::LIST_ITEMS.contains(&key.as_str());
+    match (key.as_str(), item.value, item.args) {
+        ("gravity", Some(v), None) => {
+            if raw.gravity.is_some() {
+                cx.error(item.key.span(), "gravity is given twice");
+            }
+            raw.gravity = vec3(cx, &v);
+        }
+        ("link", None, Some(args)) => tree::link(cx, &item.key, args, raw),
+        ("joint", None, Some(args)) => tree::joint(cx, &item.key, args, raw),
+        ("frame", None, Some(args)) => tree::frame(cx, &item.key, args, raw),
+        ("wrench", None, Some(args)) => tree::wrenches(cx, args, raw),
+        ("constraint", None, Some(args)) => constraint::plain(cx, args, raw),
+        (k, None, Some(args)) if keys::CONSTRAINT_ITEMS.contains(&k) => {
+            constraint::structured(cx, &item.key, args, raw)
+        }
+        ("crate", Some(v), None) => krate(cx, &v, raw),
+        (k, value, args) if keys::URDF_ITEMS.contains(&k) => {
+            urdf::item(cx, &item.key, value, args, &mut raw.urdf)
+        }
+        ("gravity", _, _) => cx.error(item.key.span(), "write gravity as `gravity = [gx, gy, gz]`"),
+        _ if list => cx.error(
+            item.key.span(),
+            format!("`{key}` takes its settings in parentheses: `{key}(...)`"),
+        ),
+        (_, value, args) => {
+            cx.error(
+                item.key.span(),
+                format!(
+                    "unknown item `{key}`: expected one of {}{}",
+                    keys::ITEMS.join(", "),
+                    suggestion(&key, keys::ITEMS)
+                ),
+            );
+            // Read it as the item it is likely meant to be, so that what it declares exists
+            // and the typo is the only error.
+            if let Some(meant) = did_you_mean(&key, keys::ITEMS).filter(|m| *m != "crate") {
+                let key = Ident::new(meant, item.key.span());
+                self::item(cx, Item { key, value, args }, raw);
+            }
+        }
+    }
+}
+
+/// `crate = "path"`.
+fn krate(cx: &mut Ctxt, v: &Expr, raw: &mut RawRobot) {
+    match v {
+        Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) => match s.parse::<syn::Path>() {
+            Ok(path) => raw.krate = Some(path),
+            Err(_) => cx.error_spanned(s, "expected the path of the renamed `constrained-statics` crate, e.g. `crate = \"my_statics\"`"),
+        },
+        other => cx.error_spanned(other, "`crate` takes the path of the renamed `constrained-statics` dependency as a string: `crate = \"my_statics\"`"),
+    }
+}
