@@ -15,22 +15,13 @@ mod tree;
 mod urdf;
 
 use crate::ctxt::{suggestion, Ctxt};
-use crate::model::{Expr, Frame, Joint, Link, Model};
+use crate::model::{Expr, Frame, Link, Model};
 use crate::parse::RawRobot;
 use crate::urdf::Source;
 use proc_macro2::Span;
 use resolve::{declare, frame_ref, vec_expr, Names, Scope};
 use std::collections::BTreeMap;
-
-/// The kinematic tree of a robot, from attributes or from a URDF file.
-pub struct Tree {
-    pub links: Vec<Link>,
-    /// Parent-first order.
-    pub joints: Vec<Joint>,
-    pub root: usize,
-    /// Joint coordinate names, in `q` order.
-    pub coords: Vec<String>,
-}
+use tree::Tree;
 
 /// Turns the raw description (and the URDF file it names, read) into a validated [`Model`];
 /// `None` when errors were reported.

@@ -2,13 +2,22 @@
 //! parent and child links, axes and origins, and the tree property (one root, no cycle).
 
 use super::resolve::{constant_axis, declare, expr, vec_expr, Names, Scope};
-use super::Tree;
-use crate::parse::{keys, RawRobot};
+use crate::parse::{keys, RawJoint, RawRobot};
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Expr, Joint, JointKind, Link, Motion};
 use proc_macro2::Span;
 use std::collections::BTreeMap;
 use syn::Ident;
+
+/// The kinematic tree of a robot, from attributes or from a URDF file.
+pub struct Tree {
+    pub links: Vec<Link>,
+    /// Parent-first order.
+    pub joints: Vec<Joint>,
+    pub root: usize,
+    /// Joint coordinate names, in `q` order.
+    pub coords: Vec<String>,
+}
 
 /// Checks the attribute-described tree; registers link and joint names in `names`.
 pub fn attribute_tree(
@@ -30,19 +39,47 @@ pub fn attribute_tree(
         declare(cx, &mut frame_decl, &l.name, "link");
         names.frames.entry(l.name.to_string()).or_insert(i);
     }
+    let kinds = joint_kinds(cx, raw, names);
+    // Coordinates keep declaration order.
+    let coords: Vec<String> = {
+        let mut v: Vec<(usize, String)> =
+            names.coords.iter().map(|(k, &i)| (i, k.clone())).collect();
+        v.sort();
+        v.into_iter().map(|(_, k)| k).collect()
+    };
+    let mut ends = JointEnds::new(raw);
+    // Whether a link name was declared twice or a joint's link is missing or unknown: the tree
+    // checks below would then report consequences of that error, not mistakes of their own.
+    ends.unresolved = frame_decl.len() < raw.links.len();
+    let joints = joints(cx, raw, names, &kinds, &mut ends);
+    let root = root(cx, raw, &ends)?;
+    let links = links(cx, raw, names);
+    if cx.has_errors() {
+        // No model is built after an error, but the frames, wrenches and constraints are still
+        // checked (against these names), so that their mistakes are reported together with
+        // the tree's. The joints are left out: they may not form a tree.
+        return Some(Tree {
+            links,
+            joints: Vec::new(),
+            root,
+            coords,
+        });
+    }
+    Some(Tree {
+        links,
+        joints: parent_first(&joints, root),
+        root,
+        coords,
+    })
+}
 
-    // Joints: names (shared with parameters), kinds, parent and child links.
+/// Each joint's kind (`None` when wrong, reported); joint names are registered as
+/// coordinates (or fixed joints) and may not repeat or take a parameter's name.
+fn joint_kinds(cx: &mut Ctxt, raw: &RawRobot, names: &mut Names) -> Vec<Option<JointKind>> {
     let mut expr_decl: BTreeMap<String, Span> = BTreeMap::new();
     for p in &raw.params {
         expr_decl.insert(p.name.to_string(), p.name.span());
     }
-    let link_index: BTreeMap<String, usize> = raw
-        .links
-        .iter()
-        .enumerate()
-        .map(|(i, l)| (l.name.to_string(), i))
-        .collect();
-    let link_names: Vec<String> = raw.links.iter().map(|l| l.name.to_string()).collect();
     let mut kinds = Vec::new();
     for j in &raw.joints {
         if let std::collections::btree_map::Entry::Vacant(e) = expr_decl.entry(j.name.to_string()) {
@@ -58,37 +95,7 @@ pub fn attribute_tree(
                 format!("duplicate joint name `{}`: a joint's name is its coordinate, so joint names must be unique; rename one of them", j.name),
             );
         }
-        let kind = match &j.kind {
-            Some(k) if k == "revolute" => Some(JointKind::Revolute),
-            Some(k) if k == "prismatic" => Some(JointKind::Prismatic),
-            Some(k) if k == "fixed" => Some(JointKind::Fixed),
-            Some(k) => {
-                let ks = k.to_string();
-                let hint = match ks.as_str() {
-                    "continuous" | "hinge" => "; write `revolute`: a revolute joint's coordinate is the angle itself, without limits (as a URDF `continuous` joint)".to_string(),
-                    "slider" | "linear" => "; write `prismatic` for a sliding joint".to_string(),
-                    "floating" | "planar" => "; a floating or planar base can be modelled as a chain of prismatic and revolute joints".to_string(),
-                    _ => suggestion(&ks, keys::JOINT_KINDS),
-                };
-                cx.error(
-                    k.span(),
-                    format!(
-                        "unknown joint type `{ks}`: expected revolute, prismatic or fixed{hint}"
-                    ),
-                );
-                None
-            }
-            None => {
-                cx.error(
-                    j.name.span(),
-                    format!(
-                        "joint `{}` needs a type: `joint({}, revolute, ...)` (or prismatic, fixed)",
-                        j.name, j.name
-                    ),
-                );
-                None
-            }
-        };
+        let kind = joint_kind(cx, j);
         kinds.push(kind);
         if kind == Some(JointKind::Fixed) {
             names.fixed_joints.push(j.name.to_string());
@@ -99,99 +106,148 @@ pub fn attribute_tree(
             names.coords.insert(j.name.to_string(), n);
         }
     }
-    // Coordinates keep declaration order.
-    let coords: Vec<String> = {
-        let mut v: Vec<(usize, String)> =
-            names.coords.iter().map(|(k, &i)| (i, k.clone())).collect();
-        v.sort();
-        v.into_iter().map(|(_, k)| k).collect()
-    };
+    kinds
+}
 
-    let mut parent_of: Vec<Option<usize>> = vec![None; raw.links.len()];
-    let mut joints = Vec::new();
-    // Whether a link name was declared twice or a joint's link is missing or unknown: the tree
-    // checks below would then report consequences of that error, not mistakes of their own.
-    let mut unresolved = frame_decl.len() < raw.links.len();
-    for (ji, j) in raw.joints.iter().enumerate() {
-        let resolve_link = |cx: &mut Ctxt, id: &Option<Ident>, role: &str| -> Option<usize> {
-            let Some(id) = id else {
-                cx.error(
-                    j.name.span(),
-                    format!(
-                        "joint `{}` has no {role} link: add `{role} = <link>`",
-                        j.name
-                    ),
-                );
-                return None;
+/// `revolute`, `prismatic` or `fixed`, with a hint for the names other tools use.
+fn joint_kind(cx: &mut Ctxt, j: &RawJoint) -> Option<JointKind> {
+    match &j.kind {
+        Some(k) if k == "revolute" => Some(JointKind::Revolute),
+        Some(k) if k == "prismatic" => Some(JointKind::Prismatic),
+        Some(k) if k == "fixed" => Some(JointKind::Fixed),
+        Some(k) => {
+            let ks = k.to_string();
+            let hint = match ks.as_str() {
+                "continuous" | "hinge" => "; write `revolute`: a revolute joint's coordinate is the angle itself, without limits (as a URDF `continuous` joint)".to_string(),
+                "slider" | "linear" => "; write `prismatic` for a sliding joint".to_string(),
+                "floating" | "planar" => "; a floating or planar base can be modelled as a chain of prismatic and revolute joints".to_string(),
+                _ => suggestion(&ks, keys::JOINT_KINDS),
             };
-            match link_index.get(&id.to_string()) {
-                Some(&i) => Some(i),
-                None => {
-                    let s = id.to_string();
-                    let hint = if names.frames.contains_key(&s) {
-                        format!("; `{s}` is a frame, and joints connect links (attach the frame to a link instead)")
-                    } else {
-                        suggestion(&s, link_names.iter().map(String::as_str))
-                    };
-                    cx.error(
-                        id.span(),
-                        format!("unknown link `{s}`: declare it with `link({s}, ...)`{hint}"),
-                    );
-                    None
-                }
-            }
+            cx.error(
+                k.span(),
+                format!("unknown joint type `{ks}`: expected revolute, prismatic or fixed{hint}"),
+            );
+            None
+        }
+        None => {
+            cx.error(
+                j.name.span(),
+                format!(
+                    "joint `{}` needs a type: `joint({}, revolute, ...)` (or prismatic, fixed)",
+                    j.name, j.name
+                ),
+            );
+            None
+        }
+    }
+}
+
+/// Which link is whose child, as far as the joints' links resolve.
+struct JointEnds {
+    link_names: Vec<String>,
+    link_index: BTreeMap<String, usize>,
+    /// The parent joint of each link.
+    parent_of: Vec<Option<usize>>,
+    /// Whether a link is unknown, missing or declared twice (see `attribute_tree`).
+    unresolved: bool,
+}
+
+impl JointEnds {
+    fn new(raw: &RawRobot) -> Self {
+        JointEnds {
+            link_names: raw.links.iter().map(|l| l.name.to_string()).collect(),
+            link_index: raw
+                .links
+                .iter()
+                .enumerate()
+                .map(|(i, l)| (l.name.to_string(), i))
+                .collect(),
+            parent_of: vec![None; raw.links.len()],
+            unresolved: false,
+        }
+    }
+
+    /// The index of the link `role = id` of joint `j`.
+    fn link(
+        &self,
+        cx: &mut Ctxt,
+        names: &Names,
+        j: &RawJoint,
+        id: &Option<Ident>,
+        role: &str,
+    ) -> Option<usize> {
+        let Some(id) = id else {
+            cx.error(
+                j.name.span(),
+                format!(
+                    "joint `{}` has no {role} link: add `{role} = <link>`",
+                    j.name
+                ),
+            );
+            return None;
         };
-        let parent = resolve_link(cx, &j.parent, "parent");
-        let child = resolve_link(cx, &j.child, "child");
-        unresolved |= parent.is_none() || child.is_none();
+        match self.link_index.get(&id.to_string()) {
+            Some(&i) => Some(i),
+            None => {
+                let s = id.to_string();
+                let hint = if names.frames.contains_key(&s) {
+                    format!("; `{s}` is a frame, and joints connect links (attach the frame to a link instead)")
+                } else {
+                    suggestion(&s, self.link_names.iter().map(String::as_str))
+                };
+                cx.error(
+                    id.span(),
+                    format!("unknown link `{s}`: declare it with `link({s}, ...)`{hint}"),
+                );
+                None
+            }
+        }
+    }
+}
+
+/// The joints whose links, kind and axis resolved, in declaration order; records each link's
+/// parent joint in `ends`.
+fn joints(
+    cx: &mut Ctxt,
+    raw: &RawRobot,
+    names: &Names,
+    kinds: &[Option<JointKind>],
+    ends: &mut JointEnds,
+) -> Vec<Joint> {
+    let mut joints = Vec::new();
+    for (ji, j) in raw.joints.iter().enumerate() {
+        let parent = ends.link(cx, names, j, &j.parent, "parent");
+        let child = ends.link(cx, names, j, &j.child, "child");
+        ends.unresolved |= parent.is_none() || child.is_none();
         if let (Some(p), Some(c)) = (parent, child) {
+            let at = j.child.as_ref().map_or(j.name.span(), Ident::span);
             if p == c {
                 cx.error(
-                    j.child.as_ref().map_or(j.name.span(), Ident::span),
+                    at,
                     format!(
                         "joint `{}` connects link `{}` to itself",
                         j.name, raw.links[c].name
                     ),
                 );
-            } else if let Some(prev) = parent_of[c] {
+            } else if let Some(prev) = ends.parent_of[c] {
                 cx.error(
-                    j.child.as_ref().map_or(j.name.span(), Ident::span),
+                    at,
                     format!(
                         "link `{}` already has a parent joint (`{}`); a link has one parent (for a closed loop, use a loop-closure constraint)",
                         raw.links[c].name, raw.joints[prev].name
                     ),
                 );
             } else {
-                parent_of[c] = Some(ji);
+                ends.parent_of[c] = Some(ji);
             }
         }
         let kind = kinds[ji];
-        let axis = match (kind, &j.axis) {
-            (Some(JointKind::Fixed), Some(ax)) => {
-                cx.error(ax.span(), "a fixed joint has no axis; remove `axis`");
-                None
-            }
-            (Some(JointKind::Fixed), None) | (None, _) => Some([0.0, 0.0, 1.0]),
-            (Some(_), None) => {
-                cx.error(
-                    j.name.span(),
-                    format!(
-                        "joint `{}` needs an axis: `axis = z` (or x, y, -z, [ax, ay, az])",
-                        j.name
-                    ),
-                );
-                None
-            }
-            (Some(_), Some(ax)) => constant_axis(cx, ax, names),
+        let axis = joint_axis(cx, j, kind, names);
+        let offset = |v: &Option<crate::parse::Vec3>, cx: &mut Ctxt| {
+            v.as_ref().map(|v| vec_expr(cx, v, names, Scope::Parameters))
         };
-        let xyz = j
-            .xyz
-            .as_ref()
-            .map(|v| vec_expr(cx, v, names, Scope::Parameters));
-        let rpy = j
-            .rpy
-            .as_ref()
-            .map(|v| vec_expr(cx, v, names, Scope::Parameters));
+        let xyz = offset(&j.xyz, cx);
+        let rpy = offset(&j.rpy, cx);
         if let (Some(p), Some(c), Some(kind), Some(axis)) = (parent, child, kind, axis) {
             let motion = (kind != JointKind::Fixed).then(|| Motion {
                 coord: names.coords[&j.name.to_string()],
@@ -210,20 +266,51 @@ pub fn attribute_tree(
             });
         }
     }
+    joints
+}
 
-    // One tree: exactly one root, every link reached from it.
+/// The unit axis of a moving joint (`z` stands in for a fixed joint and a wrong kind).
+fn joint_axis(
+    cx: &mut Ctxt,
+    j: &RawJoint,
+    kind: Option<JointKind>,
+    names: &Names,
+) -> Option<[f64; 3]> {
+    match (kind, &j.axis) {
+        (Some(JointKind::Fixed), Some(ax)) => {
+            cx.error(ax.span(), "a fixed joint has no axis; remove `axis`");
+            None
+        }
+        (Some(JointKind::Fixed), None) | (None, _) => Some([0.0, 0.0, 1.0]),
+        (Some(_), None) => {
+            cx.error(
+                j.name.span(),
+                format!(
+                    "joint `{}` needs an axis: `axis = z` (or x, y, -z, [ax, ay, az])",
+                    j.name
+                ),
+            );
+            None
+        }
+        (Some(_), Some(ax)) => constant_axis(cx, ax, names),
+    }
+}
+
+/// One tree: exactly one root, every link reached from it.
+fn root(cx: &mut Ctxt, raw: &RawRobot, ends: &JointEnds) -> Option<usize> {
+    let parent_of = &ends.parent_of;
     let roots: Vec<usize> = (0..raw.links.len())
         .filter(|&i| parent_of[i].is_none())
         .collect();
     let root = match roots.first() {
         Some(&r) => r,
-        None if unresolved => return None,
+        None if ends.unresolved => return None,
         None => {
             cx.error(raw.links[0].name.span(), "the joints form a cycle: every link has a parent, so there is no base link; a closed loop is described with a loop-closure constraint");
             return None;
         }
     };
-    for &extra in roots[1..].iter().filter(|_| !unresolved) {
+    for &extra in roots[1..].iter().filter(|_| !ends.unresolved) {
         cx.error(
             raw.links[extra].name.span(),
             format!(
@@ -233,7 +320,7 @@ pub fn attribute_tree(
         );
     }
     // Links whose parent chain never reaches the root lie on a cycle.
-    let mut reported_cycle = unresolved;
+    let mut reported_cycle = ends.unresolved;
     for start in 0..raw.links.len() {
         let mut seen = vec![false; raw.links.len()];
         let mut l = start;
@@ -252,14 +339,18 @@ pub fn attribute_tree(
             let Some(p) = raw.joints[ji]
                 .parent
                 .as_ref()
-                .and_then(|p| link_index.get(&p.to_string()))
+                .and_then(|p| ends.link_index.get(&p.to_string()))
             else {
                 break;
             };
             l = *p;
         }
     }
+    Some(root)
+}
 
+/// The links with their masses and centres of mass; a negative constant mass is an error.
+fn links(cx: &mut Ctxt, raw: &RawRobot, names: &Names) -> Vec<Link> {
     let links: Vec<Link> = raw
         .links
         .iter()
@@ -292,18 +383,11 @@ pub fn attribute_tree(
             }
         }
     }
-    if cx.has_errors() {
-        // No model is built after an error, but the frames, wrenches and constraints are still
-        // checked (against these names), so that their mistakes are reported together with
-        // the tree's. The joints are left out: they may not form a tree.
-        return Some(Tree {
-            links,
-            joints: Vec::new(),
-            root,
-            coords,
-        });
-    }
-    // Order joints parent-first (breadth first from the root, declaration order among siblings).
+    links
+}
+
+/// Joints parent-first: breadth first from the root, declaration order among siblings.
+fn parent_first(joints: &[Joint], root: usize) -> Vec<Joint> {
     let mut ordered = Vec::with_capacity(joints.len());
     let mut queue = vec![root];
     let mut k = 0;
@@ -315,10 +399,5 @@ pub fn attribute_tree(
             queue.push(j.child);
         }
     }
-    Some(Tree {
-        links,
-        joints: ordered,
-        root,
-        coords,
-    })
+    ordered
 }

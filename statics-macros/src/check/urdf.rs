@@ -17,7 +17,8 @@
 //!   [`merge`](super::merge)), while every link stays a frame.
 
 use super::resolve::{expr, Names, Scope};
-use super::{merge, Tree};
+use super::merge;
+use super::tree::Tree;
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Constraint, ConstraintKind, Expr, Joint, JointKind, Link, Motion};
 use crate::parse::urdf::MimicMode;

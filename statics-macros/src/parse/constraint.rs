@@ -15,7 +15,7 @@
 use super::args::{arg_span, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot};
 use super::args::Vec3;
 use super::expr::{self, RawExpr};
-use super::{keys, RawRobot};
+use super::keys;
 use crate::ctxt::Ctxt;
 use proc_macro2::Span;
 use syn::{Expr, Ident};
@@ -77,12 +77,13 @@ pub enum RawConstraint {
 }
 
 /// `constraint(NAME = e, ...)`: one plain row per name.
-pub fn plain(cx: &mut Ctxt, args: Vec<Arg>, raw: &mut RawRobot) {
+pub fn plain(cx: &mut Ctxt, args: Vec<Arg>) -> Vec<RawConstraint> {
+    let mut rows = Vec::new();
     for a in args {
         match a {
             Arg::KeyValue(name, e) => {
                 if let Some(expr) = expr::parse(cx, &e) {
-                    raw.constraints.push(RawConstraint::Plain { name, expr });
+                    rows.push(RawConstraint::Plain { name, expr });
                 }
             }
             other => cx.error(
@@ -91,10 +92,11 @@ pub fn plain(cx: &mut Ctxt, args: Vec<Arg>, raw: &mut RawRobot) {
             ),
         }
     }
+    rows
 }
 
 /// Parses `contact(...)`, `closure(...)`, `distance(...)` or `coupling(...)`.
-pub fn structured(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
+pub fn structured(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawConstraint> {
     let kind = item.to_string();
     let example = match kind.as_str() {
         "contact" => "contact(tip_on_table, frame = tip, plane = [0.0, 0.0, 1.0], offset = 0.0)",
@@ -102,16 +104,11 @@ pub fn structured(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobo
         "distance" => "distance(rod, frames = [a, b], length = d)",
         _ => "coupling(gear, joint = q3, source = q2, ratio = -1.0, offset = 0.0)",
     };
-    let Some((name, rest)) = leading_name(cx, item, args, example) else {
-        return;
-    };
-    let parsed = match kind.as_str() {
+    let (name, rest) = leading_name(cx, item, args, example)?;
+    match kind.as_str() {
         "contact" => contact(cx, name, rest, example),
         "closure" | "distance" => closure(cx, &kind, name, rest, example),
         _ => coupling(cx, name, rest, example),
-    };
-    if let Some(k) = parsed {
-        raw.constraints.push(k);
     }
 }
 

@@ -1,11 +1,25 @@
 //! The struct itself: its named fields are the robot's parameters, all `f64` or all of one
 //! scalar type parameter (`struct Arm<T> { l1: T }`).
 
-use super::{RawParam, RawRobot};
 use crate::ctxt::Ctxt;
+use syn::Ident;
 
-/// Reads the generics and the fields of `input` into `raw` (`scalar`, `params`).
-pub fn fields(cx: &mut Ctxt, input: &syn::DeriveInput, raw: &mut RawRobot) {
+/// A struct field used as a parameter.
+#[derive(Clone, Debug)]
+pub struct RawParam {
+    pub name: Ident,
+}
+
+/// The struct's scalar type parameter (if it is generic) and its parameters.
+#[derive(Default)]
+pub struct Fields {
+    pub scalar: Option<Ident>,
+    pub params: Vec<RawParam>,
+}
+
+/// Reads the generics and the fields of `input`.
+pub fn fields(cx: &mut Ctxt, input: &syn::DeriveInput) -> Fields {
+    let mut raw = Fields::default();
     // Either `f64` fields, or one scalar type parameter `T` that every field has.
     let params = &input.generics.params;
     let mut generics_ok = true;
@@ -40,14 +54,14 @@ pub fn fields(cx: &mut Ctxt, input: &syn::DeriveInput, raw: &mut RawRobot) {
         syn::Data::Struct(s) => &s.fields,
         syn::Data::Enum(e) => {
             cx.error(e.enum_token.span, "`ConstrainedStatics` is derived on a struct whose named `f64` fields are the robot's parameters, not on an enum");
-            return;
+            return raw;
         }
         syn::Data::Union(u) => {
             cx.error(
                 u.union_token.span,
                 "`ConstrainedStatics` is derived on a struct, not on a union",
             );
-            return;
+            return raw;
         }
     };
     match fields {
@@ -74,6 +88,7 @@ pub fn fields(cx: &mut Ctxt, input: &syn::DeriveInput, raw: &mut RawRobot) {
             "parameters must be named fields (`struct Arm { l1: f64 }`), so expressions can refer to them",
         ),
     }
+    raw
 }
 
 fn is_f64(ty: &syn::Type) -> bool {

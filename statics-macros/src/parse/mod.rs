@@ -30,6 +30,7 @@ pub mod tree;
 pub mod urdf;
 
 pub use args::Vec3;
+pub use fields::RawParam;
 pub use tree::{AxisSpec, RawFrame, RawJoint, RawLink};
 
 use crate::ctxt::{did_you_mean, suggestion, Ctxt};
@@ -37,12 +38,6 @@ use args::{vec3, Item};
 use constraint::RawConstraint;
 use syn::punctuated::Punctuated;
 use syn::{Expr, Ident, Token};
-
-/// A struct field used as a parameter.
-#[derive(Clone, Debug)]
-pub struct RawParam {
-    pub name: Ident,
-}
 
 /// Everything the attributes and the struct say, unresolved.
 #[derive(Default)]
@@ -65,8 +60,12 @@ pub struct RawRobot {
 
 /// Reads the struct's fields and every `#[statics(...)]` attribute.
 pub fn robot(cx: &mut Ctxt, input: &syn::DeriveInput) -> RawRobot {
-    let mut raw = RawRobot::default();
-    fields::fields(cx, input, &mut raw);
+    let fields = fields::fields(cx, input);
+    let mut raw = RawRobot {
+        scalar: fields.scalar,
+        params: fields.params,
+        ..RawRobot::default()
+    };
     // On an enum, a union or a tuple struct every name in the attributes would be unknown:
     // the one error about the item's shape is the one that matters.
     let named =
@@ -99,14 +98,14 @@ fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
             }
             raw.gravity = vec3(cx, &v);
         }
-        ("link", None, Some(args)) => tree::link(cx, &item.key, args, raw),
-        ("joint", None, Some(args)) => tree::joint(cx, &item.key, args, raw),
-        ("frame", None, Some(args)) => tree::frame(cx, &item.key, args, raw),
-        ("wrench", None, Some(args)) => tree::wrenches(cx, args, raw),
-        ("constraint", None, Some(args)) => constraint::plain(cx, args, raw),
-        (k, None, Some(args)) if keys::CONSTRAINT_ITEMS.contains(&k) => {
-            constraint::structured(cx, &item.key, args, raw)
-        }
+        ("link", None, Some(args)) => raw.links.extend(tree::link(cx, &item.key, args)),
+        ("joint", None, Some(args)) => raw.joints.extend(tree::joint(cx, &item.key, args)),
+        ("frame", None, Some(args)) => raw.frames.extend(tree::frame(cx, &item.key, args)),
+        ("wrench", None, Some(args)) => raw.wrenches.extend(tree::wrenches(cx, args)),
+        ("constraint", None, Some(args)) => raw.constraints.extend(constraint::plain(cx, args)),
+        (k, None, Some(args)) if keys::CONSTRAINT_ITEMS.contains(&k) => raw
+            .constraints
+            .extend(constraint::structured(cx, &item.key, args)),
         ("crate", Some(v), None) => krate(cx, &v, raw),
         (k, value, args) if keys::URDF_ITEMS.contains(&k) => {
             urdf::item(cx, &item.key, value, args, &mut raw.urdf)

@@ -3,7 +3,7 @@
 use super::args::{arg_span, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot};
 use super::args::Vec3;
 use super::expr::{self, RawExpr};
-use super::{keys, RawRobot};
+use super::keys;
 use crate::ctxt::Ctxt;
 use proc_macro2::Span;
 use syn::spanned::Spanned;
@@ -58,19 +58,21 @@ pub struct RawFrame {
 }
 
 /// `wrench(FRAME, ...)`: one wrench site per name.
-pub fn wrenches(cx: &mut Ctxt, args: Vec<Arg>, raw: &mut RawRobot) {
+pub fn wrenches(cx: &mut Ctxt, args: Vec<Arg>) -> Vec<Ident> {
+    let mut sites = Vec::new();
     for a in args {
         match a {
-            Arg::Flag(f) => raw.wrenches.push(f),
+            Arg::Flag(f) => sites.push(f),
             other => cx.error(arg_span(&other), "expected a frame name: `wrench(ee)`"),
         }
     }
+    sites
 }
 
-pub fn link(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
+pub fn link(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawLink> {
     let example = "link(upper_arm, mass = m1, com = [l1 / 2.0, 0.0, 0.0])";
     let Some((name, rest)) = leading_name(cx, item, args, example) else {
-        return;
+        return None;
     };
     let (mut mass, mut com) = (Slot::default(), Slot::default());
     for a in rest {
@@ -92,17 +94,17 @@ pub fn link(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
             }
         }
     }
-    raw.links.push(RawLink {
+    Some(RawLink {
         name,
         mass: mass.get(),
         com: com.get(),
-    });
+    })
 }
 
-pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
+pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawJoint> {
     let example = "joint(q1, revolute, parent = base, child = upper_arm, axis = z)";
     let Some((name, rest)) = leading_name(cx, item, args, example) else {
-        return;
+        return None;
     };
     let mut kind = None;
     let (mut parent, mut child, mut axis_slot) =
@@ -134,7 +136,7 @@ pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
             }
         }
     }
-    raw.joints.push(RawJoint {
+    Some(RawJoint {
         name,
         kind,
         parent: parent.get(),
@@ -142,13 +144,13 @@ pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
         axis: axis_slot.get(),
         xyz: xyz.get(),
         rpy: rpy.get(),
-    });
+    })
 }
 
-pub fn frame(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
+pub fn frame(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawFrame> {
     let example = "frame(tool, link = forearm, xyz = [l2, 0.0, 0.0])";
     let Some((name, rest)) = leading_name(cx, item, args, example) else {
-        return;
+        return None;
     };
     let (mut link, mut xyz, mut rpy) = (Slot::default(), Slot::default(), Slot::default());
     for a in rest {
@@ -171,12 +173,12 @@ pub fn frame(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>, raw: &mut RawRobot) {
             }
         }
     }
-    raw.frames.push(RawFrame {
+    Some(RawFrame {
         name,
         link: link.get(),
         xyz: xyz.get(),
         rpy: rpy.get(),
-    });
+    })
 }
 
 /// `x`, `-y`, ... or `[ax, ay, az]`.
