@@ -132,21 +132,9 @@ pub mod __private {
         ConstrainedStatics, Evaluation, FrameId, Notation, OperationCount, Real, Wrench,
     };
 
-    /// An entry of the generated `OPERATION_COUNTS` from `[adds, muls, divs, negs, sqrts, powi,
-    /// sin_cos, trig]`: one short line per function.
+    /// An entry of the generated `OPERATION_COUNTS` from the counts in the field order of
+    /// [`OperationCount`] (see [`OperationCount::from_array`]): one short line per function.
     pub const fn count(function: &'static str, c: [u32; 8]) -> (&'static str, OperationCount) {
-        (
-            function,
-            OperationCount {
-                adds: c[0],
-                muls: c[1],
-                divs: c[2],
-                negs: c[3],
-                sqrts: c[4],
-                powi: c[5],
-                sin_cos: c[6],
-                trig: c[7],
-            },
-        )
+        (function, OperationCount::from_array(c))
     }
 }

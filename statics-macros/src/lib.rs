@@ -34,9 +34,12 @@ pub fn derive_constrained_statics(input: proc_macro::TokenStream) -> proc_macro:
 /// The generated code, or `compile_error!`s. Never panics on any input.
 pub(crate) fn expand(input: &syn::DeriveInput, base_dir: Option<&std::path::Path>) -> TokenStream {
     match generate(input, base_dir) {
-        Ok((generated, track)) => {
+        Ok(Expansion {
+            generated,
+            krate,
+            track,
+        }) => {
             let tokens = generated.tokens;
-            let krate = generated.krate;
             quote! {
                 #track
                 const _: () = {
@@ -53,12 +56,21 @@ pub(crate) fn expand(input: &syn::DeriveInput, base_dir: Option<&std::path::Path
     }
 }
 
-/// Every stage up to the generated items (and the tokens that track the URDF file), or the
-/// `compile_error!`s.
+/// What a successful derive writes.
+pub(crate) struct Expansion {
+    /// The robot's items.
+    pub generated: emit::robot::Generated,
+    /// The path of the facade crate (`::constrained_statics` unless renamed).
+    pub krate: TokenStream,
+    /// The `include_bytes!` that makes Cargo track the URDF file (empty without one).
+    pub track: TokenStream,
+}
+
+/// Every stage up to the generated items, or the `compile_error!`s.
 pub(crate) fn generate(
     input: &syn::DeriveInput,
     base_dir: Option<&std::path::Path>,
-) -> Result<(emit::api::Generated, TokenStream), TokenStream> {
+) -> Result<Expansion, TokenStream> {
     let mut cx = ctxt::Ctxt::new();
     let raw = parse::robot(&mut cx, input);
     let source = raw
@@ -81,10 +93,14 @@ pub(crate) fn generate(
         );
     };
     let sym = statics::build(&model);
-    let mut generated = emit::api::generate(&input.ident, raw.scalar.as_ref(), &model, &sym);
-    generated.krate = match raw.krate {
+    let generated = emit::robot::generate(&input.ident, raw.scalar.as_ref(), &model, &sym);
+    let krate = match raw.krate {
         Some(path) => quote!(#path),
         None => quote!(::constrained_statics),
     };
-    Ok((generated, track))
+    Ok(Expansion {
+        generated,
+        krate,
+        track,
+    })
 }

@@ -44,6 +44,22 @@ pub struct OperationCount {
 }
 
 impl OperationCount {
+    /// The counts from `[adds, muls, divs, negs, sqrts, powi, sin_cos, trig]`: the fields in
+    /// declaration order (the generated `OPERATION_COUNTS` use it to stay one line each).
+    pub const fn from_array(c: [u32; 8]) -> OperationCount {
+        let [adds, muls, divs, negs, sqrts, powi, sin_cos, trig] = c;
+        OperationCount {
+            adds,
+            muls,
+            divs,
+            negs,
+            sqrts,
+            powi,
+            sin_cos,
+            trig,
+        }
+    }
+
     /// Adds, multiplies, divisions, negations, powers and square roots; trigonometry excluded.
     pub const fn arithmetic(&self) -> u32 {
         self.adds + self.muls + self.divs + self.negs + self.powi + self.sqrts

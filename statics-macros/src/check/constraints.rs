@@ -6,10 +6,10 @@
 //! the robot pushes into the surface with a force of `λ` newtons: `λ ≥ 0` is compressive.
 
 use super::resolve::{declare, expr, frame_ref, vec_expr, Names, Scope};
-use crate::parse::constraint::{RawConstraint, RawSurface};
-use crate::parse::expr::RawExpr;
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Constraint, ConstraintKind, Expr};
+use crate::parse::constraint::{RawConstraint, RawSurface};
+use crate::parse::expr::RawExpr;
 use std::collections::BTreeMap;
 use syn::Ident;
 

@@ -25,12 +25,7 @@ use tree::Tree;
 
 /// Turns the raw description (and the URDF file it names, read) into a validated [`Model`];
 /// `None` when errors were reported.
-pub fn check(
-    cx: &mut Ctxt,
-    raw: &RawRobot,
-    source: Option<&Source>,
-    span: Span,
-) -> Option<Model> {
+pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span) -> Option<Model> {
     let mut names = Names::default();
     for (i, p) in raw.params.iter().enumerate() {
         names.params.insert(p.name.to_string(), i);

@@ -2,9 +2,9 @@
 //! parent and child links, axes and origins, and the tree property (one root, no cycle).
 
 use super::resolve::{constant_axis, declare, expr, vec_expr, Names, Scope};
-use crate::parse::{keys, RawJoint, RawRobot};
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Expr, Joint, JointKind, Link, Motion};
+use crate::parse::{keys, RawJoint, RawRobot};
 use proc_macro2::Span;
 use std::collections::BTreeMap;
 use syn::Ident;
@@ -244,7 +244,8 @@ fn joints(
         let kind = kinds[ji];
         let axis = joint_axis(cx, j, kind, names);
         let offset = |v: &Option<crate::parse::Vec3>, cx: &mut Ctxt| {
-            v.as_ref().map(|v| vec_expr(cx, v, names, Scope::Parameters))
+            v.as_ref()
+                .map(|v| vec_expr(cx, v, names, Scope::Parameters))
         };
         let xyz = offset(&j.xyz, cx);
         let rpy = offset(&j.rpy, cx);

@@ -16,8 +16,8 @@
 //! - masses on fixed joints are merged at compile time into one body per rigid group (see
 //!   [`merge`](super::merge)), while every link stays a frame.
 
-use super::resolve::{expr, Names, Scope};
 use super::merge;
+use super::resolve::{expr, Names, Scope};
 use super::tree::Tree;
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Constraint, ConstraintKind, Expr, Joint, JointKind, Link, Motion};
@@ -253,8 +253,9 @@ fn motions(
         .enumerate()
         .map(|(i, j)| (j.name.as_str(), i))
         .collect();
-    let is_coord =
-        |j: &desc::Joint| j.kind != JointType::Fixed && (j.mimic.is_none() || mode == MimicMode::Constraint);
+    let is_coord = |j: &desc::Joint| {
+        j.kind != JointType::Fixed && (j.mimic.is_none() || mode == MimicMode::Constraint)
+    };
     let mut coord_of = vec![None; joints.len()];
     let mut coords = Vec::new();
     for &ji in order {

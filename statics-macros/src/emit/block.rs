@@ -3,7 +3,9 @@
 //! inlined with the fewest parentheses that keep the evaluation order of the DAG.
 
 use super::constant;
+use super::counts::OpCount;
 use super::plan::{plan, Binding};
+use super::terms::{self, FACTOR, PRODUCT, SUM};
 use crate::sym::{Graph, Id, Node};
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
@@ -17,37 +19,6 @@ pub struct VarNames {
     pub short: Vec<String>,
     /// The local name of the constant conversion function.
     pub num: Ident,
-}
-
-/// Counts of the arithmetic in emitted code.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct OpCount {
-    pub adds: usize,
-    pub muls: usize,
-    pub divs: usize,
-    pub sqrts: usize,
-    pub sin_cos: usize,
-    pub trig: usize,
-    pub powi: usize,
-    pub negs: usize,
-}
-
-impl OpCount {
-    /// Arithmetic operations (adds, multiplies, divisions, negations, powers), trig excluded.
-    #[allow(dead_code)]
-    pub fn arithmetic(&self) -> usize {
-        self.adds + self.muls + self.divs + self.negs + self.powi + self.sqrts
-    }
-    pub fn add(&mut self, o: &OpCount) {
-        self.adds += o.adds;
-        self.muls += o.muls;
-        self.divs += o.divs;
-        self.sqrts += o.sqrts;
-        self.sin_cos += o.sin_cos;
-        self.trig += o.trig;
-        self.powi += o.powi;
-        self.negs += o.negs;
-    }
 }
 
 /// The emitted statements and one expression per root.
@@ -68,10 +39,6 @@ struct Emitter<'a> {
     ops: OpCount,
     uses_constants: bool,
 }
-
-const PREC_SUM: u8 = 1;
-const PREC_PRODUCT: u8 = 2;
-const PREC_FACTOR: u8 = 3;
 
 /// Emits `roots`; `reserved` are names the code must not rebind (arguments, parameters).
 pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<String>) -> Block {
@@ -133,7 +100,7 @@ impl Emitter<'_> {
                 let v = f64::from_bits(bits);
                 self.uses_constants = true;
                 let t = constant::signed(&self.names.num, v);
-                if v < 0.0 && ctx > PREC_PRODUCT {
+                if v < 0.0 && ctx > PRODUCT {
                     quote!((#t))
                 } else {
                     t
@@ -141,12 +108,7 @@ impl Emitter<'_> {
             }
             Node::Var(v) => self.names.tokens[v as usize].clone(),
             Node::Add(..) => {
-                let mut terms = Vec::new();
-                self.sum_terms(id, &mut terms);
-                // Print a positive term first, so `a - b` rather than `-b + a`.
-                if let Some(k) = terms.iter().position(|(neg, _)| !neg) {
-                    terms[..=k].rotate_right(1);
-                }
+                let terms = terms::signed_terms(g, id, &|i| self.bound.contains_key(&i));
                 let mut out = TokenStream::new();
                 for (i, (neg, t)) in terms.iter().enumerate() {
                     let tok = self.term(*t, *neg);
@@ -166,22 +128,21 @@ impl Emitter<'_> {
                         }
                     }
                 }
-                paren(out, PREC_SUM, ctx)
+                paren(out, SUM, ctx)
             }
             Node::Mul(a, b) => {
                 if g.as_const(a) == Some(-1.0) {
                     // `-a * b` is `(-a) * b`, which has the same value as `-(a * b)`.
                     let inner = if matches!(g.node(b), Node::Mul(..) | Node::Div(..)) {
-                        PREC_PRODUCT
+                        PRODUCT
                     } else {
-                        PREC_FACTOR
+                        FACTOR
                     };
                     let t = self.expr(b, inner);
                     self.ops.negs += 1;
-                    return paren(quote!(-#t), PREC_PRODUCT, ctx);
+                    return paren(quote!(-#t), PRODUCT, ctx);
                 }
-                let mut factors = Vec::new();
-                self.product_factors(id, &mut factors);
+                let factors = terms::factors(g, id, &|i| self.bound.contains_key(&i));
                 let mut out = TokenStream::new();
                 let mut first = true;
                 for f in factors {
@@ -195,7 +156,7 @@ impl Emitter<'_> {
                                 quote!((-#m))
                             }
                         }
-                        _ => self.expr(f, PREC_FACTOR),
+                        _ => self.expr(f, FACTOR),
                     };
                     if !first {
                         self.ops.muls += 1;
@@ -204,13 +165,13 @@ impl Emitter<'_> {
                     out.extend(tok);
                     first = false;
                 }
-                paren(out, PREC_PRODUCT, ctx)
+                paren(out, PRODUCT, ctx)
             }
             Node::Div(a, b) => {
                 self.ops.divs += 1;
-                let x = self.expr(a, PREC_PRODUCT);
-                let y = self.expr(b, PREC_FACTOR);
-                paren(quote!(#x / #y), PREC_PRODUCT, ctx)
+                let x = self.expr(a, PRODUCT);
+                let y = self.expr(b, FACTOR);
+                paren(quote!(#x / #y), PRODUCT, ctx)
             }
             Node::Sin(a) => {
                 self.ops.trig += 1;
@@ -236,27 +197,10 @@ impl Emitter<'_> {
         }
     }
 
-    /// The terms of an unbound sum, each with whether it is subtracted.
-    fn sum_terms(&self, id: Id, out: &mut Vec<(bool, Id)>) {
-        match self.g.node(id) {
-            Node::Add(a, b) if !self.bound.contains_key(&id) => {
-                self.sum_terms(a, out);
-                self.sum_terms(b, out);
-            }
-            Node::Mul(c, _)
-                if self.g.as_const(c).is_some_and(|c| c < 0.0) && !self.bound.contains_key(&id) =>
-            {
-                out.push((true, id))
-            }
-            Node::Const(bits) if f64::from_bits(bits) < 0.0 => out.push((true, id)),
-            _ => out.push((false, id)),
-        }
-    }
-
     /// A sum's term, with its sign removed when `negated`.
     fn term(&mut self, id: Id, negated: bool) -> TokenStream {
         if !negated {
-            return self.expr(id, PREC_SUM + 1);
+            return self.expr(id, SUM + 1);
         }
         match self.g.node(id) {
             Node::Const(bits) => {
@@ -266,32 +210,22 @@ impl Emitter<'_> {
             Node::Mul(c, t) => {
                 let c = -self.g.as_const(c).unwrap_or(-1.0);
                 if c == 1.0 {
-                    self.expr(t, PREC_SUM + 1)
+                    self.expr(t, SUM + 1)
                 } else {
                     self.ops.muls += 1;
                     self.uses_constants = true;
                     let m = constant::magnitude(&self.names.num, c);
-                    let rest = self.expr(t, PREC_PRODUCT);
+                    let rest = self.expr(t, PRODUCT);
                     quote!(#m * #rest)
                 }
             }
-            _ => self.expr(id, PREC_SUM + 1),
-        }
-    }
-
-    fn product_factors(&self, id: Id, out: &mut Vec<Id>) {
-        match self.g.node(id) {
-            Node::Mul(a, b) if !self.bound.contains_key(&id) => {
-                self.product_factors(a, out);
-                self.product_factors(b, out);
-            }
-            _ => out.push(id),
+            _ => self.expr(id, SUM + 1),
         }
     }
 }
 
 fn paren(t: TokenStream, prec: u8, ctx: u8) -> TokenStream {
-    if prec < ctx {
+    if terms::needs_parens(prec, ctx) {
         quote!((#t))
     } else {
         t

@@ -3,8 +3,9 @@
 //! ..." errors to the one that matters (after thiserror's and clap's dummies). It never runs:
 //! the crate does not compile while the `compile_error!` stands.
 
+use super::methods::{dummy_generics, Types, METHODS};
 use proc_macro2::TokenStream;
-use quote::quote;
+use quote::{format_ident, quote};
 
 /// Placeholder inherent items for `input`, and the `ConstrainedStatics` trait for every shape.
 ///
@@ -16,21 +17,30 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
     let (impl_generics, ty_generics, where_clause) = input.generics.split_for_impl();
     let cs = facade(input);
     let p = quote!(#cs::__private);
-    let na = quote!(#p::nalgebra);
     let unreachable = quote!(::core::unreachable!(
         "constrained-statics: the robot description has errors"
     ));
-    // Method generics: a scalar and the dimensions, named so as not to clash with the struct's.
-    let g = quote!(<__T: #p::Real, const __N: usize>);
-    let gk = quote!(<__T: #p::Real, const __N: usize, const __K: usize>);
-    let gkw = quote!(<__T: #p::Real, const __N: usize, const __K: usize, const __W: usize>);
-    let gw = quote!(<__T: #p::Real, const __N: usize, const __W: usize>);
-    let q = quote!(q: &#na::SVector<__T, __N>);
-    let w = quote!(wrenches: &[#p::Wrench<__T>; __W]);
-    let l = quote!(lambda: &#na::SVector<__T, __K>);
-    let vec_n = quote!(#na::SVector<__T, __N>);
-    let mat_nn = quote!(#na::SMatrix<__T, __N, __N>);
-    let f = quote!(f: #p::FrameId<Self>);
+    // Types with the dimensions as const parameters, named so as not to clash with the
+    // struct's.
+    let types = Types {
+        private: p.clone(),
+        scalar: quote!(__T),
+        n: quote!(__N),
+        k: quote!(__K),
+        w: quote!(__W),
+    };
+    let methods = METHODS.iter().map(|m| {
+        let (method, generics, sig) = (
+            format_ident!("{}", m.name),
+            dummy_generics(m, &p),
+            types.signature(m),
+        );
+        quote!(pub fn #method #generics #sig { #unreachable })
+    });
+    let trait_methods = METHODS.iter().map(|m| {
+        let (method, sig) = (format_ident!("{}", m.name), types.signature(m));
+        quote!(fn #method #sig { #unreachable })
+    });
     // The trait, for code generic over robots; a struct with type parameters keeps them.
     let trait_generics = {
         let mut generics = input.generics.clone();
@@ -57,20 +67,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 pub const OPERATION_COUNTS: &'static [(&'static str, #p::OperationCount)] = &[];
                 pub fn formulas(notation: #p::Notation) -> &'static str { #unreachable }
                 pub fn frame(name: &str) -> ::core::option::Option<#p::FrameId<Self>> { #unreachable }
-                pub fn potential #g(&self, #q) -> __T { #unreachable }
-                pub fn gravity_torque #g(&self, #q) -> #vec_n { #unreachable }
-                pub fn gravity_stiffness #g(&self, #q) -> #mat_nn { #unreachable }
-                pub fn frame_position #g(&self, #f, #q) -> #na::Vector3<__T> { #unreachable }
-                pub fn frame_rotation #g(&self, #f, #q) -> #na::Matrix3<__T> { #unreachable }
-                pub fn frame_jacobian #g(&self, #f, #q) -> #na::SMatrix<__T, 6, __N> { #unreachable }
-                pub fn constraints #gk(&self, #q) -> #na::SVector<__T, __K> { #unreachable }
-                pub fn contact_normals #gk(&self, #q) -> #na::SMatrix<__T, 3, __K> { #unreachable }
-                pub fn constraint_jacobian #gk(&self, #q) -> #na::SMatrix<__T, __K, __N> { #unreachable }
-                pub fn constraint_curvature #gk(&self, #q, #l) -> #mat_nn { #unreachable }
-                pub fn wrench_torque #gw(&self, #q, #w) -> #vec_n { #unreachable }
-                pub fn wrench_stiffness #gw(&self, #q, #w) -> #mat_nn { #unreachable }
-                pub fn evaluate #gkw(&self, #q, #w, #l) -> #p::Evaluation<__T, __N, __K, __W> { #unreachable }
-                pub fn actuator_torque #gkw(&self, #q, #w, #l) -> #vec_n { #unreachable }
+                #(#methods)*
             }
 
             impl #trait_impl_generics #p::ConstrainedStatics<__N, __K, __W, __T> for #name #ty_generics #where_clause {
@@ -80,20 +77,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 const UNILATERAL: [bool; __K] = [false; __K];
                 const WRENCH_FRAMES: [&'static str; __W] = [""; __W];
                 fn frame(name: &str) -> ::core::option::Option<#p::FrameId<Self>> { #unreachable }
-                fn potential(&self, #q) -> __T { #unreachable }
-                fn gravity_torque(&self, #q) -> #vec_n { #unreachable }
-                fn gravity_stiffness(&self, #q) -> #mat_nn { #unreachable }
-                fn frame_position(&self, #f, #q) -> #na::Vector3<__T> { #unreachable }
-                fn frame_rotation(&self, #f, #q) -> #na::Matrix3<__T> { #unreachable }
-                fn frame_jacobian(&self, #f, #q) -> #na::SMatrix<__T, 6, __N> { #unreachable }
-                fn constraints(&self, #q) -> #na::SVector<__T, __K> { #unreachable }
-                fn contact_normals(&self, #q) -> #na::SMatrix<__T, 3, __K> { #unreachable }
-                fn constraint_jacobian(&self, #q) -> #na::SMatrix<__T, __K, __N> { #unreachable }
-                fn constraint_curvature(&self, #q, #l) -> #mat_nn { #unreachable }
-                fn wrench_torque(&self, #q, #w) -> #vec_n { #unreachable }
-                fn wrench_stiffness(&self, #q, #w) -> #mat_nn { #unreachable }
-                fn evaluate(&self, #q, #w, #l) -> #p::Evaluation<__T, __N, __K, __W> { #unreachable }
-                fn actuator_torque(&self, #q, #w, #l) -> #vec_n { #unreachable }
+                #(#trait_methods)*
             }
         };
     }

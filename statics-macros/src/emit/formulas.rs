@@ -5,6 +5,7 @@
 //! name, so the formulas are the code, written for a reader.
 
 use super::plan::{plan, Binding};
+use super::terms::{self, FACTOR, PRODUCT, SUM};
 use crate::model::Model;
 use crate::statics::Symbolic;
 use crate::sym::{Graph, Id, Node};
@@ -17,10 +18,6 @@ pub enum Notation {
     Text,
     Latex,
 }
-
-const SUM: u8 = 1;
-const PRODUCT: u8 = 2;
-const FACTOR: u8 = 3;
 
 struct Printer<'a> {
     g: &'a Graph,
@@ -94,7 +91,7 @@ impl Printer<'_> {
     }
 
     fn paren(&self, s: String, prec: u8, ctx: u8) -> String {
-        if prec < ctx {
+        if terms::needs_parens(prec, ctx) {
             match self.notation {
                 Notation::Text => format!("({s})"),
                 Notation::Latex => format!("\\left({s}\\right)"),
@@ -104,44 +101,23 @@ impl Printer<'_> {
         }
     }
 
-    fn terms(&self, id: Id, out: &mut Vec<Id>) {
-        match self.g.node(id) {
-            Node::Add(a, b) if !self.bound.contains_key(&id) => {
-                self.terms(a, out);
-                self.terms(b, out);
-            }
-            _ => out.push(id),
+    /// A term without its sign (the sign is printed as an operator).
+    fn unsigned(&self, negated: bool, id: Id) -> String {
+        if !negated {
+            return self.expr(id, PRODUCT);
         }
-    }
-
-    fn factors(&self, id: Id, out: &mut Vec<Id>) {
         match self.g.node(id) {
-            Node::Mul(a, b) if !self.bound.contains_key(&id) => {
-                self.factors(a, out);
-                self.factors(b, out);
-            }
-            _ => out.push(id),
-        }
-    }
-
-    /// A term and whether it is subtracted.
-    fn signed(&self, id: Id) -> (bool, String) {
-        match self.g.node(id) {
-            Node::Const(bits) if f64::from_bits(bits) < 0.0 => {
-                (true, number(-f64::from_bits(bits)))
-            }
-            Node::Mul(c, t) if !self.bound.contains_key(&id) => match self.g.as_const(c) {
-                Some(v) if v < 0.0 => {
-                    let rest = self.expr(t, PRODUCT);
-                    if v == -1.0 {
-                        (true, rest)
-                    } else {
-                        (true, format!("{}{}{rest}", number(-v), self.times()))
-                    }
+            Node::Const(bits) => number(-f64::from_bits(bits)),
+            Node::Mul(c, t) => {
+                let v = self.g.as_const(c).unwrap_or(-1.0);
+                let rest = self.expr(t, PRODUCT);
+                if v == -1.0 {
+                    rest
+                } else {
+                    format!("{}{}{rest}", number(-v), self.times())
                 }
-                _ => (false, self.expr(id, PRODUCT)),
-            },
-            _ => (false, self.expr(id, PRODUCT)),
+            }
+            _ => self.expr(id, PRODUCT),
         }
     }
 
@@ -170,12 +146,11 @@ impl Printer<'_> {
             }
             Node::Var(v) => self.var(v),
             Node::Add(..) => {
-                let mut ts = Vec::new();
-                self.terms(id, &mut ts);
-                let mut parts: Vec<(bool, String)> = ts.iter().map(|&t| self.signed(t)).collect();
-                if let Some(k) = parts.iter().position(|(neg, _)| !neg) {
-                    parts[..=k].rotate_right(1);
-                }
+                let ts = terms::signed_terms(self.g, id, &|i| self.bound.contains_key(&i));
+                let parts: Vec<(bool, String)> = ts
+                    .iter()
+                    .map(|&(neg, t)| (neg, self.unsigned(neg, t)))
+                    .collect();
                 let mut s = String::new();
                 for (i, (neg, t)) in parts.iter().enumerate() {
                     match (i, neg) {
@@ -189,8 +164,7 @@ impl Printer<'_> {
                 self.paren(s, SUM, ctx)
             }
             Node::Mul(..) => {
-                let mut fs = Vec::new();
-                self.factors(id, &mut fs);
+                let fs = terms::factors(self.g, id, &|i| self.bound.contains_key(&i));
                 let mut s = String::new();
                 let mut neg = false;
                 for (i, &f) in fs.iter().enumerate() {

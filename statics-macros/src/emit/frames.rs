@@ -9,7 +9,8 @@
 //! (the frame's own costs one more rotation product), which halves what the compiler reads for
 //! a long chain; once inlined, the part a caller does not use is removed by the optimiser.
 
-use super::api::{usize_lit, Ctx, Inputs};
+use super::codegen::{usize_lit, Codegen, Inputs};
+use super::methods::FramePart;
 use crate::sym::Id;
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
@@ -20,6 +21,17 @@ pub struct FrameFunctions {
     pub rotation: TokenStream,
     pub jacobian: TokenStream,
     pub methods: TokenStream,
+}
+
+impl FrameFunctions {
+    /// The dispatching body of a frame method.
+    pub fn body(&self, part: FramePart) -> &TokenStream {
+        match part {
+            FramePart::Position => &self.position,
+            FramePart::Rotation => &self.rotation,
+            FramePart::Jacobian => &self.jacobian,
+        }
+    }
 }
 
 /// What the per-frame methods' signatures need from the caller.
@@ -45,7 +57,7 @@ pub fn aliases(dof: &proc_macro2::Literal) -> TokenStream {
 /// that a long chain's functions stay apart.
 const ALWAYS_INLINE_OPERATIONS: usize = 2_000;
 
-impl Ctx<'_> {
+impl Codegen<'_> {
     /// `#[inline(always)]` for a small function, `#[inline]` otherwise.
     fn inline_hint(&self, fname: &str) -> TokenStream {
         let ops = self
@@ -83,7 +95,7 @@ impl Ctx<'_> {
         }
         let mut jacobians = Vec::with_capacity(count);
         for (f, name) in frame_names.iter().enumerate() {
-            let jacobian = &sym.frames[f].jacobian;
+            let jacobian = sym.frames[f].jacobian.concat();
             jacobians.push(self.matrix(&format!("frame_jacobian({name})"), jacobian, 6, n, none));
         }
         let mut methods = TokenStream::new();

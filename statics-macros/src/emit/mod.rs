@@ -1,15 +1,25 @@
 //! Emission of Rust code from the symbolic quantities.
 //!
-//! `block` turns a set of expressions into straight-line code with common subexpressions bound
-//! by `let` in topological order (`plan` chooses the bindings); `api` assembles the inherent and
-//! trait impls, `frames` the per-frame pose and Jacobian functions, `names` the identifiers of
-//! user names, `formulas` the text and LaTeX documents, `dummy` the placeholder after errors.
+//! `robot` writes the impls of one robot from the table of generated methods (`methods`) and
+//! their bodies (`bodies`, with `frames` for the per-frame functions); `codegen` writes a
+//! function body for some expressions, naming its locals after `locals`; `block` turns the
+//! expressions into straight-line code with common subexpressions bound by `let` in
+//! topological order (`plan` chooses the bindings, `terms` the shape of sums and products,
+//! `constant` the numbers, `counts` the operation counts); `formulas` prints the same plan as
+//! text and LaTeX; `names` makes identifiers of user names; `dummy` writes the placeholder
+//! impls after an error.
 
-pub mod api;
 pub mod block;
+mod bodies;
+mod codegen;
 pub mod constant;
+pub mod counts;
 pub mod dummy;
 pub mod formulas;
-pub mod frames;
+mod frames;
+mod locals;
+pub mod methods;
 pub mod names;
 pub mod plan;
+pub mod robot;
+pub mod terms;

@@ -2,6 +2,7 @@
 //! which need not be identifiers themselves.
 
 use proc_macro2::{Ident, Span};
+use std::collections::BTreeSet;
 
 /// The identifier for a user's name: `r#type` stays raw, a name that is not an identifier
 /// gets [`local_name`].
@@ -39,4 +40,21 @@ pub fn local_name(name: &str) -> String {
         s.push('_');
     }
     s
+}
+
+/// `base`, or `base_2`, `base_3`, ... : the first name not yet taken.
+pub fn fresh(taken: &mut BTreeSet<String>, base: &str) -> String {
+    let mut name = base.to_string();
+    let mut k = 2;
+    while taken.contains(&name) {
+        name = format!("{base}_{k}");
+        k += 1;
+    }
+    taken.insert(name.clone());
+    name
+}
+
+/// [`fresh`] as an identifier.
+pub fn fresh_ident(taken: &mut BTreeSet<String>, base: &str) -> Ident {
+    user_ident(&fresh(taken, base))
 }

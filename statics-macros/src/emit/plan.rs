@@ -4,6 +4,7 @@
 //! Every node used more than once is bound, in index order (a topological order of the DAG);
 //! the sine and cosine of one argument are bound together, as one `sin_cos`.
 
+use super::names::fresh;
 use crate::sym::{Graph, Id, Node};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -129,18 +130,6 @@ fn trigonometry_first(g: &Graph, bindings: Vec<Binding>) -> Vec<Binding> {
         .into_iter()
         .partition(|b| matches!(b, Binding::SinCos { arg, .. } if !reads_a_binding(*arg)));
     first.into_iter().chain(rest).collect()
-}
-
-/// `base`, or `base_2`, `base_3`, ... : the first name not yet taken.
-pub fn fresh(taken: &mut BTreeSet<String>, base: &str) -> String {
-    let mut name = base.to_string();
-    let mut k = 2;
-    while taken.contains(&name) {
-        name = format!("{base}_{k}");
-        k += 1;
-    }
-    taken.insert(name.clone());
-    name
 }
 
 /// `1` for `q1`, `12` for `q1 + q2`, `_elbow` for `elbow`, `` for anything else.

@@ -12,8 +12,8 @@
 //! coupling(NAME, joint = J, source = I, ratio = a, offset = b)            q_J = a·q_I + b
 //! ```
 
-use super::args::{arg_span, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot};
 use super::args::Vec3;
+use super::args::{arg_span, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot};
 use super::expr::{self, RawExpr};
 use super::keys;
 use crate::ctxt::Ctxt;
@@ -142,7 +142,11 @@ fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<
             }
             Arg::KeyValue(k, v) if k == "offset" || k == "radius" => {
                 let e = expr(cx, &v);
-                let slot = if k == "offset" { &mut s.offset } else { &mut s.radius };
+                let slot = if k == "offset" {
+                    &mut s.offset
+                } else {
+                    &mut s.radius
+                };
                 slot.set(cx, &k, e);
             }
             Arg::KeyValue(k, v) if k == "through" => {
@@ -375,12 +379,20 @@ fn coupling(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option
         match a {
             Arg::KeyValue(k, v) if k == "joint" || k == "source" => {
                 let id = ident_value(cx, &v, "a joint name");
-                let slot = if k == "joint" { &mut joint } else { &mut source };
+                let slot = if k == "joint" {
+                    &mut joint
+                } else {
+                    &mut source
+                };
                 slot.set(cx, &k, id);
             }
             Arg::KeyValue(k, v) if k == "ratio" || k == "offset" => {
                 let e = expr(cx, &v);
-                let slot = if k == "ratio" { &mut ratio } else { &mut offset };
+                let slot = if k == "ratio" {
+                    &mut ratio
+                } else {
+                    &mut offset
+                };
                 slot.set(cx, &k, e);
             }
             Arg::KeyValue(k, _) | Arg::Flag(k) => unknown_key(cx, "coupling", &k, &keys::COUPLING),

@@ -77,7 +77,6 @@ impl RawExpr {
     }
 }
 
-
 /// Parses a Rust expression as a user expression; reports what it cannot accept.
 pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
     let span = e.span();

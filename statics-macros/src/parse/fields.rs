@@ -94,4 +94,3 @@ pub fn fields(cx: &mut Ctxt, input: &syn::DeriveInput) -> Fields {
 fn is_f64(ty: &syn::Type) -> bool {
     matches!(ty, syn::Type::Path(p) if p.qself.is_none() && p.path.is_ident("f64"))
 }
-

@@ -1,7 +1,7 @@
 //! The kinematic tree's items: `link(...)`, `joint(...)`, `frame(...)` and `wrench(...)`.
 
-use super::args::{arg_span, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot};
 use super::args::Vec3;
+use super::args::{arg_span, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot};
 use super::expr::{self, RawExpr};
 use super::keys;
 use crate::ctxt::Ctxt;
@@ -71,9 +71,7 @@ pub fn wrenches(cx: &mut Ctxt, args: Vec<Arg>) -> Vec<Ident> {
 
 pub fn link(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawLink> {
     let example = "link(upper_arm, mass = m1, com = [l1 / 2.0, 0.0, 0.0])";
-    let Some((name, rest)) = leading_name(cx, item, args, example) else {
-        return None;
-    };
+    let (name, rest) = leading_name(cx, item, args, example)?;
     let (mut mass, mut com) = (Slot::default(), Slot::default());
     for a in rest {
         let Some(a) = known_key(cx, "link", a, &keys::LINK) else {
@@ -103,9 +101,7 @@ pub fn link(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawLink> {
 
 pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawJoint> {
     let example = "joint(q1, revolute, parent = base, child = upper_arm, axis = z)";
-    let Some((name, rest)) = leading_name(cx, item, args, example) else {
-        return None;
-    };
+    let (name, rest) = leading_name(cx, item, args, example)?;
     let mut kind = None;
     let (mut parent, mut child, mut axis_slot) =
         (Slot::default(), Slot::default(), Slot::default());
@@ -118,7 +114,11 @@ pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawJoint> {
             Arg::Flag(k) if kind.is_none() => kind = Some(k),
             Arg::KeyValue(k, v) if k == "parent" || k == "child" => {
                 let id = ident_value(cx, &v, "a link name");
-                let slot = if k == "parent" { &mut parent } else { &mut child };
+                let slot = if k == "parent" {
+                    &mut parent
+                } else {
+                    &mut child
+                };
                 slot.set(cx, &k, id);
             }
             Arg::KeyValue(k, v) if k == "axis" => {
@@ -149,9 +149,7 @@ pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawJoint> {
 
 pub fn frame(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawFrame> {
     let example = "frame(tool, link = forearm, xyz = [l2, 0.0, 0.0])";
-    let Some((name, rest)) = leading_name(cx, item, args, example) else {
-        return None;
-    };
+    let (name, rest) = leading_name(cx, item, args, example)?;
     let (mut link, mut xyz, mut rpy) = (Slot::default(), Slot::default(), Slot::default());
     for a in rest {
         let Some(a) = known_key(cx, "frame", a, &keys::FRAME) else {

@@ -1,14 +1,14 @@
 //! Operation counts of the generated code, snapshot-tested so that an emission regression shows
 //! up in review, and held to the performance targets for the Panda fixture.
 
-use crate::emit::block::OpCount;
+use crate::emit::counts::OpCount;
 use std::fmt::Write;
 
 fn counts(input: &str) -> Vec<(String, OpCount)> {
     let input: syn::DeriveInput = syn::parse_str(input).expect("test input parses");
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     match crate::generate(&input, Some(&root)) {
-        Ok((g, _)) => g.ops,
+        Ok(e) => e.generated.ops,
         Err(e) => panic!("derive failed: {e}"),
     }
 }
@@ -150,4 +150,28 @@ fn frame_functions_are_one_per_frame() {
         statements < last,
         "{statements} statements for {last} operations"
     );
+}
+
+/// The emitted `[..; 8]` of every count reaches the runtime's fields of the same names.
+#[test]
+fn emitted_counts_reach_the_runtime_fields_by_name() {
+    let o = OpCount {
+        adds: 1,
+        muls: 2,
+        divs: 3,
+        negs: 4,
+        sqrts: 5,
+        powi: 6,
+        sin_cos: 7,
+        trig: 8,
+    };
+    let r = statics_runtime::OperationCount::from_array(o.as_array().map(|x| x as u32));
+    let runtime = [
+        r.adds, r.muls, r.divs, r.negs, r.sqrts, r.powi, r.sin_cos, r.trig,
+    ];
+    let ours = [
+        o.adds, o.muls, o.divs, o.negs, o.sqrts, o.powi, o.sin_cos, o.trig,
+    ];
+    assert_eq!(runtime, ours.map(|x| x as u32));
+    assert_eq!(r.arithmetic() as usize, o.arithmetic());
 }

@@ -38,7 +38,7 @@ fn pendulum_generated_code() {
 fn formulas(input: &str) -> (String, String) {
     let input: syn::DeriveInput = syn::parse_str(input).expect("test input parses");
     match crate::generate(&input, None) {
-        Ok((g, _)) => g.formulas,
+        Ok(e) => e.generated.formulas,
         Err(e) => panic!("derive failed: {e}"),
     }
 }

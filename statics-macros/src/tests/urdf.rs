@@ -84,8 +84,17 @@ fn assert_error(errors: &[String], line_col: &str, fragments: &[&str]) {
 pub fn model_of(input: &syn::DeriveInput, base: Option<&std::path::Path>) -> Model {
     let mut cx = crate::ctxt::Ctxt::new();
     let raw = crate::parse::robot(&mut cx, input);
-    let source = raw.urdf.path.as_ref().map(|p| crate::urdf::read(&p.value(), base));
-    let model = crate::check::check(&mut cx, &raw, source.as_ref(), proc_macro2::Span::call_site());
+    let source = raw
+        .urdf
+        .path
+        .as_ref()
+        .map(|p| crate::urdf::read(&p.value(), base));
+    let model = crate::check::check(
+        &mut cx,
+        &raw,
+        source.as_ref(),
+        proc_macro2::Span::call_site(),
+    );
     if let Some(e) = cx.into_compile_errors() {
         panic!("unexpected errors: {e}");
     }

@@ -23,9 +23,9 @@ mod load;
 mod xml;
 
 pub use desc::Description;
+pub use load::tracking;
 #[cfg(test)]
 pub use load::MAX_URDF_BYTES;
-pub use load::tracking;
 
 use std::path::PathBuf;
 

@@ -4,7 +4,8 @@
 //! `STATICS_FIGURES=1 cargo test -p statics-macros --release panda_figures -- --nocapture` prints them.
 
 use super::{fixture, model_of};
-use crate::emit::block::{emit, OpCount, VarNames};
+use crate::emit::block::{emit, VarNames};
+use crate::emit::counts::OpCount;
 use crate::model::Expr;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};

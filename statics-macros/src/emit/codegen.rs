@@ -1,0 +1,191 @@
+//! Function bodies: a block of straight-line code for some expressions, with the arguments it
+//! reads destructured, the parameters it reads converted, and its operations counted.
+
+use super::block::{emit, Block};
+use super::counts::OpCount;
+use super::locals::Locals;
+use super::names::user_ident;
+use crate::model::Model;
+use crate::statics::Symbolic;
+use crate::sym::{Graph, Id};
+use proc_macro2::{Ident, Literal, TokenStream};
+use quote::quote;
+
+/// Which inputs a generated function takes besides `q`.
+#[derive(Clone, Copy)]
+pub struct Inputs {
+    pub multipliers: bool,
+    pub wrenches: bool,
+}
+
+impl Inputs {
+    /// `q` only.
+    pub const NONE: Inputs = Inputs {
+        multipliers: false,
+        wrenches: false,
+    };
+}
+
+/// What writing the bodies of one robot needs, and the operation counts written so far.
+pub struct Codegen<'a> {
+    pub model: &'a Model,
+    pub sym: &'a Symbolic,
+    pub locals: Locals,
+    /// Operation counts by function name, in the order the bodies were written.
+    pub ops: Vec<(String, OpCount)>,
+    /// The scalar type: the struct's own parameter, or `T` on each method of an `f64` struct.
+    pub scalar: Ident,
+    /// Whether the struct is generic over its scalar.
+    pub generic_struct: bool,
+}
+
+/// A `usize` literal without suffix.
+pub fn usize_lit(n: usize) -> Literal {
+    Literal::usize_unsuffixed(n)
+}
+
+impl Codegen<'_> {
+    /// A function body computing `roots`, wrapped by `finish` into the return value; its
+    /// operations are counted under `fname` (added up when several bodies share a name).
+    pub fn body(
+        &mut self,
+        fname: &str,
+        roots: &[Id],
+        inputs: Inputs,
+        finish: impl FnOnce(&[TokenStream]) -> TokenStream,
+    ) -> TokenStream {
+        let l = &self.locals;
+        let block: Block = emit(&self.sym.graph, roots, &l.vars, &l.reserved);
+        match self.ops.iter_mut().find(|(n, _)| n == fname) {
+            Some((_, o)) => o.add(&block.ops),
+            None => self.ops.push((fname.to_string(), block.ops)),
+        }
+        let destructure = self.arguments(&block, inputs);
+        let params = self.parameters(&block);
+        let mut statements = block.statements;
+        // Several zero entries (sparse Jacobians) read one `zero` instead of converting 0 each.
+        let zeros = roots.iter().filter(|&&r| r == Graph::ZERO).count();
+        let mut root_tokens = block.roots;
+        let l = &self.locals;
+        if zeros > 1 {
+            let (zero, num) = (&l.zero, &l.vars.num);
+            statements.push(quote!(let #zero = #num(0.0);));
+            for (tokens, _) in root_tokens
+                .iter_mut()
+                .zip(roots)
+                .filter(|(_, &r)| r == Graph::ZERO)
+            {
+                *tokens = quote!(#zero);
+            }
+        }
+        let result = finish(&root_tokens);
+        let convert = if block.uses_constants {
+            let (num, t) = (&l.vars.num, &self.scalar);
+            quote!(let #num = __cs::math::num::<#t>;)
+        } else {
+            quote!()
+        };
+        quote! {
+            #destructure
+            #(#params)*
+            #convert
+            #(#statements)*
+            #result
+        }
+    }
+
+    /// The arguments the block reads, destructured in one statement before any user-named
+    /// local exists: `let [[q1, _]] = q.data.0;`.
+    fn arguments(&self, block: &Block, inputs: Inputs) -> TokenStream {
+        let (v, l) = (&self.sym.vars, &self.locals);
+        let used = |var: u32| block.used_vars.contains(&var);
+        let names = |count: usize, var: &dyn Fn(usize) -> u32, local: &[Ident]| {
+            let names = (0..count).map(|i| {
+                if used(var(i)) {
+                    let id = &local[i];
+                    quote!(#id)
+                } else {
+                    quote!(_)
+                }
+            });
+            quote!([[#(#names),*]])
+        };
+        let mut pats = Vec::new();
+        let mut vals = Vec::new();
+        if (0..v.coords).any(|i| used(v.coord(i))) {
+            pats.push(names(v.coords, &|i| v.coord(i), &l.coords));
+            vals.push(quote!(q.data.0));
+        }
+        if inputs.multipliers && (0..v.constraints).any(|i| used(v.multiplier(i))) {
+            pats.push(names(v.constraints, &|i| v.multiplier(i), &l.multipliers));
+            vals.push(quote!(lambda.data.0));
+        }
+        if inputs.wrenches && !l.wrenches.is_empty() {
+            let names = l.wrenches.iter().enumerate().map(|(s, w)| {
+                if (0..6).any(|k| used(v.wrench(s, k))) {
+                    quote!(#w)
+                } else {
+                    quote!(_)
+                }
+            });
+            pats.push(quote!([#(#names),*]));
+            vals.push(quote!(wrenches));
+        }
+        match pats.len() {
+            0 => quote!(),
+            1 => {
+                let (p, x) = (&pats[0], &vals[0]);
+                quote!(let #p = #x;)
+            }
+            _ => quote!(let (#(#pats),*) = (#(#vals),*);),
+        }
+    }
+
+    /// `let l1 = num(self.l1);` for every parameter the block reads (the field itself on a
+    /// struct generic over its scalar).
+    fn parameters(&self, block: &Block) -> Vec<TokenStream> {
+        let v = &self.sym.vars;
+        (0..v.params)
+            .filter(|&i| block.used_vars.contains(&v.param(i)))
+            .map(|i| {
+                let id = user_ident(&self.model.params[i]);
+                if self.generic_struct {
+                    quote!(let #id = self.#id;)
+                } else {
+                    let t = &self.scalar;
+                    quote!(let #id = __cs::math::num::<#t>(self.#id);)
+                }
+            })
+            .collect()
+    }
+
+    /// A `rows × cols` matrix of expressions (row-major) as an `SMatrix`.
+    pub fn matrix(
+        &mut self,
+        fname: &str,
+        mut roots: Vec<Id>,
+        rows: usize,
+        cols: usize,
+        inputs: Inputs,
+    ) -> TokenStream {
+        debug_assert_eq!(roots.len(), rows * cols);
+        if roots.iter().all(|&r| r == Graph::ZERO) {
+            roots.clear();
+        }
+        let t = self.scalar.clone();
+        self.body(fname, &roots, inputs, move |r| {
+            matrix_tokens(&t, r, rows, cols)
+        })
+    }
+}
+
+/// A `rows × cols` matrix of emitted entries (row-major); an empty one (no constraints)
+/// still needs its shape: `zeros()`.
+pub fn matrix_tokens(t: &Ident, entries: &[TokenStream], rows: usize, cols: usize) -> TokenStream {
+    if entries.is_empty() {
+        let (rl, cl) = (usize_lit(rows), usize_lit(cols));
+        return quote!(__cs::nalgebra::SMatrix::<#t, #rl, #cl>::zeros());
+    }
+    let rs = entries.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
+    quote!(__cs::math::matrix([#(#rs),*]))
+}

@@ -1,0 +1,331 @@
+//! The generated methods, each described once: name, arguments, output type, doc line and the
+//! expressions it returns. The inherent impl, the `ConstrainedStatics` trait impl and the
+//! placeholder impl written after an error are all rendered from [`METHODS`]; a new quantity
+//! is one entry here (and, when the trait should offer it, one method in the runtime's trait).
+
+use crate::statics::Symbolic;
+use crate::sym::Id;
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// An argument after `&self`, in the order a method takes them.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Arg {
+    /// `f: FrameId<Self>`.
+    Frame,
+    /// `q: &SVector<T, N>`.
+    Q,
+    /// `wrenches: &[Wrench<T>; W]`.
+    Wrenches,
+    /// `lambda: &SVector<T, K>`.
+    Lambda,
+}
+
+/// A dimension of an output.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Dim {
+    /// The number of joint coordinates.
+    N,
+    /// The number of constraint rows.
+    K,
+    /// A fixed number.
+    Fixed(usize),
+}
+
+/// What a method returns.
+#[derive(Clone, Copy)]
+pub enum Output {
+    Scalar,
+    /// `SVector<T, d>`.
+    Vector(Dim),
+    /// `SMatrix<T, rows, cols>`.
+    Matrix(Dim, Dim),
+    /// `Vector3<T>`.
+    Vector3,
+    /// `Matrix3<T>`.
+    Matrix3,
+    /// `Evaluation<T, N, K, W>`.
+    Evaluation,
+}
+
+/// The part of a frame's pose or motion a frame method returns.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum FramePart {
+    Position,
+    Rotation,
+    Jacobian,
+}
+
+/// How a method's body is made.
+#[derive(Clone, Copy)]
+pub enum Value {
+    /// One block computing these expressions (row-major for a matrix), shaped as the output.
+    Expressions(fn(&Symbolic) -> Vec<Id>),
+    /// Several quantities from one block (`evaluate`).
+    Evaluation,
+    /// A `match` on the frame, calling that frame's own function.
+    Frame(FramePart),
+}
+
+/// One generated method.
+pub struct Method {
+    pub name: &'static str,
+    /// The doc line of the inherent method.
+    pub doc: &'static str,
+    pub args: &'static [Arg],
+    pub output: Output,
+    pub value: Value,
+}
+
+impl Method {
+    /// Whether the method reads the multipliers.
+    pub fn reads_multipliers(&self) -> bool {
+        self.args.contains(&Arg::Lambda)
+    }
+
+    /// Whether the method reads the wrenches.
+    pub fn reads_wrenches(&self) -> bool {
+        self.args.contains(&Arg::Wrenches)
+    }
+}
+
+use Arg::{Frame, Lambda, Wrenches, Q};
+use Dim::{Fixed, K, N};
+
+/// Every generated method, in the order the impls list them.
+pub const METHODS: [Method; 14] = [
+    Method {
+        name: "potential",
+        doc: "Gravitational potential energy `V(q)`, joules.",
+        args: &[Q],
+        output: Output::Scalar,
+        value: Value::Expressions(|s| vec![s.potential]),
+    },
+    Method {
+        name: "gravity_torque",
+        doc: "Gravity torque `g(q) = ∂V/∂q`.",
+        args: &[Q],
+        output: Output::Vector(N),
+        value: Value::Expressions(|s| s.gravity_torque.clone()),
+    },
+    Method {
+        name: "gravity_stiffness",
+        doc: "Gravity stiffness `∂g/∂q = ∇²V`.",
+        args: &[Q],
+        output: Output::Matrix(N, N),
+        value: Value::Expressions(|s| s.gravity_stiffness.concat()),
+    },
+    Method {
+        name: "frame_position",
+        doc: "Origin of frame `f` in world coordinates.",
+        args: &[Frame, Q],
+        output: Output::Vector3,
+        value: Value::Frame(FramePart::Position),
+    },
+    Method {
+        name: "frame_rotation",
+        doc: "Orientation of frame `f` (columns are its axes in world coordinates).",
+        args: &[Frame, Q],
+        output: Output::Matrix3,
+        value: Value::Frame(FramePart::Rotation),
+    },
+    Method {
+        name: "frame_jacobian",
+        doc: "Geometric Jacobian of frame `f`: rows 0–2 linear, rows 3–5 angular velocity, world axes.",
+        args: &[Frame, Q],
+        output: Output::Matrix(Fixed(6), N),
+        value: Value::Frame(FramePart::Jacobian),
+    },
+    Method {
+        name: "constraints",
+        doc: "Constraint values `φ(q)`.",
+        args: &[Q],
+        output: Output::Vector(K),
+        value: Value::Expressions(|s| s.constraints.clone()),
+    },
+    Method {
+        name: "contact_normals",
+        doc: "Outward unit normal of each contact row (columns; zero for other rows).",
+        args: &[Q],
+        output: Output::Matrix(Fixed(3), K),
+        value: Value::Expressions(|s| {
+            (0..3)
+                .flat_map(|r| s.contact_normals.iter().map(move |n| n[r]))
+                .collect()
+        }),
+    },
+    Method {
+        name: "constraint_jacobian",
+        doc: "Constraint Jacobian `J_φ = ∂φ/∂q`.",
+        args: &[Q],
+        output: Output::Matrix(K, N),
+        value: Value::Expressions(|s| s.constraint_jacobian.concat()),
+    },
+    Method {
+        name: "constraint_curvature",
+        doc: "`Σᵢ λᵢ ∇²φᵢ`.",
+        args: &[Q, Lambda],
+        output: Output::Matrix(N, N),
+        value: Value::Expressions(|s| s.constraint_curvature.concat()),
+    },
+    Method {
+        name: "wrench_torque",
+        doc: "`Σᵢ Jᵢᵀ wᵢ` over the declared wrench sites (wrenches exerted by the robot).",
+        args: &[Q, Wrenches],
+        output: Output::Vector(N),
+        value: Value::Expressions(|s| s.wrench_torque.clone()),
+    },
+    Method {
+        name: "wrench_stiffness",
+        doc: "`∂(Σᵢ Jᵢᵀ wᵢ)/∂q` for wrenches fixed in world axes.",
+        args: &[Q, Wrenches],
+        output: Output::Matrix(N, N),
+        value: Value::Expressions(|s| s.wrench_stiffness.concat()),
+    },
+    Method {
+        name: "evaluate",
+        doc: "Potential, gravity torque, constraints, constraint Jacobian, wrench-site
+              Jacobians and actuator torque at one `q`, in one pass sharing trigonometry and
+              common subexpressions (cheaper than the calls one by one).",
+        args: &[Q, Wrenches, Lambda],
+        output: Output::Evaluation,
+        value: Value::Evaluation,
+    },
+    Method {
+        name: "actuator_torque",
+        doc: "Required actuator torques `τ_a = g(q) + Σᵢ Jᵢᵀ wᵢ + J_φᵀ λ` (wrenches exerted by the robot).",
+        args: &[Q, Wrenches, Lambda],
+        output: Output::Vector(N),
+        value: Value::Expressions(|s| s.actuator_torque.clone()),
+    },
+];
+
+/// How the types of a signature are written: the path of the facade's private module, the
+/// scalar, and the three dimensions (numbers, or the dummy's const parameters).
+pub struct Types {
+    /// `__cs`, or the facade's `::constrained_statics::__private` outside the generated block.
+    pub private: TokenStream,
+    pub scalar: TokenStream,
+    pub n: TokenStream,
+    pub k: TokenStream,
+    pub w: TokenStream,
+}
+
+impl Types {
+    fn dim(&self, d: Dim) -> TokenStream {
+        match d {
+            Dim::N => self.n.clone(),
+            Dim::K => self.k.clone(),
+            Dim::Fixed(v) => {
+                let v = Literal::usize_unsuffixed(v);
+                quote!(#v)
+            }
+        }
+    }
+
+    /// The output type.
+    pub fn output(&self, o: Output) -> TokenStream {
+        let (p, t) = (&self.private, &self.scalar);
+        match o {
+            Output::Scalar => quote!(#t),
+            Output::Vector(d) => {
+                let d = self.dim(d);
+                quote!(#p::nalgebra::SVector<#t, #d>)
+            }
+            Output::Matrix(r, c) => {
+                let (r, c) = (self.dim(r), self.dim(c));
+                quote!(#p::nalgebra::SMatrix<#t, #r, #c>)
+            }
+            Output::Vector3 => quote!(#p::nalgebra::Vector3<#t>),
+            Output::Matrix3 => quote!(#p::nalgebra::Matrix3<#t>),
+            Output::Evaluation => {
+                let (n, k, w) = (&self.n, &self.k, &self.w);
+                quote!(#p::Evaluation<#t, #n, #k, #w>)
+            }
+        }
+    }
+
+    /// `name: Type` of an argument.
+    pub fn arg(&self, a: Arg) -> TokenStream {
+        let (p, t, n, k, w) = (&self.private, &self.scalar, &self.n, &self.k, &self.w);
+        match a {
+            Arg::Frame => quote!(f: #p::FrameId<Self>),
+            Arg::Q => quote!(q: &#p::nalgebra::SVector<#t, #n>),
+            Arg::Wrenches => quote!(wrenches: &[#p::Wrench<#t>; #w]),
+            Arg::Lambda => quote!(lambda: &#p::nalgebra::SVector<#t, #k>),
+        }
+    }
+
+    /// `(&self, args) -> Output` of `m`.
+    pub fn signature(&self, m: &Method) -> TokenStream {
+        let args = m.args.iter().map(|&a| self.arg(a));
+        let out = self.output(m.output);
+        quote!((&self, #(#args),*) -> #out)
+    }
+}
+
+/// The name of an argument, as the trait impl forwards it.
+fn arg_name(a: Arg) -> TokenStream {
+    match a {
+        Arg::Frame => quote!(f),
+        Arg::Q => quote!(q),
+        Arg::Wrenches => quote!(wrenches),
+        Arg::Lambda => quote!(lambda),
+    }
+}
+
+/// The doc attributes `///` writes for `text`, one per line (a raw string with one leading
+/// space; the lines' indentation in the table is dropped).
+pub fn doc(text: &str) -> TokenStream {
+    let lines = text.split('\n').map(|line| {
+        let lit: Literal = format!("r\" {}\"", line.trim_start())
+            .parse()
+            .unwrap_or_else(|_| Literal::string(line));
+        quote!(#[doc = #lit])
+    });
+    quote!(#(#lines)*)
+}
+
+/// The inherent method `m` with its body.
+pub fn inherent(
+    m: &Method,
+    types: &Types,
+    generics: &TokenStream,
+    body: &TokenStream,
+) -> TokenStream {
+    let name = format_ident!("{}", m.name);
+    let doc = doc(m.doc);
+    let sig = types.signature(m);
+    quote! {
+        #doc
+        #[inline]
+        pub fn #name #generics #sig { #body }
+    }
+}
+
+/// The trait method `m`, forwarding to the inherent one of `path`.
+pub fn forward(m: &Method, types: &Types, path: &TokenStream) -> TokenStream {
+    let name = format_ident!("{}", m.name);
+    let sig = types.signature(m);
+    let args = m.args.iter().map(|&a| arg_name(a));
+    quote! {
+        #[inline]
+        fn #name #sig { #path::#name(self, #(#args),*) }
+    }
+}
+
+/// The const generics a placeholder method needs: `N`, and `K`, `W` when its signature
+/// mentions them.
+pub fn dummy_generics(m: &Method, private: &TokenStream) -> TokenStream {
+    let k = m.args.contains(&Arg::Lambda)
+        || match m.output {
+            Output::Vector(d) => d == Dim::K,
+            Output::Matrix(r, c) => r == Dim::K || c == Dim::K,
+            Output::Evaluation => true,
+            Output::Scalar | Output::Vector3 | Output::Matrix3 => false,
+        };
+    let w = m.args.contains(&Arg::Wrenches) || matches!(m.output, Output::Evaluation);
+    let k = k.then(|| quote!(, const __K: usize));
+    let w = w.then(|| quote!(, const __W: usize));
+    quote!(<__T: #private::Real, const __N: usize #k #w>)
+}

@@ -1,0 +1,188 @@
+//! The generated API of one robot: inherent constants and methods on the robot struct, and
+//! the `ConstrainedStatics` impl that forwards to them, both rendered from the table of
+//! [`METHODS`](super::methods::METHODS).
+
+use super::bodies::bodies;
+use super::codegen::{usize_lit, Codegen};
+use super::counts::OpCount;
+use super::formulas::{document, Notation};
+use super::locals::Locals;
+use super::methods::{forward, inherent, Types, METHODS};
+use crate::model::Model;
+use crate::statics::Symbolic;
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::quote;
+
+/// What the derive writes for one robot.
+pub struct Generated {
+    /// The impls.
+    pub tokens: TokenStream,
+    /// Operation counts of each generated function (summed over match arms).
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub ops: Vec<(String, OpCount)>,
+    /// The formulas as plain text and LaTeX.
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub formulas: (String, String),
+}
+
+/// The whole generated impl for the robot `name` (`scalar`: the struct's type parameter).
+pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbolic) -> Generated {
+    let locals = Locals::new(model, sym);
+    let formulas = [Notation::Text, Notation::Latex]
+        .map(|notation| document(&name.to_string(), model, sym, &locals.vars.short, notation));
+    let [text, latex] = formulas;
+    let mut code = Codegen {
+        model,
+        sym,
+        locals,
+        ops: Vec::new(),
+        scalar: scalar
+            .cloned()
+            .unwrap_or_else(|| Ident::new("T", Span::call_site())),
+        generic_struct: scalar.is_some(),
+    };
+    let tokens = impls(&mut code, name, (&text, &latex));
+    Generated {
+        tokens,
+        ops: code.ops,
+        formulas: (text, latex),
+    }
+}
+
+/// The inherent impl and the trait impl.
+fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStream {
+    let t = code.scalar.clone();
+    let v = &code.sym.vars;
+    let (nl, kl, wl) = (
+        usize_lit(v.coords),
+        usize_lit(v.constraints),
+        usize_lit(v.wrench_sites),
+    );
+    let types = Types {
+        private: quote!(__cs),
+        scalar: quote!(#t),
+        n: quote!(#nl),
+        k: quote!(#kl),
+        w: quote!(#wl),
+    };
+    // An `f64` struct has generic methods; a generic struct a generic impl.
+    let (impl_generics, self_ty, method_generics, path) = if code.generic_struct {
+        let (g, s, p) = (
+            quote!(<#t: __cs::Real>),
+            quote!(#name<#t>),
+            quote!(#name::<#t>),
+        );
+        (g, s, quote!(), p)
+    } else {
+        (
+            quote!(),
+            quote!(#name),
+            quote!(<#t: __cs::Real>),
+            quote!(#name),
+        )
+    };
+    let bodies = bodies(code, &method_generics);
+    let methods = METHODS
+        .iter()
+        .zip(&bodies.methods)
+        .map(|(m, body)| inherent(m, &types, &method_generics, body));
+    let forwards = METHODS.iter().map(|m| forward(m, &types, &path));
+    let constants = constants(code, formulas);
+    let frame_aliases = super::frames::aliases(&nl);
+    let frame_methods = bodies.frame_methods;
+    quote! {
+        #frame_aliases
+
+        #[automatically_derived]
+        #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
+        impl #impl_generics #self_ty {
+            #constants
+
+            #(#methods)*
+
+            #frame_methods
+        }
+
+        #[automatically_derived]
+        impl<#t: __cs::Real> __cs::ConstrainedStatics<#nl, #kl, #wl, #t> for #self_ty {
+            const JOINT_NAMES: [&'static str; #nl] = #path::JOINT_NAMES;
+            const FRAME_NAMES: &'static [&'static str] = &#path::FRAME_NAMES;
+            const CONSTRAINT_NAMES: [&'static str; #kl] = #path::CONSTRAINT_NAMES;
+            const UNILATERAL: [bool; #kl] = #path::UNILATERAL;
+            const WRENCH_FRAMES: [&'static str; #wl] = #path::WRENCH_FRAMES;
+            #[inline]
+            fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> { #path::frame(name) }
+            #(#forwards)*
+        }
+    }
+}
+
+/// The inherent constants, `formulas` and `frame`.
+fn constants(code: &Codegen, (formulas_text, formulas_latex): (&str, &str)) -> TokenStream {
+    let model = code.model;
+    let v = &code.sym.vars;
+    let (nl, kl, wl) = (
+        usize_lit(v.coords),
+        usize_lit(v.constraints),
+        usize_lit(v.wrench_sites),
+    );
+    let frame_names = model.frame_names();
+    let fl = usize_lit(frame_names.len());
+    let joint_names = &model.coords;
+    let constraint_names: Vec<&String> = model.constraints.iter().map(|c| &c.name).collect();
+    let unilateral: Vec<bool> = model.constraints.iter().map(|c| c.unilateral).collect();
+    let wrench_frames: Vec<&String> = model.wrenches.iter().map(|&f| &frame_names[f]).collect();
+    let frame_arms = frame_names.iter().enumerate().map(|(i, f)| {
+        let i = Literal::u16_unsuffixed(i as u16);
+        quote!(#f => ::core::option::Option::Some(__cs::FrameId::__new(#i)),)
+    });
+    let op_counts = code.ops.iter().map(|(name, o)| {
+        let c = o.as_array().map(|x| Literal::u32_unsuffixed(x as u32));
+        quote!(__cs::count(#name, [#(#c),*]))
+    });
+    let op_len = usize_lit(code.ops.len());
+    quote! {
+        /// Number of joint coordinates.
+        pub const DOF: usize = #nl;
+        /// Number of constraint rows.
+        pub const CONSTRAINTS: usize = #kl;
+        /// Joint coordinate names, in the order of `q`.
+        pub const JOINT_NAMES: [&'static str; #nl] = [#(#joint_names),*];
+        /// Frame names: links, then declared frames.
+        pub const FRAME_NAMES: [&'static str; #fl] = [#(#frame_names),*];
+        /// Constraint row names, in the order of `φ` and `λ`.
+        pub const CONSTRAINT_NAMES: [&'static str; #kl] = [#(#constraint_names),*];
+        /// Which constraint rows are unilateral contacts.
+        pub const UNILATERAL: [bool; #kl] = [#(#unilateral),*];
+        /// Frames of the declared wrench sites, in the order of the `wrenches` array.
+        pub const WRENCH_FRAMES: [&'static str; #wl] = [#(#wrench_frames),*];
+
+        /// The robot's formulas — `V`, `g(q)`, `φ`, `J_φ` and the frame origins — as plain
+        /// text, with common subexpressions named (what the generated code computes).
+        pub const FORMULAS_TEXT: &'static str = #formulas_text;
+        /// The same formulas as LaTeX (`aligned` environments).
+        pub const FORMULAS_LATEX: &'static str = #formulas_latex;
+
+        /// Arithmetic of each generated function, counted on the emitted code. Frame
+        /// functions are counted per frame: `frame_jacobian(name)`, and `frame_pose(name)`
+        /// for the orientation and origin, which `frame_rotation` and `frame_position`
+        /// compute together (inlined, the unused part is optimised away).
+        pub const OPERATION_COUNTS: [(&'static str, __cs::OperationCount); #op_len] = [#(#op_counts),*];
+
+        /// The robot's formulas in the chosen notation.
+        pub fn formulas(notation: __cs::Notation) -> &'static str {
+            match notation {
+                __cs::Notation::Text => Self::FORMULAS_TEXT,
+                __cs::Notation::Latex => Self::FORMULAS_LATEX,
+            }
+        }
+
+        /// Looks a frame (link or declared frame) up by name.
+        pub fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> {
+            match name {
+                #(#frame_arms)*
+                _ => ::core::option::Option::None,
+            }
+        }
+    }
+}
