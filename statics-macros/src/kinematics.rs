@@ -9,7 +9,7 @@
 
 use crate::geometry::{rpy_matrix, snap};
 use crate::model::{Expr, JointKind, Model};
-use crate::sym::{Graph, Id};
+use crate::sym::{Graph, Id, VarId};
 
 /// A symbolic 3-vector.
 pub type V3 = [Id; 3];
@@ -27,19 +27,19 @@ pub struct Vars {
 }
 
 impl Vars {
-    pub fn param(&self, i: usize) -> u32 {
-        i as u32
+    pub fn param(&self, i: usize) -> VarId {
+        VarId(i as u32)
     }
-    pub fn coord(&self, i: usize) -> u32 {
-        (self.params + i) as u32
+    pub fn coord(&self, i: usize) -> VarId {
+        VarId((self.params + i) as u32)
     }
-    pub fn multiplier(&self, i: usize) -> u32 {
-        (self.params + self.coords + i) as u32
+    pub fn multiplier(&self, i: usize) -> VarId {
+        VarId((self.params + self.coords + i) as u32)
     }
-    pub fn wrench(&self, site: usize, component: usize) -> u32 {
-        (self.params + self.coords + self.constraints + 6 * site + component) as u32
+    pub fn wrench(&self, site: usize, component: usize) -> VarId {
+        VarId((self.params + self.coords + self.constraints + 6 * site + component) as u32)
     }
-    pub fn coord_vars(&self) -> Vec<u32> {
+    pub fn coord_vars(&self) -> Vec<VarId> {
         (0..self.coords).map(|i| self.coord(i)).collect()
     }
     pub fn count(&self) -> usize {

@@ -4,7 +4,7 @@
 
 use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
 use crate::model::{ConstraintKind, JointKind, Model};
-use crate::sym::{gradient, hessian, substitute, Graph, Id};
+use crate::sym::{gradient, hessian, substitute, Graph, Id, VarId};
 use std::collections::BTreeMap;
 
 /// Pose and Jacobian of one frame.
@@ -108,7 +108,7 @@ pub fn build(model: &Model) -> Symbolic {
     let coords = vars.coord_vars();
     // Variables first, so that they sort before derived terms in products (`l1 * s1`).
     for v in 0..vars.count() {
-        g.var(v as u32);
+        g.var(VarId(v as u32));
     }
     let kin = Kinematics::new(&mut g, &vars, model);
 
@@ -211,11 +211,11 @@ struct PosePlaceholders {
 }
 
 impl PosePlaceholders {
-    fn position(&self, f: usize, k: usize) -> u32 {
-        self.first + (12 * f + k) as u32
+    fn position(&self, f: usize, k: usize) -> VarId {
+        VarId(self.first + (12 * f + k) as u32)
     }
-    fn rotation(&self, f: usize, i: usize, j: usize) -> u32 {
-        self.first + (12 * f + 3 + 3 * i + j) as u32
+    fn rotation(&self, f: usize, i: usize, j: usize) -> VarId {
+        VarId(self.first + (12 * f + 3 + 3 * i + j) as u32)
     }
 }
 
@@ -261,7 +261,7 @@ fn constraint_rows(
             ConstraintKind::Surface { frame, psi } => {
                 // ψ over placeholder point variables, its gradient there, then the point
                 // replaced by the frame's origin: φ = −ψ/|∇ψ|, n̂ = ∇ψ/|∇ψ|.
-                let placeholders = [surface_first, surface_first + 1, surface_first + 2];
+                let placeholders = [0, 1, 2].map(|k| VarId(surface_first + k));
                 let point = placeholders.map(|v| g.var(v));
                 let local = Env {
                     frames: &placeholder_poses,
@@ -278,7 +278,7 @@ fn constraint_rows(
                 let ratio = g.div(psi, length);
                 let phi = g.neg(ratio);
                 let n: Vec<Id> = grad.iter().map(|&d| g.div(d, length)).collect();
-                let map: BTreeMap<u32, Id> = placeholders
+                let map: BTreeMap<VarId, Id> = placeholders
                     .iter()
                     .copied()
                     .zip(placeholder_poses[*frame].0)
@@ -291,12 +291,12 @@ fn constraint_rows(
     }
 
     let n = vars.coords;
-    let mut wrt: Vec<u32> = vars.coord_vars();
+    let mut wrt: Vec<VarId> = vars.coord_vars();
     for f in 0..frames.len() {
         wrt.extend((0..3).map(|k| holders.position(f, k)));
         wrt.extend((0..9).map(|e| holders.rotation(f, e / 3, e % 3)));
     }
-    let mut map: BTreeMap<u32, Id> = BTreeMap::new();
+    let mut map: BTreeMap<VarId, Id> = BTreeMap::new();
     for (f, frame) in frames.iter().enumerate() {
         for k in 0..3 {
             map.insert(holders.position(f, k), frame.position[k]);

@@ -6,7 +6,7 @@ use super::constant;
 use super::counts::OpCount;
 use super::plan::{plan, Binding};
 use super::terms::{self, FACTOR, PRODUCT, SUM};
-use crate::sym::{Graph, Id, Node};
+use crate::sym::{Graph, Id, Node, VarId};
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 use std::collections::{BTreeMap, BTreeSet};
@@ -26,7 +26,7 @@ pub struct Block {
     pub statements: Vec<TokenStream>,
     pub roots: Vec<TokenStream>,
     /// Variables the code reads.
-    pub used_vars: BTreeSet<u32>,
+    pub used_vars: BTreeSet<VarId>,
     pub ops: OpCount,
     /// Whether the code converts constants (and needs `num` bound).
     pub uses_constants: bool,
@@ -106,7 +106,7 @@ impl Emitter<'_> {
                     t
                 }
             }
-            Node::Var(v) => self.names.tokens[v as usize].clone(),
+            Node::Var(v) => self.names.tokens[v.index()].clone(),
             Node::Add(..) => {
                 let terms = terms::signed_terms(g, id, &|i| self.bound.contains_key(&i));
                 let mut out = TokenStream::new();

@@ -7,7 +7,7 @@ use super::locals::Locals;
 use super::names::user_ident;
 use crate::model::Model;
 use crate::statics::Symbolic;
-use crate::sym::{Graph, Id};
+use crate::sym::{Graph, Id, VarId};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 
@@ -98,8 +98,8 @@ impl Codegen<'_> {
     /// local exists: `let [[q1, _]] = q.data.0;`.
     fn arguments(&self, block: &Block, inputs: Inputs) -> TokenStream {
         let (v, l) = (&self.sym.vars, &self.locals);
-        let used = |var: u32| block.used_vars.contains(&var);
-        let names = |count: usize, var: &dyn Fn(usize) -> u32, local: &[Ident]| {
+        let used = |var: VarId| block.used_vars.contains(&var);
+        let names = |count: usize, var: &dyn Fn(usize) -> VarId, local: &[Ident]| {
             let names = (0..count).map(|i| {
                 if used(var(i)) {
                     let id = &local[i];

@@ -8,7 +8,7 @@ use super::plan::{plan, Binding};
 use super::terms::{self, FACTOR, PRODUCT, SUM};
 use crate::model::Model;
 use crate::statics::Symbolic;
-use crate::sym::{Graph, Id, Node};
+use crate::sym::{Graph, Id, Node, VarId};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write;
 
@@ -75,8 +75,8 @@ fn number(v: f64) -> String {
 }
 
 impl Printer<'_> {
-    fn var(&self, v: u32) -> String {
-        let n = &self.vars[v as usize];
+    fn var(&self, v: VarId) -> String {
+        let n = &self.vars[v.index()];
         match self.notation {
             Notation::Text => n.clone(),
             Notation::Latex => latex_name(n),

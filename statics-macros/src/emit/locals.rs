@@ -88,22 +88,22 @@ fn var_names(
     let mut short = vec![String::new(); v.count()];
     for (i, p) in model.params.iter().enumerate() {
         let id = user_ident(p);
-        tokens[v.param(i) as usize] = quote!(#id);
-        short[v.param(i) as usize] = local_name(p);
+        tokens[v.param(i).index()] = quote!(#id);
+        short[v.param(i).index()] = local_name(p);
     }
     for (i, id) in coords.iter().enumerate() {
-        tokens[v.coord(i) as usize] = quote!(#id);
-        short[v.coord(i) as usize] = local_name(&id.to_string());
+        tokens[v.coord(i).index()] = quote!(#id);
+        short[v.coord(i).index()] = local_name(&id.to_string());
     }
     for (i, m) in multipliers.iter().enumerate() {
-        tokens[v.multiplier(i) as usize] = quote!(#m);
-        short[v.multiplier(i) as usize] = m.to_string();
+        tokens[v.multiplier(i).index()] = quote!(#m);
+        short[v.multiplier(i).index()] = m.to_string();
     }
     for (s, w) in wrenches.iter().enumerate() {
         for (k, (field, axis)) in WRENCH_COMPONENTS.iter().enumerate() {
             let (field, axis) = (format_ident!("{}", field), format_ident!("{}", axis));
-            tokens[v.wrench(s, k) as usize] = quote!(#w.#field.#axis);
-            short[v.wrench(s, k) as usize] = format!("{w}_{field}_{axis}");
+            tokens[v.wrench(s, k).index()] = quote!(#w.#field.#axis);
+            short[v.wrench(s, k).index()] = format!("{w}_{field}_{axis}");
         }
     }
     VarNames { tokens, short, num }

@@ -5,7 +5,7 @@
 //! the sine and cosine of one argument are bound together, as one `sin_cos`.
 
 use super::names::fresh;
-use crate::sym::{Graph, Id, Node};
+use crate::sym::{Graph, Id, Node, VarId};
 use std::collections::{BTreeMap, BTreeSet};
 
 /// One named intermediate value.
@@ -25,47 +25,46 @@ pub enum Binding {
 /// The bindings, in evaluation order, and the variables the expressions read.
 pub struct Plan {
     pub bindings: Vec<Binding>,
-    pub used_vars: BTreeSet<u32>,
+    pub used_vars: BTreeSet<VarId>,
 }
 
 /// Plans the evaluation of `roots`; `short[v]` is a readable name of variable `v`, `reserved`
 /// are names bindings must not take.
 pub fn plan(g: &Graph, roots: &[Id], short: &[String], reserved: &BTreeSet<String>) -> Plan {
-    let reach = g.reachable(roots);
-    let mut uses = vec![0usize; reach.len()];
+    let order = g.topological(roots);
+    let mut uses = vec![0usize; g.len()];
     for &r in roots {
-        uses[r as usize] += 1;
+        uses[r.index()] += 1;
     }
     let mut used_vars = BTreeSet::new();
     let mut sines: BTreeMap<Id, Id> = BTreeMap::new();
     let mut cosines: BTreeMap<Id, Id> = BTreeMap::new();
-    for (id, _) in reach.iter().enumerate().filter(|(_, r)| **r) {
-        for c in g.children(id as Id) {
-            uses[c as usize] += 1;
+    for &id in &order {
+        for c in g.children(id) {
+            uses[c.index()] += 1;
         }
-        match g.node(id as Id) {
+        match g.node(id) {
             Node::Var(v) => {
                 used_vars.insert(v);
             }
             Node::Sin(a) => {
-                sines.insert(a, id as Id);
+                sines.insert(a, id);
             }
             Node::Cos(a) => {
-                cosines.insert(a, id as Id);
+                cosines.insert(a, id);
             }
             _ => {}
         }
     }
     // A sine and cosine of one argument read it once, through `sin_cos`.
     for (a, _) in sines.iter().filter(|(a, _)| cosines.contains_key(a)) {
-        uses[*a as usize] -= 1;
+        uses[a.index()] -= 1;
     }
     let mut taken: BTreeSet<String> = reserved.clone();
     let mut bound: BTreeSet<Id> = BTreeSet::new();
     let mut bindings = Vec::new();
     let mut temp = 0usize;
-    for (id, _) in reach.iter().enumerate().filter(|(_, r)| **r) {
-        let id = id as Id;
+    for &id in &order {
         let node = g.node(id);
         let pair = match node {
             Node::Sin(a) => cosines.get(&a).map(|&c| (a, id, c)),
@@ -91,7 +90,7 @@ pub fn plan(g: &Graph, roots: &[Id], short: &[String], reserved: &BTreeSet<Strin
             continue;
         }
         let worth_binding = !matches!(node, Node::Const(_) | Node::Var(_));
-        if worth_binding && uses[id as usize] > 1 {
+        if worth_binding && uses[id.index()] > 1 {
             let name = fresh(&mut taken, &format!("t{temp}"));
             temp += 1;
             bound.insert(id);
@@ -142,7 +141,7 @@ fn trig_name(g: &Graph, short: &[String], arg: Id) -> String {
                 stack.push(b);
                 stack.push(a);
             }
-            Node::Var(v) => vars.push(short[v as usize].clone()),
+            Node::Var(v) => vars.push(short[v.index()].clone()),
             _ => return String::new(),
         }
     }

@@ -8,14 +8,11 @@ use super::graph::{Graph, Id, Node, VarId};
 
 /// `∂f/∂v` for every variable in `vars`, by one reverse sweep.
 pub fn gradient(g: &mut Graph, f: Id, vars: &[VarId]) -> Vec<Id> {
-    let reach = g.reachable(&[f]);
-    let mut adjoint: Vec<Id> = vec![Graph::ZERO; reach.len()];
-    adjoint[f as usize] = Graph::ONE;
-    for id in (0..=f).rev() {
-        if !reach[id as usize] {
-            continue;
-        }
-        let a = adjoint[id as usize];
+    let order = g.topological(&[f]);
+    let mut adjoint: Vec<Id> = vec![Graph::ZERO; g.len()];
+    adjoint[f.index()] = Graph::ONE;
+    for &id in order.iter().rev() {
+        let a = adjoint[id.index()];
         if a == Graph::ZERO {
             continue;
         }
@@ -70,13 +67,13 @@ pub fn gradient(g: &mut Graph, f: Id, vars: &[VarId]) -> Vec<Id> {
     vars.iter()
         .map(|&v| {
             let node = g.var(v);
-            adjoint.get(node as usize).copied().unwrap_or(Graph::ZERO)
+            adjoint.get(node.index()).copied().unwrap_or(Graph::ZERO)
         })
         .collect()
 }
 
 fn accumulate(g: &mut Graph, adjoint: &mut [Id], child: Id, contribution: Id) {
-    let slot = &mut adjoint[child as usize];
+    let slot = &mut adjoint[child.index()];
     *slot = g.add(*slot, contribution);
 }
 

@@ -4,25 +4,18 @@
 use super::graph::{Graph, Id, Node};
 
 /// Value of `id` with variable `v` set to `values[v]`.
-#[allow(dead_code)]
 pub fn eval(g: &Graph, id: Id, values: &[f64]) -> f64 {
     eval_many(g, &[id], values)[0]
 }
 
 /// Values of several nodes, sharing the evaluation of common subexpressions.
-#[allow(dead_code)]
 pub fn eval_many(g: &Graph, ids: &[Id], values: &[f64]) -> Vec<f64> {
-    let max = ids.iter().copied().max().unwrap_or(0) as usize;
-    let reach = g.reachable(ids);
-    let mut val = vec![0.0; max + 1];
-    for id in 0..=max {
-        if !reach[id] {
-            continue;
-        }
-        let v = |k: Id| val[k as usize];
-        val[id] = match g.node(id as Id) {
+    let mut val = vec![0.0; g.len()];
+    for id in g.topological(ids) {
+        let v = |k: Id| val[k.index()];
+        val[id.index()] = match g.node(id) {
             Node::Const(bits) => f64::from_bits(bits),
-            Node::Var(k) => values[k as usize],
+            Node::Var(k) => values[k.index()],
             Node::Add(a, b) => v(a) + v(b),
             Node::Mul(a, b) => v(a) * v(b),
             Node::Div(a, b) => v(a) / v(b),
@@ -32,5 +25,5 @@ pub fn eval_many(g: &Graph, ids: &[Id], values: &[f64]) -> Vec<f64> {
             Node::Powi(a, n) => v(a).powi(n),
         };
     }
-    ids.iter().map(|&i| val[i as usize]).collect()
+    ids.iter().map(|&i| val[i.index()]).collect()
 }

@@ -3,15 +3,42 @@
 //! Every constructor returns the canonical node for its value: constants are folded, the usual
 //! identities applied (`0·x`, `1·x`, `x+0`, `x−x`, like terms `a·x + b·x`), commutative
 //! arguments ordered, and structurally equal nodes shared (hash-consing). Children always have
-//! smaller indices than their parents, so index order is a topological order.
+//! smaller indices than their parents, so index order is a topological order: the one
+//! traversal that substitution, differentiation, evaluation and the emission plan share is
+//! [`Graph::topological`] (forwards, or backwards for reverse-mode differentiation), with
+//! [`Node::children`] and [`Node::map_children`] for what a node refers to (after egg's
+//! `RecExpr` and `Language`).
 
 use std::collections::HashMap;
 
-/// Index of a node in the [`Graph`].
-pub type Id = u32;
+/// A node of the [`Graph`]: only the graph makes them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Id(u32);
 
-/// Index of a variable (joint coordinate, parameter, multiplier, wrench component).
-pub type VarId = u32;
+impl Id {
+    /// The node's position in the arena (children come before parents).
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl std::fmt::Display for Id {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "#{}", self.0)
+    }
+}
+
+/// A variable (joint coordinate, parameter, multiplier, wrench component, placeholder),
+/// numbered by the caller (see `kinematics::Vars`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct VarId(pub u32);
+
+impl VarId {
+    /// The variable's number, as an index into per-variable tables.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
 
 /// One node of the expression DAG. Subtraction is `a + (−1)·b`; negation is `(−1)·x`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -37,6 +64,32 @@ pub enum Node {
     Powi(Id, i32),
 }
 
+impl Node {
+    /// The nodes this one refers to, in order.
+    pub fn children(&self) -> impl Iterator<Item = Id> {
+        let (a, b) = match *self {
+            Node::Const(_) | Node::Var(_) => (None, None),
+            Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
+            Node::Sin(a) | Node::Cos(a) | Node::Sqrt(a) | Node::Powi(a, _) => (Some(a), None),
+        };
+        a.into_iter().chain(b)
+    }
+
+    /// The same operation on other children.
+    pub fn map_children(self, mut f: impl FnMut(Id) -> Id) -> Node {
+        match self {
+            Node::Const(_) | Node::Var(_) => self,
+            Node::Add(a, b) => Node::Add(f(a), f(b)),
+            Node::Mul(a, b) => Node::Mul(f(a), f(b)),
+            Node::Div(a, b) => Node::Div(f(a), f(b)),
+            Node::Sin(a) => Node::Sin(f(a)),
+            Node::Cos(a) => Node::Cos(f(a)),
+            Node::Sqrt(a) => Node::Sqrt(f(a)),
+            Node::Powi(a, n) => Node::Powi(f(a), n),
+        }
+    }
+}
+
 /// Sums with more terms than this are not re-collected on every addition (the cost would be
 /// quadratic in the length of the sum), only extended.
 const MAX_COLLECTED_TERMS: usize = 24;
@@ -55,9 +108,9 @@ impl Default for Graph {
 
 impl Graph {
     /// The constant zero.
-    pub const ZERO: Id = 0;
+    pub const ZERO: Id = Id(0);
     /// The constant one.
-    pub const ONE: Id = 1;
+    pub const ONE: Id = Id(1);
 
     /// An arena holding only the constants 0 and 1.
     pub fn new() -> Self {
@@ -71,21 +124,24 @@ impl Graph {
     }
 
     /// Number of nodes stored.
-    #[allow(dead_code)]
     pub fn len(&self) -> usize {
         self.nodes.len()
     }
 
     /// The node at `id`.
     pub fn node(&self, id: Id) -> Node {
-        self.nodes[id as usize]
+        self.nodes[id.index()]
     }
 
     fn intern(&mut self, node: Node) -> Id {
         if let Some(&id) = self.memo.get(&node) {
             return id;
         }
-        let id = self.nodes.len() as Id;
+        let id = Id(self.nodes.len() as u32);
+        debug_assert!(
+            node.children().all(|c| c < id),
+            "children are interned before their parent"
+        );
         self.nodes.push(node);
         self.memo.insert(node, id);
         id
@@ -122,7 +178,6 @@ impl Graph {
         (1.0, id)
     }
 
-    /// The terms of a sum, each as (coefficient, term), appended to `out`.
     /// The terms of a sum, each as (coefficient, term), appended to `out`. A scaled sum
     /// `c·(a + b)` is one term: opening it would lose the sharing of `a + b`.
     fn collect_terms(&self, id: Id, out: &mut Vec<(f64, Id)>) {
@@ -391,22 +446,46 @@ impl Graph {
         }
     }
 
-    /// The children of a node.
-    pub fn children(&self, id: Id) -> impl Iterator<Item = Id> {
-        let (a, b) = match self.node(id) {
-            Node::Const(_) | Node::Var(_) => (None, None),
-            Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
-            Node::Sin(a) | Node::Cos(a) | Node::Sqrt(a) | Node::Powi(a, _) => (Some(a), None),
-        };
-        a.into_iter().chain(b)
+    /// The node `node` through the simplifying constructors (what substitution rebuilds).
+    pub fn make(&mut self, node: Node) -> Id {
+        match node {
+            Node::Const(_) | Node::Var(_) => self.intern(node),
+            Node::Add(a, b) => self.add(a, b),
+            Node::Mul(a, b) => self.mul(a, b),
+            Node::Div(a, b) => self.div(a, b),
+            Node::Sin(a) => self.sin(a),
+            Node::Cos(a) => self.cos(a),
+            Node::Sqrt(a) => self.sqrt(a),
+            Node::Powi(a, n) => self.powi(a, n),
+        }
     }
 
-    /// Marks every node reachable from `roots` (indexable by node id).
+    /// The children of a node.
+    pub fn children(&self, id: Id) -> impl Iterator<Item = Id> {
+        self.node(id).children()
+    }
+
+    /// Every node of the arena, in index order.
+    #[cfg(test)]
+    pub fn ids(&self) -> impl Iterator<Item = Id> {
+        (0..self.nodes.len() as u32).map(Id)
+    }
+
+    /// Every node reachable from `roots`, children before parents (increasing index).
+    pub fn topological(&self, roots: &[Id]) -> Vec<Id> {
+        let seen = self.reachable(roots);
+        (0..seen.len())
+            .filter(|&i| seen[i])
+            .map(|i| Id(i as u32))
+            .collect()
+    }
+
+    /// Marks every node reachable from `roots` (indexable by [`Id::index`]).
     pub fn reachable(&self, roots: &[Id]) -> Vec<bool> {
         let mut seen = vec![false; self.nodes.len()];
         let mut stack: Vec<Id> = roots.to_vec();
         while let Some(id) = stack.pop() {
-            if std::mem::replace(&mut seen[id as usize], true) {
+            if std::mem::replace(&mut seen[id.index()], true) {
                 continue;
             }
             stack.extend(self.children(id));

@@ -1,18 +1,17 @@
-//! The symbolic engine: a hash-consed expression DAG in a flat arena, exact differentiation, and
-//! an interpreter used by tests.
+//! The symbolic engine: a hash-consed expression DAG in a flat arena, exact differentiation,
+//! substitution, and (for tests) an interpreter.
 //!
 //! Expressions are never expanded into trees: every node is stored once and referred to by its
 //! index, so derivatives and emitted code stay proportional to the size of the DAG.
 
 mod diff;
+#[cfg(test)]
 mod eval;
 mod graph;
 mod subst;
 
 pub use diff::{gradient, hessian};
-#[allow(unused_imports)]
+#[cfg(test)]
 pub use eval::{eval, eval_many};
-#[allow(unused_imports)]
-pub use graph::VarId;
-pub use graph::{Graph, Id, Node};
+pub use graph::{Graph, Id, Node, VarId};
 pub use subst::substitute;

@@ -24,7 +24,7 @@ mod hard;
 pub(crate) mod num;
 
 use crate::emit::block::{emit, VarNames};
-use crate::sym::{self, gradient, hessian, Graph, Id, Node};
+use crate::sym::{self, gradient, hessian, Graph, Id, Node, VarId};
 use num::{agree, eval_graph, expr, points, Dual, Num, B, FOLD};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestCaseResult, TestRunner};
@@ -102,8 +102,8 @@ fn bpoint(p: &[f64]) -> Vec<B> {
     p.iter().map(|&v| B::cst(v)).collect()
 }
 
-fn vars(n: u32) -> Vec<u32> {
-    (0..n).collect()
+fn vars(n: u32) -> Vec<VarId> {
+    (0..n).map(VarId).collect()
 }
 
 #[test]
@@ -184,10 +184,11 @@ fn substitution_preserves_value() {
         let mut g = Graph::new();
         let root = es[0].build(&mut g);
         let images: Vec<Id> = es[1..].iter().map(|e| e.build(&mut g)).collect();
-        let identity: BTreeMap<u32, Id> = vars(NVARS).into_iter().map(|v| (v, g.var(v))).collect();
+        let identity: BTreeMap<VarId, Id> =
+            vars(NVARS).into_iter().map(|v| (v, g.var(v))).collect();
         let same = sym::substitute(&mut g, &[root], &identity)[0];
         let empty = sym::substitute(&mut g, &[root], &BTreeMap::new())[0];
-        let map: BTreeMap<u32, Id> = vars(NVARS)
+        let map: BTreeMap<VarId, Id> = vars(NVARS)
             .into_iter()
             .zip(images.iter().copied())
             .collect();
@@ -238,10 +239,10 @@ fn names() -> (VarNames, BTreeSet<String>) {
 fn check_emission(g: &Graph, roots: &[Id], pts: &[Vec<f64>], t: &Tally) -> TestCaseResult {
     let (names, reserved) = names();
     let block = emit(g, roots, &names, &reserved);
-    let reach = g.reachable(roots);
-    let used: BTreeSet<u32> = (0..reach.len())
-        .filter(|&i| reach[i])
-        .filter_map(|i| match g.node(i as Id) {
+    let used: BTreeSet<VarId> = g
+        .topological(roots)
+        .into_iter()
+        .filter_map(|i| match g.node(i) {
             Node::Var(v) => Some(v),
             _ => None,
         })
@@ -435,7 +436,7 @@ fn differentiation_rules_hold() {
                 pairs.push((d, rule));
             }
             // Exact structural rules: ∂x_k/∂x_j = δ_kj, ∂c = 0, and no dependence, no node.
-            let xk = g.var(k as u32);
+            let xk = g.var(VarId(k as u32));
             let grad_x = gradient(&mut g, xk, &vs);
             let unit = |j: usize| if j == k { Graph::ONE } else { Graph::ZERO };
             prop_assert!(
@@ -443,7 +444,7 @@ fn differentiation_rules_hold() {
                 "∂x_k/∂x_j is not δ_kj"
             );
             let reach = g.reachable(&[f]);
-            if !reach.get(xk as usize).copied().unwrap_or(false) {
+            if !reach.get(xk.index()).copied().unwrap_or(false) {
                 prop_assert_eq!(df[k], Graph::ZERO);
             }
         }
@@ -471,7 +472,7 @@ fn differentiation_rules_hold() {
 /// finite and never `-0.0`, constant factors first, `Powi` exponents not 0 or 1.
 pub fn check_invariants(g: &Graph) -> Result<(), String> {
     let mut seen = std::collections::HashSet::new();
-    for id in 0..g.len() as Id {
+    for id in g.ids() {
         let n = g.node(id);
         if !seen.insert(n) {
             return Err(format!("node {id} = {n:?} stored twice"));

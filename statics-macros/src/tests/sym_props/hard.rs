@@ -12,7 +12,7 @@
 
 use super::num::{agree, eval_graph, B, E, FOLD};
 use super::{bpoint, check_emission, seeded, Tally};
-use crate::sym::{self, gradient, Graph, Node};
+use crate::sym::{self, gradient, Graph, Node, VarId};
 use statics_reference::SplitMix64;
 
 fn bx(e: E) -> Box<E> {
@@ -58,7 +58,7 @@ fn points(rng: &mut SplitMix64, n: usize) -> Vec<Vec<f64>> {
 fn check_all(e: &E, pts: &[Vec<f64>], t: &Tally) {
     let mut g = Graph::new();
     let f = e.build(&mut g);
-    let grad = gradient(&mut g, f, &[0, 1, 2]);
+    let grad = gradient(&mut g, f, &super::vars(3));
     for p in pts {
         let naive = e.eval(&bpoint(p));
         let graph = eval_graph(&g, &[f], &bpoint(p)).remove(0);
@@ -175,7 +175,7 @@ fn cancellation_is_exact() {
 #[test]
 fn sum_minus_itself_is_the_zero_node() {
     let mut g = Graph::new();
-    let (x, y) = (g.var(0), g.var(1));
+    let (x, y) = (g.var(VarId(0)), g.var(VarId(1)));
     let s = g.add(x, y);
     assert_eq!(g.sub(s, s), Graph::ZERO);
 }
@@ -266,14 +266,14 @@ fn folding_overflow_does_not_panic() {
 #[test]
 fn division_by_vanishing_expressions() {
     let mut g = Graph::new();
-    let (x, y) = (g.var(0), g.var(1));
+    let (x, y) = (g.var(VarId(0)), g.var(VarId(1)));
     let one = Graph::ONE;
     let xm1 = g.sub(x, one);
     // x/(x − x): the denominator folds to the constant 0, and a `Div` by the zero node is
     // kept (the only way a constant denominator gets into the graph): ±inf, NaN at x = 0.
     let zero = g.sub(x, x);
     let q = g.div(x, zero);
-    assert!(matches!(g.node(q), Node::Div(_, 0)));
+    assert!(matches!(g.node(q), Node::Div(_, z) if z == Graph::ZERO));
     assert_eq!(sym::eval(&g, q, &[2.0, 0.0]), f64::INFINITY);
     assert!(sym::eval(&g, q, &[0.0, 0.0]).is_nan());
     // (x − 1)/(x − 1) is 1 everywhere, also at x = 1 where the naive value is NaN; 0/(x − 1)
@@ -282,7 +282,7 @@ fn division_by_vanishing_expressions() {
     assert_eq!(g.div(Graph::ZERO, xm1), Graph::ZERO);
     // y/(x − 1) at x = 1: inf, its gradient inf and NaN.
     let r = g.div(y, xm1);
-    let dr = gradient(&mut g, r, &[0, 1]);
+    let dr = gradient(&mut g, r, &super::vars(2));
     assert_eq!(sym::eval(&g, r, &[1.0, 1.0]), f64::INFINITY);
     assert!(sym::eval_many(&g, &dr, &[1.0, 1.0])
         .iter()
@@ -292,7 +292,7 @@ fn division_by_vanishing_expressions() {
     let (xx, yy) = (g.mul(x, x), g.mul(y, y));
     let n2 = g.add(xx, yy);
     let norm = g.sqrt(n2);
-    let grad = gradient(&mut g, norm, &[0, 1]);
+    let grad = gradient(&mut g, norm, &super::vars(2));
     let normal = g.div(x, norm);
     assert_eq!(sym::eval(&g, norm, &[0.0, 0.0]), 0.0);
     assert!(sym::eval_many(&g, &grad, &[0.0, 0.0])

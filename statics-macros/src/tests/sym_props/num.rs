@@ -3,7 +3,7 @@
 //! expression AST with a naive tree evaluator, its proptest strategy, and an evaluator of the
 //! graph generic over the scalar.
 
-use crate::sym::{Graph, Id, Node};
+use crate::sym::{Graph, Id, Node, VarId};
 use proptest::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -210,17 +210,12 @@ impl<T: Num> Num for Dual<T> {
 
 /// Values of `ids` in the graph over any scalar, `vars[k]` being variable `k`.
 pub fn eval_graph<T: Num>(g: &Graph, ids: &[Id], vars: &[T]) -> Vec<T> {
-    let max = ids.iter().copied().max().unwrap_or(0) as usize;
-    let reach = g.reachable(ids);
-    let mut val: Vec<Option<T>> = vec![None; max + 1];
-    for id in 0..=max {
-        if !reach[id] {
-            continue;
-        }
-        let v = |k: Id| val[k as usize].clone().expect("children come first");
-        val[id] = Some(match g.node(id as Id) {
+    let mut val: Vec<Option<T>> = vec![None; g.len()];
+    for id in g.topological(ids) {
+        let v = |k: Id| val[k.index()].clone().expect("children come first");
+        val[id.index()] = Some(match g.node(id) {
             Node::Const(bits) => T::folded(f64::from_bits(bits)),
-            Node::Var(k) => vars[k as usize].clone(),
+            Node::Var(k) => vars[k.index()].clone(),
             Node::Add(a, b) => v(a).add(&v(b)),
             Node::Mul(a, b) => v(a).mul(&v(b)),
             Node::Div(a, b) => v(a).div(&v(b)),
@@ -231,7 +226,7 @@ pub fn eval_graph<T: Num>(g: &Graph, ids: &[Id], vars: &[T]) -> Vec<T> {
         });
     }
     ids.iter()
-        .map(|&i| val[i as usize].clone().expect("evaluated"))
+        .map(|&i| val[i.index()].clone().expect("evaluated"))
         .collect()
 }
 
@@ -273,7 +268,7 @@ impl E {
     /// The node of the expression, through the simplifying constructors.
     pub fn build(&self, g: &mut Graph) -> Id {
         match self {
-            E::Var(k) => g.var(*k),
+            E::Var(k) => g.var(VarId(*k)),
             E::Const(c) => g.constant(*c),
             E::Add(a, b) | E::Sub(a, b) | E::Mul(a, b) | E::Div(a, b) => {
                 let (x, y) = (a.build(g), b.build(g));
