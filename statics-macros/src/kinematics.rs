@@ -8,7 +8,7 @@
 //! `1.5707963267948966`) are snapped to exact values.
 
 use crate::geometry::{rpy_matrix, snap};
-use crate::model::{Expr, JointKind, Model};
+use crate::model::{Expr, Joint, JointKind, Model};
 use crate::sym::{Graph, Id, VarId};
 
 /// A symbolic 3-vector.
@@ -263,6 +263,87 @@ impl Pose {
     }
 }
 
+/// The child link's pose after joint `j` moved by `amount` (its angle or displacement), from
+/// the parent's pose, the joint frame's constant rotation `r_o` and origin; and the joint's
+/// segment (the world vector from the parent's origin to the child's).
+fn child_pose(
+    g: &mut Graph,
+    j: &Joint,
+    parent: &Pose,
+    r_o: &M3,
+    origin: V3,
+    offset: V3,
+    amount: Option<Id>,
+) -> (Pose, V3) {
+    match (j.kind, amount) {
+        (JointKind::Revolute, Some(angle)) => {
+            let mergeable = is_identity(r_o)
+                && match parent.pending {
+                    None => true,
+                    Some((axis, _)) => axis == j.axis,
+                };
+            let pose = if mergeable {
+                let total = match parent.pending {
+                    Some((_, a)) => g.add(a, angle),
+                    None => angle,
+                };
+                Pose {
+                    fixed: parent.fixed,
+                    pending: Some((j.axis, total)),
+                    position: origin,
+                }
+            } else {
+                let rp = parent.rotation(g);
+                let fixed = mat_mat(g, &rp, r_o);
+                Pose {
+                    fixed,
+                    pending: Some((j.axis, angle)),
+                    position: origin,
+                }
+            };
+            (pose, offset)
+        }
+        (JointKind::Prismatic, Some(d)) => {
+            let (fixed, pending) = if is_identity(r_o) {
+                (parent.fixed, parent.pending)
+            } else {
+                let rp = parent.rotation(g);
+                (mat_mat(g, &rp, r_o), None)
+            };
+            let pose = Pose {
+                fixed,
+                pending,
+                position: origin,
+            };
+            let axis = j.axis.map(|a| g.constant(a));
+            let along = pose.rotate(g, &axis);
+            let shift = along.map(|a| g.mul(a, d));
+            let segment = add3(g, &offset, &shift);
+            let pose = Pose {
+                position: add3(g, &origin, &shift),
+                ..pose
+            };
+            (pose, segment)
+        }
+        _ => {
+            let pose = if is_identity(r_o) {
+                Pose {
+                    position: origin,
+                    ..*parent
+                }
+            } else {
+                let rp = parent.rotation(g);
+                Pose {
+                    fixed: mat_mat(g, &rp, r_o),
+                    pending: None,
+                    position: origin,
+                }
+            };
+            (pose, offset)
+        }
+    }
+}
+
 impl Kinematics {
     /// Builds the symbolic poses of every link and frame.
     pub fn new(g: &mut Graph, vars: &Vars, model: &Model) -> Kinematics {
@@ -272,150 +353,85 @@ impl Kinematics {
             pending: None,
             position: [Graph::ZERO; 3],
         };
-        let mut link_pose = vec![root; n_links];
-        let mut ancestors: Vec<Vec<usize>> = vec![Vec::new(); n_links];
-        let mut joint_axis = vec![[Graph::ZERO; 3]; model.joints.len()];
-        let mut joint_segment = vec![[Graph::ZERO; 3]; model.joints.len()];
+        let mut kin = Kinematics {
+            link_pose: vec![root; n_links],
+            frame_pose: Vec::new(),
+            ancestors: vec![Vec::new(); n_links],
+            joint_axis: vec![[Graph::ZERO; 3]; model.joints.len()],
+            joint_segment: vec![[Graph::ZERO; 3]; model.joints.len()],
+            frame_offset: Vec::new(),
+            com: Vec::new(),
+        };
         for (ji, j) in model.joints.iter().enumerate() {
-            let parent = link_pose[j.parent];
-            let t = j.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
-            let r_o = rpy_rotation(g, vars, &j.rpy);
-            // When the child's pose needs the parent's rotation as a matrix anyway, the offset
-            // reads its columns (a multiple of one column for an offset along one axis);
-            // otherwise the pending joint rotation is applied to the offset first.
-            let materialized = match (j.kind, j.motion.is_some()) {
-                (JointKind::Revolute, true) => {
-                    !is_identity(&r_o) || parent.pending.is_some_and(|(axis, _)| axis != j.axis)
-                }
-                _ => !is_identity(&r_o),
-            };
-            let offset = if materialized {
-                let rp = parent.rotation(g);
-                mat_vec(g, &rp, &t)
-            } else {
-                parent.rotate(g, &t)
-            };
-            let origin = add3(g, &parent.position, &offset);
-            let amount = j.motion.as_ref().map(|m| {
-                let q = g.var(vars.coord(m.coord));
-                let k = g.constant(m.multiplier);
-                let b = g.constant(m.offset);
-                let kq = g.mul(k, q);
-                g.add(kq, b)
-            });
-            let child = match (j.kind, amount) {
-                (JointKind::Revolute, Some(angle)) => {
-                    let mergeable = is_identity(&r_o)
-                        && match parent.pending {
-                            None => true,
-                            Some((axis, _)) => axis == j.axis,
-                        };
-                    if mergeable {
-                        let total = match parent.pending {
-                            Some((_, a)) => g.add(a, angle),
-                            None => angle,
-                        };
-                        Pose {
-                            fixed: parent.fixed,
-                            pending: Some((j.axis, total)),
-                            position: origin,
-                        }
-                    } else {
-                        let rp = parent.rotation(g);
-                        let fixed = mat_mat(g, &rp, &r_o);
-                        Pose {
-                            fixed,
-                            pending: Some((j.axis, angle)),
-                            position: origin,
-                        }
-                    }
-                }
-                (JointKind::Prismatic, Some(d)) => {
-                    let (fixed, pending) = if is_identity(&r_o) {
-                        (parent.fixed, parent.pending)
-                    } else {
-                        let rp = parent.rotation(g);
-                        (mat_mat(g, &rp, &r_o), None)
-                    };
-                    let pose = Pose {
-                        fixed,
-                        pending,
-                        position: origin,
-                    };
-                    let axis = j.axis.map(|a| g.constant(a));
-                    let along = pose.rotate(g, &axis);
-                    let shift = along.map(|a| g.mul(a, d));
-                    joint_segment[ji] = add3(g, &offset, &shift);
-                    Pose {
-                        position: add3(g, &origin, &shift),
-                        ..pose
-                    }
-                }
-                _ => {
-                    if is_identity(&r_o) {
-                        Pose {
-                            position: origin,
-                            ..parent
-                        }
-                    } else {
-                        let rp = parent.rotation(g);
-                        Pose {
-                            fixed: mat_mat(g, &rp, &r_o),
-                            pending: None,
-                            position: origin,
-                        }
-                    }
-                }
-            };
-            if j.kind != JointKind::Prismatic {
-                joint_segment[ji] = offset;
-            }
-            let axis = j.axis.map(|a| g.constant(a));
-            match (j.kind, child.pending) {
-                (JointKind::Fixed, _) => {}
-                // A rotation about the joint's own axis leaves that axis alone: the world axis
-                // is the fixed part applied to it, exactly.
-                (JointKind::Revolute, Some((pending_axis, _))) if pending_axis == j.axis => {
-                    joint_axis[ji] = mat_vec(g, &child.fixed, &axis);
-                }
-                _ => joint_axis[ji] = child.rotate(g, &axis),
-            }
-            link_pose[j.child] = child;
-            let mut chain = ancestors[j.parent].clone();
-            chain.push(ji);
-            ancestors[j.child] = chain;
+            kin.place_joint(g, vars, ji, j);
         }
-        let com = model
+        kin.com = model
             .links
             .iter()
             .enumerate()
             .map(|(i, l)| {
                 let c = l.com.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
-                let off = link_pose[i].rotate(g, &c);
-                add3(g, &link_pose[i].position, &off)
+                let off = kin.link_pose[i].rotate(g, &c);
+                add3(g, &kin.link_pose[i].position, &off)
             })
             .collect();
-        let mut frame_pose = Vec::new();
-        let mut frame_offset = Vec::new();
         for f in &model.frames {
-            let pose = link_pose[f.link];
+            let pose = kin.link_pose[f.link];
             let t = f.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
             let off = pose.rotate(g, &t);
-            frame_offset.push(off);
+            kin.frame_offset.push(off);
             let position = add3(g, &pose.position, &off);
             let r_o = rpy_rotation(g, vars, &f.rpy);
             let rl = pose.rotation(g);
-            frame_pose.push((mat_mat(g, &rl, &r_o), position));
+            kin.frame_pose.push((mat_mat(g, &rl, &r_o), position));
         }
-        Kinematics {
-            link_pose,
-            frame_pose,
-            ancestors,
-            joint_axis,
-            joint_segment,
-            frame_offset,
-            com,
+        kin
+    }
+
+    /// The pose of joint `ji`'s child link, the joint's world axis and segment.
+    fn place_joint(&mut self, g: &mut Graph, vars: &Vars, ji: usize, j: &Joint) {
+        let parent = self.link_pose[j.parent];
+        let t = j.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
+        let r_o = rpy_rotation(g, vars, &j.rpy);
+        // When the child's pose needs the parent's rotation as a matrix anyway, the offset
+        // reads its columns (a multiple of one column for an offset along one axis);
+        // otherwise the pending joint rotation is applied to the offset first.
+        let materialized = match (j.kind, j.motion.is_some()) {
+            (JointKind::Revolute, true) => {
+                !is_identity(&r_o) || parent.pending.is_some_and(|(axis, _)| axis != j.axis)
+            }
+            _ => !is_identity(&r_o),
+        };
+        let offset = if materialized {
+            let rp = parent.rotation(g);
+            mat_vec(g, &rp, &t)
+        } else {
+            parent.rotate(g, &t)
+        };
+        let origin = add3(g, &parent.position, &offset);
+        let amount = j.motion.as_ref().map(|m| {
+            let q = g.var(vars.coord(m.coord));
+            let k = g.constant(m.multiplier);
+            let b = g.constant(m.offset);
+            let kq = g.mul(k, q);
+            g.add(kq, b)
+        });
+        let (child, segment) = child_pose(g, j, &parent, &r_o, origin, offset, amount);
+        self.joint_segment[ji] = segment;
+        let axis = j.axis.map(|a| g.constant(a));
+        match (j.kind, child.pending) {
+            (JointKind::Fixed, _) => {}
+            // A rotation about the joint's own axis leaves that axis alone: the world axis
+            // is the fixed part applied to it, exactly.
+            (JointKind::Revolute, Some((pending_axis, _))) if pending_axis == j.axis => {
+                self.joint_axis[ji] = mat_vec(g, &child.fixed, &axis);
+            }
+            _ => self.joint_axis[ji] = child.rotate(g, &axis),
         }
+        self.link_pose[j.child] = child;
+        let mut chain = self.ancestors[j.parent].clone();
+        chain.push(ji);
+        self.ancestors[j.child] = chain;
     }
 
     /// World position of frame `f` (links first, then declared frames).

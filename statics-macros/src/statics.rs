@@ -242,54 +242,7 @@ fn constraint_rows(
             (p, r)
         })
         .collect();
-    let env = Env {
-        frames: &placeholder_poses,
-        point: [Graph::ZERO; 3],
-    };
-    let mut rows = Vec::new();
-    let mut normals = Vec::new();
-    for c in &model.constraints {
-        match &c.kind {
-            ConstraintKind::Plain => {
-                rows.push(lower(g, vars, &c.expr, &env));
-                normals.push([Graph::ZERO; 3]);
-            }
-            ConstraintKind::Contact { normal } => {
-                rows.push(lower(g, vars, &c.expr, &env));
-                normals.push(normal.clone().map(|e| lower(g, vars, &e, &env)));
-            }
-            ConstraintKind::Surface { frame, psi } => {
-                // ψ over placeholder point variables, its gradient there, then the point
-                // replaced by the frame's origin: φ = −ψ/|∇ψ|, n̂ = ∇ψ/|∇ψ|.
-                let placeholders = [0, 1, 2].map(|k| VarId(surface_first + k));
-                let point = placeholders.map(|v| g.var(v));
-                let local = Env {
-                    frames: &placeholder_poses,
-                    point,
-                };
-                let psi = lower(g, vars, psi, &local);
-                let grad = gradient(g, psi, &placeholders);
-                let mut n2 = Graph::ZERO;
-                for &d in &grad {
-                    let t = g.mul(d, d);
-                    n2 = g.add(n2, t);
-                }
-                let length = g.sqrt(n2);
-                let ratio = g.div(psi, length);
-                let phi = g.neg(ratio);
-                let n: Vec<Id> = grad.iter().map(|&d| g.div(d, length)).collect();
-                let map: BTreeMap<VarId, Id> = placeholders
-                    .iter()
-                    .copied()
-                    .zip(placeholder_poses[*frame].0)
-                    .collect();
-                let out = substitute(g, &[phi, n[0], n[1], n[2]], &map);
-                rows.push(out[0]);
-                normals.push([out[1], out[2], out[3]]);
-            }
-        }
-    }
-
+    let (rows, normals) = rows_over_placeholders(g, vars, model, &placeholder_poses, surface_first);
     let n = vars.coords;
     let mut wrt: Vec<VarId> = vars.coord_vars();
     for f in 0..frames.len() {
@@ -348,4 +301,77 @@ fn constraint_rows(
         normals: flat_normals.chunks(3).map(|c| [c[0], c[1], c[2]]).collect(),
         jacobian,
     }
+}
+
+/// `φ` and the contact normal of every row over the placeholder poses (a general surface's
+/// `ψ` over placeholder point variables numbered from `surface_first`, its gradient there,
+/// then the point replaced by the frame's placeholder origin).
+fn rows_over_placeholders(
+    g: &mut Graph,
+    vars: &Vars,
+    model: &Model,
+    placeholder_poses: &[(V3, M3)],
+    surface_first: u32,
+) -> (Vec<Id>, Vec<V3>) {
+    let env = Env {
+        frames: placeholder_poses,
+        point: [Graph::ZERO; 3],
+    };
+    let mut rows = Vec::new();
+    let mut normals = Vec::new();
+    for c in &model.constraints {
+        match &c.kind {
+            ConstraintKind::Plain => {
+                rows.push(lower(g, vars, &c.expr, &env));
+                normals.push([Graph::ZERO; 3]);
+            }
+            ConstraintKind::Contact { normal } => {
+                rows.push(lower(g, vars, &c.expr, &env));
+                normals.push(normal.clone().map(|e| lower(g, vars, &e, &env)));
+            }
+            ConstraintKind::Surface { frame, psi } => {
+                let (phi, n) = surface_row(g, vars, placeholder_poses, surface_first, *frame, psi);
+                rows.push(phi);
+                normals.push(n);
+            }
+        }
+    }
+    (rows, normals)
+}
+
+/// `φ = −ψ/|∇ψ|` and `n̂ = ∇ψ/|∇ψ|` of a contact on the surface `ψ = 0` at frame `frame`:
+/// `ψ` over placeholder point variables, its gradient there, then the point replaced by the
+/// frame's (placeholder) origin.
+fn surface_row(
+    g: &mut Graph,
+    vars: &Vars,
+    placeholder_poses: &[(V3, M3)],
+    surface_first: u32,
+    frame: usize,
+    psi: &crate::model::Expr,
+) -> (Id, V3) {
+    let placeholders = [0, 1, 2].map(|k| VarId(surface_first + k));
+    let point = placeholders.map(|v| g.var(v));
+    let local = Env {
+        frames: placeholder_poses,
+        point,
+    };
+    let psi = lower(g, vars, psi, &local);
+    let grad = gradient(g, psi, &placeholders);
+    let mut n2 = Graph::ZERO;
+    for &d in &grad {
+        let t = g.mul(d, d);
+        n2 = g.add(n2, t);
+    }
+    let length = g.sqrt(n2);
+    let ratio = g.div(psi, length);
+    let phi = g.neg(ratio);
+    let n: Vec<Id> = grad.iter().map(|&d| g.div(d, length)).collect();
+    let map: BTreeMap<VarId, Id> = placeholders
+        .iter()
+        .copied()
+        .zip(placeholder_poses[frame].0)
+        .collect();
+    let out = substitute(g, &[phi, n[0], n[1], n[2]], &map);
+    (out[0], [out[1], out[2], out[3]])
 }

@@ -107,66 +107,8 @@ impl Emitter<'_> {
                 }
             }
             Node::Var(v) => self.names.tokens[v.index()].clone(),
-            Node::Add(..) => {
-                let terms = terms::signed_terms(g, id, &|i| self.bound.contains_key(&i));
-                let mut out = TokenStream::new();
-                for (i, (neg, t)) in terms.iter().enumerate() {
-                    let tok = self.term(*t, *neg);
-                    if i == 0 {
-                        if *neg {
-                            self.ops.negs += 1;
-                            out.extend(quote!(-#tok));
-                        } else {
-                            out.extend(tok);
-                        }
-                    } else {
-                        self.ops.adds += 1;
-                        if *neg {
-                            out.extend(quote!(- #tok));
-                        } else {
-                            out.extend(quote!(+ #tok));
-                        }
-                    }
-                }
-                paren(out, SUM, ctx)
-            }
-            Node::Mul(a, b) => {
-                if g.as_const(a) == Some(-1.0) {
-                    // `-a * b` is `(-a) * b`, which has the same value as `-(a * b)`.
-                    let inner = if matches!(g.node(b), Node::Mul(..) | Node::Div(..)) {
-                        PRODUCT
-                    } else {
-                        FACTOR
-                    };
-                    let t = self.expr(b, inner);
-                    self.ops.negs += 1;
-                    return paren(quote!(-#t), PRODUCT, ctx);
-                }
-                let factors = terms::factors(g, id, &|i| self.bound.contains_key(&i));
-                let mut out = TokenStream::new();
-                let mut first = true;
-                for f in factors {
-                    let tok = match g.as_const(f) {
-                        Some(c) if c < 0.0 => {
-                            self.uses_constants = true;
-                            let m = constant::magnitude(&self.names.num, -c);
-                            if first {
-                                quote!(-#m)
-                            } else {
-                                quote!((-#m))
-                            }
-                        }
-                        _ => self.expr(f, FACTOR),
-                    };
-                    if !first {
-                        self.ops.muls += 1;
-                        out.extend(quote!(*));
-                    }
-                    out.extend(tok);
-                    first = false;
-                }
-                paren(out, PRODUCT, ctx)
-            }
+            Node::Add(..) => self.sum(id, ctx),
+            Node::Mul(a, b) => self.product(id, a, b, ctx),
             Node::Div(a, b) => {
                 self.ops.divs += 1;
                 let x = self.expr(a, PRODUCT);
@@ -195,6 +137,72 @@ impl Emitter<'_> {
                 quote!(__cs::math::powi(#x, #n))
             }
         }
+    }
+
+    /// A sum, its subtracted terms written with `-`.
+    fn sum(&mut self, id: Id, ctx: u8) -> TokenStream {
+        let g = self.g;
+        let terms = terms::signed_terms(g, id, &|i| self.bound.contains_key(&i));
+        let mut out = TokenStream::new();
+        for (i, (neg, t)) in terms.iter().enumerate() {
+            let tok = self.term(*t, *neg);
+            if i == 0 {
+                if *neg {
+                    self.ops.negs += 1;
+                    out.extend(quote!(-#tok));
+                } else {
+                    out.extend(tok);
+                }
+            } else {
+                self.ops.adds += 1;
+                if *neg {
+                    out.extend(quote!(- #tok));
+                } else {
+                    out.extend(quote!(+ #tok));
+                }
+            }
+        }
+        paren(out, SUM, ctx)
+    }
+
+    /// A product `a · b` (flattened), a leading `−1` written as a negation.
+    fn product(&mut self, id: Id, a: Id, b: Id, ctx: u8) -> TokenStream {
+        let g = self.g;
+        if g.as_const(a) == Some(-1.0) {
+            // `-a * b` is `(-a) * b`, which has the same value as `-(a * b)`.
+            let inner = if matches!(g.node(b), Node::Mul(..) | Node::Div(..)) {
+                PRODUCT
+            } else {
+                FACTOR
+            };
+            let t = self.expr(b, inner);
+            self.ops.negs += 1;
+            return paren(quote!(-#t), PRODUCT, ctx);
+        }
+        let factors = terms::factors(g, id, &|i| self.bound.contains_key(&i));
+        let mut out = TokenStream::new();
+        let mut first = true;
+        for f in factors {
+            let tok = match g.as_const(f) {
+                Some(c) if c < 0.0 => {
+                    self.uses_constants = true;
+                    let m = constant::magnitude(&self.names.num, -c);
+                    if first {
+                        quote!(-#m)
+                    } else {
+                        quote!((-#m))
+                    }
+                }
+                _ => self.expr(f, FACTOR),
+            };
+            if !first {
+                self.ops.muls += 1;
+                out.extend(quote!(*));
+            }
+            out.extend(tok);
+            first = false;
+        }
+        paren(out, PRODUCT, ctx)
     }
 
     /// A sum's term, with its sign removed when `negated`.

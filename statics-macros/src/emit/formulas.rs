@@ -277,6 +277,28 @@ fn section(
     }
 }
 
+/// A document being written: where it goes and how.
+struct Doc<'a> {
+    out: String,
+    g: &'a Graph,
+    notation: Notation,
+    vars: &'a [String],
+}
+
+impl Doc<'_> {
+    fn section(&mut self, title: &str, rows: &[(String, Id)]) {
+        section(&mut self.out, self.g, self.notation, self.vars, title, rows);
+    }
+
+    /// `text` in plain text, `tex` in LaTeX.
+    fn label(&self, text: String, tex: String) -> String {
+        match self.notation {
+            Notation::Text => text,
+            Notation::Latex => tex,
+        }
+    }
+}
+
 /// V, g(q), φ, J_φ and the frame positions of a robot, in `notation`.
 pub fn document(
     name: &str,
@@ -285,14 +307,16 @@ pub fn document(
     vars: &[String],
     notation: Notation,
 ) -> String {
-    let g = &sym.graph;
-    let mut out = String::new();
-    let latex = notation == Notation::Latex;
-    let label = |text: String, tex: String| if latex { tex } else { text };
+    let mut doc = Doc {
+        out: String::new(),
+        g: &sym.graph,
+        notation,
+        vars,
+    };
     match notation {
         Notation::Text => {
             let _ = writeln!(
-                out,
+                doc.out,
                 "{name}: closed-form statics, q = ({})\n",
                 model.coords.join(", ")
             );
@@ -300,89 +324,61 @@ pub fn document(
         Notation::Latex => {
             let coords: Vec<String> = model.coords.iter().map(|c| latex_name(c)).collect();
             let _ = writeln!(
-                out,
+                doc.out,
                 "% {name}: closed-form statics, q = ({})\n",
                 coords.join(", ")
             );
         }
     }
-    section(
-        &mut out,
-        g,
-        notation,
-        vars,
-        "potential energy",
-        &[(label("V".into(), "V".into()), sym.potential)],
-    );
+    let potential = [(doc.label("V".into(), "V".into()), sym.potential)];
+    doc.section("potential energy", &potential);
     let grav: Vec<(String, Id)> = model
         .coords
         .iter()
         .zip(&sym.gravity_torque)
         .map(|(c, &id)| {
-            (
-                label(format!("g_{c}"), format!("g_{{{}}}", latex_name(c))),
-                id,
-            )
+            let tex = format!("g_{{{}}}", latex_name(c));
+            (doc.label(format!("g_{c}"), tex), id)
         })
         .collect();
-    section(
-        &mut out,
-        g,
-        notation,
-        vars,
-        "gravity torque g = dV/dq",
-        &grav,
-    );
+    doc.section("gravity torque g = dV/dq", &grav);
     if !model.constraints.is_empty() {
-        let phi: Vec<(String, Id)> = model
-            .constraints
-            .iter()
-            .zip(&sym.constraints)
-            .map(|(c, &id)| {
-                (
-                    label(
-                        format!("phi_{}", c.name),
-                        format!("\\phi_{{\\mathrm{{{}}}}}", c.name.replace('_', "\\_")),
-                    ),
-                    id,
-                )
-            })
-            .collect();
-        section(&mut out, g, notation, vars, "constraints phi(q)", &phi);
-        let mut jac = Vec::new();
-        for (c, row) in model.constraints.iter().zip(&sym.constraint_jacobian) {
-            for (q, &id) in model.coords.iter().zip(row) {
-                let tex = format!(
-                    "\\frac{{\\partial \\phi_{{\\mathrm{{{}}}}}}}{{\\partial {}}}",
-                    c.name.replace('_', "\\_"),
-                    latex_name(q)
-                );
-                jac.push((label(format!("dphi_{}/d{q}", c.name), tex), id));
-            }
-        }
-        section(
-            &mut out,
-            g,
-            notation,
-            vars,
-            "constraint Jacobian J_phi = dphi/dq",
-            &jac,
-        );
+        constraint_sections(&mut doc, model, sym);
     }
     let mut pos = Vec::new();
     for (f, frame) in model.frame_names().iter().zip(&sym.frames) {
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             let tex = format!("{axis}_{{\\mathrm{{{}}}}}", f.replace('_', "\\_"));
-            pos.push((label(format!("{f}.{axis}"), tex), frame.position[k]));
+            pos.push((doc.label(format!("{f}.{axis}"), tex), frame.position[k]));
         }
     }
-    section(
-        &mut out,
-        g,
-        notation,
-        vars,
-        "frame origins (world axes)",
-        &pos,
-    );
-    out
+    doc.section("frame origins (world axes)", &pos);
+    doc.out
+}
+
+/// `φ` and `J_φ`.
+fn constraint_sections(doc: &mut Doc, model: &Model, sym: &Symbolic) {
+    let tex_name = |c: &str| c.replace('_', "\\_");
+    let phi: Vec<(String, Id)> = model
+        .constraints
+        .iter()
+        .zip(&sym.constraints)
+        .map(|(c, &id)| {
+            let tex = format!("\\phi_{{\\mathrm{{{}}}}}", tex_name(&c.name));
+            (doc.label(format!("phi_{}", c.name), tex), id)
+        })
+        .collect();
+    doc.section("constraints phi(q)", &phi);
+    let mut jac = Vec::new();
+    for (c, row) in model.constraints.iter().zip(&sym.constraint_jacobian) {
+        for (q, &id) in model.coords.iter().zip(row) {
+            let tex = format!(
+                "\\frac{{\\partial \\phi_{{\\mathrm{{{}}}}}}}{{\\partial {}}}",
+                tex_name(&c.name),
+                latex_name(q)
+            );
+            jac.push((doc.label(format!("dphi_{}/d{q}", c.name), tex), id));
+        }
+    }
+    doc.section("constraint Jacobian J_phi = dphi/dq", &jac);
 }
