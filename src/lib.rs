@@ -52,6 +52,14 @@
 //! | `frame(NAME, link = LINK, xyz = [..], rpy = [..])` | a frame rigidly attached to a link (tool tip, contact point) |
 //! | `wrench(FRAME)` | a wrench site: `actuator_torque` takes one [`Wrench`] per site, in declaration order |
 //! | `constraint(NAME = e)` | a holonomic constraint row `φ = e` |
+//! | `contact(NAME, frame = F, plane = [nx, ny, nz], offset = d)` | a unilateral contact of frame `F`'s origin with the plane `n̂·x = d` (`n̂` points to the robot's side): `φ` is the penetration depth, `λ ≥ 0` pushes |
+//! | `contact(NAME, frame = F, sphere = [cx, cy, cz], radius = r)`, `cylinder = [ax, ay, az], through = [..], radius = r` | the same on a sphere or an infinite cylinder, from outside, or from inside with `inside` |
+//! | `contact(NAME, frame = F, surface = ψ)` | the same on the surface `ψ(x, y, z) = 0`, `ψ > 0` on the robot's side (`φ = −ψ/‖∇ψ‖`, derived symbolically) |
+//! | `contact(..., bilateral)` | a contact that may pull as well as push (not listed in `UNILATERAL`) |
+//! | `closure(NAME, frames = [A, B], axes = [x, y, z], align = [x, y, z])` | a loop closure: rows `NAME_x`, ... for `p_A = p_B` along the listed world axes (all three by default) and `NAME_rx`, ... aligning the orientations about them |
+//! | `distance(NAME, frames = [A, B], length = d)` | a rod between two frames: `φ = ‖p_A − p_B‖ − d` |
+//! | `coupling(NAME, joint = J, source = I, ratio = a, offset = b)` | a gear or linkage: `φ = q_J − (a·q_I + b)` (`ratio` 1, `offset` 0 by default) |
+//! | `crate = "path"` | where the facade is when it is renamed in `Cargo.toml` (`crate = "statics"`) |
 //!
 //! Every value is an expression of struct fields and numbers, with `+ - * /`, `sin`, `cos`,
 //! `sqrt` and `powi(e, n)`; constraints may also use joint coordinates and the world

@@ -1,8 +1,29 @@
-//! The derive of [constrained-statics](https://docs.rs/constrained-statics).
+//! The derive of [constrained-statics](https://docs.rs/constrained-statics). Use the facade
+//! crate, which documents the attribute grammar and the generated API.
 //!
-//! Stages, one module each: `attr` (attribute syntax) → `check` (validated `model`) →
-//! `kinematics` and `statics` (symbolic expressions on the `sym` engine) → `emit` (Rust code).
-//! Use the facade crate `constrained-statics`, which documents the attribute grammar.
+//! Data flows one way through the stages; each is a module (or folder) that imports only from
+//! the stages above it and from the shared modules (`python3 statics-macros/tools/modules.py`
+//! lists the imports and checks this):
+//!
+//! ```text
+//! syn::DeriveInput (the struct and its #[statics(...)] attributes)
+//!    │
+//!    ├─ parse/         ──▶ parse::RawRobot      every item as written, spans kept, nothing resolved
+//!    ├─ urdf/          ──▶ urdf::Source         the file `urdf = "..."` names, read into a
+//!    │                                          urdf::desc::Description (or file:line:col messages)
+//!    ├─ check/         ──▶ model::Model         names resolved, one tree, expressions lowered;
+//!    │                                          every mistake collected in ctxt::Ctxt
+//!    ├─ kinematics.rs  ──▶ kinematics::Kinematics  symbolic poses, joint axes, lever arms
+//!    ├─ statics.rs     ──▶ statics::Symbolic    V, g, ∂g/∂q, poses, Jacobians, φ, J_φ, ... as
+//!    │                                          nodes of one sym::Graph
+//!    └─ emit/          ──▶ TokenStream          the impls, rendered from emit/methods.rs
+//!
+//! after an error: compile_error!s (ctxt) + placeholder impls (emit/dummy.rs)
+//! ```
+//!
+//! Shared by the stages: `ctxt` (error collection, did-you-mean), `geometry` (numeric
+//! rotations), `sym` (the expression engine), `model` (the validated model's types).
+//! `ARCHITECTURE.md` at the workspace root says where each kind of change goes.
 
 mod check;
 mod ctxt;

@@ -1,5 +1,6 @@
 //! The validated robot model: every name resolved to an index, every tree property checked.
-//! Built from attributes (`check`) and, later, from URDF; consumed by `kinematics`.
+//! Built by `check` from the attributes or a URDF file's description; consumed by
+//! `kinematics` and `statics`, and by `emit` for names.
 
 /// A resolved expression over parameters, joint coordinates, numbers and frame coordinates.
 #[derive(Clone, Debug, PartialEq)]
@@ -99,8 +100,9 @@ pub struct Motion {
 /// A joint between a parent and a child link.
 #[derive(Clone, Debug)]
 pub struct Joint {
-    /// Used in diagnostics and symbolic output.
-    #[allow(dead_code)]
+    /// As declared; the pipeline refers to joints by index and to coordinates by name, so only
+    /// tests read it.
+    #[cfg_attr(not(test), allow(dead_code))]
     pub name: String,
     pub kind: JointKind,
     pub parent: usize,
@@ -158,7 +160,8 @@ pub struct Model {
     pub links: Vec<Link>,
     /// Joints in an order where every parent link is placed before its child.
     pub joints: Vec<Joint>,
-    /// The root link.
+    /// The root link (no stage reads it yet: every pose starts at the world origin; a
+    /// floating base will be attached here).
     #[allow(dead_code)]
     pub root: usize,
     /// Declared frames (frame index `links.len() + i`).

@@ -1,12 +1,14 @@
 //! Compile-fail UI tests of the `ConstrainedStatics` derive: its diagnostics are a product.
 //!
-//! Each `tests/ui/NAME.rs` makes one mistake a user can make in the `#[statics(...)]`
-//! attributes or in a URDF file, and `tests/ui/NAME.stderr` is what rustc prints for it: the
-//! message, the span (the offending token) and the fix it suggests. `tests/ui.rs` runs them all
+//! Each `tests/ui/STAGE/NAME.rs` makes one mistake a user can make in the `#[statics(...)]`
+//! attributes or in a URDF file, and `tests/ui/STAGE/NAME.stderr` is what rustc prints for it:
+//! the message, the span (the offending token) and the fix it suggests. `tests/ui.rs` runs them all
 //! with [trybuild](https://docs.rs/trybuild); any difference fails the test. Every case shows
 //! exactly one error (the derive recovers from a typo and emits placeholder items after an
-//! error, so nothing cascades), except `three_mistakes.rs`, which shows that independent
-//! mistakes are reported together.
+//! error, so nothing cascades), except `parse/three_mistakes.rs`, which shows that
+//! independent mistakes are reported together. The folders are the derive's stages that
+//! find the mistake: `parse/` (attribute syntax, the struct's shape), `check/` (names, the
+//! kinematic tree, expressions) and `urdf/` (robot files and the `urdf` items).
 //!
 //! - **Toolchain.** The `.stderr` files are rustc's exact output, and rustc's rendering changes
 //!   between releases: they are written for **rustc 1.95** (the toolchain of this project's

@@ -1,5 +1,7 @@
-//! Compile-fail UI tests of the derive's diagnostics: every `tests/ui/*.rs` must fail to
-//! compile with exactly the neighbouring `.stderr`. See the crate documentation (`src/lib.rs`).
+//! Compile-fail UI tests of the derive's diagnostics: every `tests/ui/<stage>/*.rs` must fail
+//! to compile with exactly the neighbouring `.stderr`. The stages are those of the derive:
+//! `parse/` (the attribute syntax and the struct), `check/` (names, the tree, expressions) and
+//! `urdf/` (robot files and their items). See the crate documentation (`src/lib.rs`).
 //!
 //! Regenerate after an intended change of a message: `TRYBUILD=overwrite cargo test -p
 //! statics-ui-tests`, then read every changed `.stderr` as a user would.
@@ -11,7 +13,9 @@ use std::process::Command;
 fn ui() {
     copy_fixtures();
     let t = trybuild::TestCases::new();
-    t.compile_fail("tests/ui/*.rs");
+    for stage in ["parse", "check", "urdf"] {
+        t.compile_fail(format!("tests/ui/{stage}/*.rs"));
+    }
 }
 
 /// trybuild compiles the test files as binaries of a crate it writes to

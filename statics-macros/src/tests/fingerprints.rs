@@ -6,7 +6,7 @@
 //! compares against it and lists every input whose output changed. The corpus: every derive
 //! input of the workspace (tests, examples, snapshots), every UI test, 400 random robots as
 //! attributes and as URDF files, 3,000 mutated URDF files and 30,000 mutated attribute inputs
-//! (the fuzzer's mutator, fixed seed). Hashes are of the token text: spans are not compared
+//! (the fuzzer's mutator, fixed seed; about 20,700 of them parse as a derive input). Hashes are of the token text: spans are not compared
 //! (the UI tests compare those).
 
 use super::fuzz::mutate::{stream, tree, Mutator};
@@ -83,8 +83,14 @@ fn fingerprints() {
         push(format!("seed{i}"), s, &super::fuzz::base_dir());
     }
     let ui_dir = root.join("statics-ui-tests");
+    // Every stage's UI tests, in the order of their file names.
+    let mut files: Vec<PathBuf> = ["parse", "check", "urdf"]
+        .iter()
+        .flat_map(|stage| super::fuzz::rust_files(&ui_dir.join("tests/ui").join(stage)))
+        .collect();
+    files.sort_by_key(|p| p.file_name().map(|n| n.to_os_string()));
     let mut ui = Vec::new();
-    super::fuzz::inputs_in(&ui_dir.join("tests/ui"), &mut ui);
+    super::fuzz::inputs_of(&files, &mut ui);
     for (i, s) in ui.iter().enumerate() {
         push(format!("ui{i}"), s, &ui_dir);
     }

@@ -40,16 +40,26 @@ fn env(key: &str, default: u64) -> u64 {
 }
 
 /// The derive inputs in the `.rs` files of `dir`.
-pub(super) fn inputs_in(dir: &Path, out: &mut Vec<syn::DeriveInput>) {
+fn inputs_in(dir: &Path, out: &mut Vec<syn::DeriveInput>) {
+    let mut files = rust_files(dir);
+    files.sort();
+    inputs_of(&files, out);
+}
+
+/// The `.rs` files of `dir`.
+pub(super) fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
     let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
+        return Vec::new();
     };
-    let mut files: Vec<_> = entries
+    entries
         .flatten()
         .map(|e| e.path())
         .filter(|p| p.extension().is_some_and(|x| x == "rs"))
-        .collect();
-    files.sort();
+        .collect()
+}
+
+/// The derive inputs in `files`, in order.
+pub(super) fn inputs_of(files: &[std::path::PathBuf], out: &mut Vec<syn::DeriveInput>) {
     for path in files {
         let Ok(text) = std::fs::read_to_string(&path) else {
             continue;
