@@ -61,7 +61,7 @@ pub(super) fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
 /// The derive inputs in `files`, in order.
 pub(super) fn inputs_of(files: &[std::path::PathBuf], out: &mut Vec<syn::DeriveInput>) {
     for path in files {
-        let Ok(text) = std::fs::read_to_string(&path) else {
+        let Ok(text) = std::fs::read_to_string(path) else {
             continue;
         };
         let Ok(file) = syn::parse_file(&text) else {
