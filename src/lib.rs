@@ -91,17 +91,26 @@
 //! | `urdf_mimic = substitute \| constraint` | how `<mimic>` joints are modelled (see below; default `substitute`) |
 //!
 //! - Read: `<link>` with `<inertial>` (`<mass value>`, `<origin xyz>` = centre of mass; no
-//!   `<inertial>` = massless) and `<joint>` with `type`, `<parent>`, `<child>`,
-//!   `<origin xyz rpy>`, `<axis xyz>` (default `1 0 0`, normalised) and `<mimic>`. Visuals,
-//!   collisions, inertia tensors, limits, dynamics and transmissions are ignored; xacro must be
-//!   expanded first.
+//!   `<inertial>` = massless, a zero mass is allowed) and `<joint>` with `type`, `<parent>`,
+//!   `<child>`, `<origin xyz rpy>`, `<axis xyz>` (default `1 0 0`) and `<mimic>`. A non-unit
+//!   axis is normalised, as Pinocchio does (urdfdom keeps it as written). Numbers may have
+//!   signs, exponents and any whitespace (`" 15e-1 "`, `"+0"`, values across lines).
+//! - Ignored, as the established libraries do for statics: `<material>`, visuals, collisions,
+//!   inertia tensors, `<limit>`, `<safety_controller>`, `<calibration>`, `<dynamics>`,
+//!   `<transmission>`, `<gazebo>` and any other element. A root link named `world` is a
+//!   link like any other (massless; its fixed joint places the robot).
+//! - xacro: a file is refused only when xacro markup is left outside comments, an element or
+//!   attribute in the xacro namespace or a `${…}` / `$(…)` substitution in a value (the error
+//!   names it with `file:line:col`); the namespace declaration and the comments that xacro
+//!   leaves in its output are plain URDF.
 //! - Joint types: `revolute`; `continuous` (a revolute joint without limits: its coordinate is
 //!   the angle itself, not wrapped); `prismatic`; `fixed`. `floating` and `planar` are a compile
 //!   error ("not supported yet").
 //! - Mimic joints: by default no coordinate; their value `multiplier · q_source + offset` is
 //!   substituted into every formula (chains compose). With `urdf_mimic = constraint` each is a
 //!   coordinate of its own and a constraint row `<joint>_mimic = q_joint − (multiplier ·
-//!   q_source + offset)` ties it to its source.
+//!   q_source + offset)` ties it to its source. `<mimic>` on a fixed joint is ignored (the
+//!   joint does not move), as urdfdom and Pinocchio do.
 //! - Coordinates (`JOINT_NAMES`): the moving, non-mimic joints in depth-first order from the
 //!   root link, children in document order; their names must be Rust identifiers. Every link is
 //!   a frame by its name (`FRAME_NAMES`: the links in document order, then declared frames).

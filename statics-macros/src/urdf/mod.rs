@@ -11,9 +11,12 @@
 //! What is read: `<robot>`, its `<link>` children (`<inertial>` with `<origin xyz rpy>` and
 //! `<mass value>`; a link without `<inertial>` is massless) and its `<joint>` children
 //! (`type`, `<parent link>`, `<child link>`, `<origin xyz rpy>`, `<axis xyz>` — default
-//! `1 0 0`, normalised — and `<mimic joint multiplier offset>`). Visuals, collisions,
-//! inertia tensors, limits, transmissions and tool-specific tags are ignored. `floating` and
-//! `planar` joints are rejected ("not supported yet").
+//! `1 0 0`, normalised as Pinocchio does — and `<mimic joint multiplier offset>`, ignored on a
+//! fixed joint as urdfdom and Pinocchio do). Visuals, collisions, materials, inertia tensors,
+//! limits, transmissions and tool-specific tags are ignored. `floating` and `planar` joints
+//! are rejected ("not supported yet"). A file is xacro only when xacro markup is left outside
+//! comments (an element or attribute in the xacro namespace, a `${…}`/`$(…)` substitution in
+//! a value): xacro's output keeps the namespace declaration and mentions itself in comments.
 //!
 //! The meaning of what is read (joint kinds, mimic joints, coordinates, fixed-joint mass
 //! merging) is given where it is built: `check/urdf.rs`.

@@ -114,17 +114,10 @@ impl Reader<'_, '_> {
     fn robot(&mut self) -> Description {
         let mut desc = Description::default();
         let robot = self.doc.root_element();
-        let xacro = robot
-            .namespaces()
-            .any(|ns| ns.uri().contains("xacro") || ns.name() == Some("xacro"));
-        if xacro
-            || robot
-                .tag_name()
-                .namespace()
-                .is_some_and(|n| n.contains("xacro"))
-        {
-            let p = self.node_pos(robot);
-            self.diag.error(p, "this is a xacro file (it declares the xacro namespace): expand it to plain URDF first, e.g. `xacro robot.urdf.xacro > robot.urdf`, and name the expanded file");
+        // A namespace declaration alone is not xacro (xacro leaves it on <robot> and its
+        // markup in comments); what xacro would still have to expand is.
+        if let Some((p, what)) = self.xacro_leftover() {
+            self.diag.error(p, format!("this file still contains xacro: {what}; expand it to plain URDF first, e.g. `xacro robot.urdf.xacro > robot.urdf`, and name the expanded file"));
             return desc;
         }
         if robot.tag_name().name() != "robot" {
@@ -176,6 +169,32 @@ impl Reader<'_, '_> {
             self.diag.error(p, "the <robot> has no <link>: a URDF robot needs at least a base link and a moving joint");
         }
         desc
+    }
+
+    /// The first piece of xacro markup left in the document (comments aside): an element or
+    /// attribute in the xacro namespace, or a `${...}` / `$(...)` substitution in a value.
+    fn xacro_leftover(&self) -> Option<(Pos, String)> {
+        let is_xacro = |ns: Option<&str>| ns.is_some_and(|n| n.contains("xacro"));
+        for node in self.doc.descendants().filter(Node::is_element) {
+            if is_xacro(node.tag_name().namespace()) {
+                let name = node.tag_name().name();
+                return Some((self.node_pos(node), format!("the element <xacro:{name}>")));
+            }
+            for a in node.attributes() {
+                let tag = node.tag_name().name();
+                if is_xacro(a.namespace()) {
+                    let p = self.pos(a.range().start);
+                    return Some((p, format!("the attribute `xacro:{}` of <{tag}>", a.name())));
+                }
+                if let Some(i) = a.value().find("${").or_else(|| a.value().find("$(")) {
+                    let p = self.pos(a.range_value().start);
+                    let sub: String = a.value()[i..].chars().take(40).collect();
+                    let what = format!("the substitution `{sub}` in <{tag} {}=\"...\">", a.name());
+                    return Some((p, what));
+                }
+            }
+        }
+        None
     }
 
     /// A required attribute, reported at its element when missing.
@@ -396,7 +415,7 @@ impl Reader<'_, '_> {
         };
         let mimic = match child(node, "mimic") {
             None => Some(None),
-            Some(m) => self.mimic(m, &name, kind).map(Some),
+            Some(m) => self.mimic(m, kind),
         };
         let (xyz, rpy) = origin?;
         Some(Joint {
@@ -435,23 +454,21 @@ impl Reader<'_, '_> {
         Some(v.map(|x| x / norm))
     }
 
-    fn mimic(&mut self, node: Node, joint: &str, kind: Option<JointType>) -> Option<Mimic> {
+    /// `<mimic>`; on a fixed joint, which does not move, it is ignored (as urdfdom and
+    /// Pinocchio do).
+    fn mimic(&mut self, node: Node, kind: Option<JointType>) -> Option<Option<Mimic>> {
+        if kind == Some(JointType::Fixed) {
+            return Some(None);
+        }
         let pos = self.node_pos(node);
         let source = self.required(node, "joint", "<mimic joint=\"...\"/>");
         let multiplier = self.number(node, "multiplier");
         let offset = self.number(node, "offset");
-        if kind == Some(JointType::Fixed) {
-            self.diag.error(
-                pos,
-                format!("joint `{joint}` is fixed and cannot mimic another joint: remove <mimic> or give the joint a moving type"),
-            );
-            return None;
-        }
-        Some(Mimic {
+        Some(Some(Mimic {
             joint: source?.to_string(),
             pos,
             multiplier: multiplier?.unwrap_or(1.0),
             offset: offset?.unwrap_or(0.0),
-        })
+        }))
     }
 }
