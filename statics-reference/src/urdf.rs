@@ -96,7 +96,8 @@ fn parse_joint(doc: &Document, node: Node) -> Result<RefJoint, String> {
             joint = joint.with_limits(lower, upper);
         }
     }
-    if let Some(mimic) = child(node, "mimic") {
+    // A fixed joint does not move: urdfdom and Pinocchio ignore a <mimic> on it.
+    if let Some(mimic) = child(node, "mimic").filter(|_| joint_type != JointType::Fixed) {
         let source = required(doc, mimic, "joint")?;
         let multiplier = optional_number(doc, mimic, "multiplier")?.unwrap_or(1.0);
         let offset = optional_number(doc, mimic, "offset")?.unwrap_or(0.0);

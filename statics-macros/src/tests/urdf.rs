@@ -489,3 +489,32 @@ fn elements_of_real_files_are_ignored_and_numbers_read_as_written() {
     };
     assert_eq!(model(odd), model(plain));
 }
+
+/// The derive's run time on each real file of `tests/robots/corpus/` (median of 5), by hand:
+/// `cargo test -p statics-macros --release --lib corpus_expansion_times -- --ignored --nocapture`.
+#[test]
+#[ignore = "timings, run by hand"]
+fn corpus_expansion_times() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/robots/corpus");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .expect("the corpus")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "urdf"))
+        .collect();
+    files.sort();
+    for path in files {
+        let mut times: Vec<std::time::Duration> = (0..5)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                let tokens = crate::expand(&input(&path, "", ""), None);
+                let elapsed = t.elapsed();
+                assert!(messages(tokens).is_empty(), "{} derives", path.display());
+                elapsed
+            })
+            .collect();
+        times.sort();
+        let name = path.file_name().unwrap_or_default().to_string_lossy();
+        println!("{name}: {:.1?}", times[2]);
+    }
+}

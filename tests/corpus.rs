@@ -1,0 +1,244 @@
+//! Real robot descriptions, used byte-for-byte as their authors ship them
+//! (`tests/robots/corpus/`, sources and licences in `SOURCES.md` there), derived at compile
+//! time and checked against two independent oracles:
+//!
+//! - `statics-reference` (this workspace's recursive implementation with its own URDF reader),
+//!   live: potential, gravity torque, every frame's position, rotation and Jacobian on 50
+//!   random configurations each, and every derivative against finite differences
+//!   (`common::check_robot`);
+//! - Pinocchio 4.1 (`pinocchio.json`, written by `pinocchio_oracle.py` outside CI): `V(q) −
+//!   V(q₀)` and `g(q)` on 50 configurations, every frame's pose and Jacobian on the first 10.
+//!
+//! Relative tolerance 1e-9 for Pinocchio (the reference's is 1e-10). With `--nocapture` the
+//! test prints the worst relative error of each robot against Pinocchio.
+
+mod common;
+
+use common::check_robot;
+use constrained_statics::nalgebra::SVector;
+use constrained_statics::ConstrainedStatics;
+use serde_json::Value;
+use statics_reference::RefRobot;
+use std::path::Path;
+use std::sync::OnceLock;
+
+const REFERENCE_CONFIGS: usize = 50;
+const PINOCCHIO_TOLERANCE: f64 = 1e-9;
+
+macro_rules! corpus {
+    ($($name:ident = $file:literal),* $(,)?) => {
+        $(
+            #[derive(ConstrainedStatics)]
+            #[statics(urdf = $file)]
+            struct $name;
+        )*
+    };
+}
+
+corpus! {
+    Ur5 = "tests/robots/corpus/ur5_robot.urdf",
+    Panda = "tests/robots/corpus/panda.urdf",
+    Kinova = "tests/robots/corpus/kinova.urdf",
+    Xarm7 = "tests/robots/corpus/xarm7.urdf",
+    Z1 = "tests/robots/corpus/z1.urdf",
+    So101 = "tests/robots/corpus/so101.urdf",
+    AllegroRightHand = "tests/robots/corpus/allegro_right_hand.urdf",
+    Baxter = "tests/robots/corpus/baxter.urdf",
+    A1 = "tests/robots/corpus/a1.urdf",
+    Solo12 = "tests/robots/corpus/solo12.urdf",
+    TalosLeftArm = "tests/robots/corpus/talos_left_arm.urdf",
+    DoublePendulum = "tests/robots/corpus/double_pendulum_continuous.urdf",
+    TwoDofs = "tests/robots/corpus/TwoDofs.urdf",
+}
+
+fn corpus_file(name: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/robots/corpus")
+        .join(name);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn pinocchio() -> &'static Value {
+    static JSON: OnceLock<Value> = OnceLock::new();
+    JSON.get_or_init(|| {
+        serde_json::from_str(&corpus_file("pinocchio.json")).expect("pinocchio.json parses")
+    })
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
+
+/// The largest `|a − b| / max(1, max|a|, max|b|)` over the entries.
+fn relative_error(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "sizes differ");
+    let scale = a.iter().chain(b).fold(1.0f64, |m, x| m.max(x.abs()));
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() / scale)
+        .fold(0.0, f64::max)
+}
+
+/// The robot against Pinocchio's values of `file`; returns the worst relative error.
+fn against_pinocchio<R, const N: usize>(robot: &R, file: &str) -> f64
+where
+    R: ConstrainedStatics<N, 0, 0>,
+{
+    let entry = &pinocchio()["robots"][file];
+    let names: Vec<&str> = entry["coordinates"]
+        .as_array()
+        .expect("coordinates")
+        .iter()
+        .map(|c| c.as_str().expect("a name"))
+        .collect();
+    // Pinocchio's coordinate k is our coordinate order[k].
+    let order: Vec<usize> = names
+        .iter()
+        .map(|n| {
+            R::JOINT_NAMES
+                .iter()
+                .position(|j| j == n)
+                .unwrap_or_else(|| panic!("{file}: Pinocchio's coordinate `{n}` is not ours"))
+        })
+        .collect();
+    assert_eq!(order.len(), N, "{file}: the same coordinates");
+    let mut worst = 0.0f64;
+    let mut check = |what: &str, ours: &[f64], theirs: &[f64]| {
+        let e = relative_error(ours, theirs);
+        assert!(
+            e <= PINOCCHIO_TOLERANCE,
+            "{file}: {what}: relative error {e:e}\nours   {ours:?}\ntheirs {theirs:?}"
+        );
+        worst = worst.max(e);
+    };
+    let configs = entry["configs"].as_array().expect("configs");
+    assert!(configs.len() >= 50, "{file}: 50 configurations");
+    let mut v0 = None;
+    for (i, c) in configs.iter().enumerate() {
+        let values = floats(&c["q"]);
+        let mut q = SVector::<f64, N>::zeros();
+        for (k, &o) in order.iter().enumerate() {
+            q[o] = values[k];
+        }
+        let v = robot.potential(&q);
+        let v0 = *v0.get_or_insert(v);
+        check(
+            &format!("config {i}: V − V₀"),
+            &[v - v0],
+            &[c["dV"].as_f64().expect("dV")],
+        );
+        let g = robot.gravity_torque(&q);
+        let g_ours: Vec<f64> = order.iter().map(|&o| g[o]).collect();
+        check(&format!("config {i}: g"), &g_ours, &floats(&c["g"]));
+        for (name, frame) in c["frames"].as_object().expect("frames") {
+            let f = R::frame(name).unwrap_or_else(|| panic!("{file}: no frame `{name}`"));
+            let p = robot.frame_position(f, &q);
+            check(
+                &format!("config {i}: position of {name}"),
+                p.as_slice(),
+                &floats(&frame["p"]),
+            );
+            let r = robot.frame_rotation(f, &q);
+            let r_rows: Vec<f64> = (0..9).map(|e| r[(e / 3, e % 3)]).collect();
+            check(
+                &format!("config {i}: rotation of {name}"),
+                &r_rows,
+                &floats(&frame["R"]),
+            );
+            let j = robot.frame_jacobian(f, &q);
+            let j_rows: Vec<f64> = (0..6)
+                .flat_map(|row| order.iter().map(move |&o| (row, o)))
+                .map(|(row, o)| j[(row, o)])
+                .collect();
+            check(
+                &format!("config {i}: Jacobian of {name}"),
+                &j_rows,
+                &floats(&frame["J"]),
+            );
+        }
+    }
+    worst
+}
+
+fn check<R, const N: usize>(robot: &R, file: &str, seed: u64)
+where
+    R: ConstrainedStatics<N, 0, 0>,
+{
+    let reference = RefRobot::from_urdf(&corpus_file(file))
+        .unwrap_or_else(|e| panic!("statics-reference reads {file}: {e}"));
+    check_robot(robot, &reference, REFERENCE_CONFIGS, seed);
+    let worst = against_pinocchio(robot, file);
+    println!(
+        "{file}: {N} coordinates, {} frames, worst relative error against Pinocchio {worst:.1e}",
+        R::FRAME_NAMES.len()
+    );
+}
+
+#[test]
+fn ur5() {
+    check(&Ur5, "ur5_robot.urdf", 101);
+}
+
+#[test]
+fn panda() {
+    check(&Panda, "panda.urdf", 102);
+}
+
+#[test]
+fn kinova() {
+    check(&Kinova, "kinova.urdf", 103);
+}
+
+#[test]
+fn xarm7() {
+    check(&Xarm7, "xarm7.urdf", 104);
+}
+
+#[test]
+fn z1() {
+    check(&Z1, "z1.urdf", 105);
+}
+
+#[test]
+fn so101() {
+    check(&So101, "so101.urdf", 106);
+}
+
+#[test]
+fn allegro_right_hand() {
+    check(&AllegroRightHand, "allegro_right_hand.urdf", 107);
+}
+
+#[test]
+fn baxter() {
+    check(&Baxter, "baxter.urdf", 108);
+}
+
+#[test]
+fn a1() {
+    check(&A1, "a1.urdf", 109);
+}
+
+#[test]
+fn solo12() {
+    check(&Solo12, "solo12.urdf", 110);
+}
+
+#[test]
+fn talos_left_arm() {
+    check(&TalosLeftArm, "talos_left_arm.urdf", 111);
+}
+
+#[test]
+fn double_pendulum_continuous() {
+    check(&DoublePendulum, "double_pendulum_continuous.urdf", 112);
+}
+
+#[test]
+fn two_dofs() {
+    check(&TwoDofs, "TwoDofs.urdf", 113);
+}
