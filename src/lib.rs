@@ -49,6 +49,7 @@
 //! | `gravity = [gx, gy, gz]` | gravity acceleration vector (default `[0, 0, -9.81]`) |
 //! | `link(NAME, mass = e, com = [x, y, z])` | a rigid body; massless and with the COM at its origin by default |
 //! | `joint(NAME, revolute \| prismatic \| fixed, parent = LINK, child = LINK, axis = z, xyz = [..], rpy = [..])` | a joint; its name is its coordinate. `axis` is `x`, `y`, `z`, `-x`, `-y`, `-z` or a constant vector (normalised) |
+//! | `joint(..., limits = [lower, upper], effort = e, velocity = v)` | the coordinate's [`JointLimits`] in `JOINT_LIMITS` (numbers; each absent one is infinite) |
 //! | `frame(NAME, link = LINK, xyz = [..], rpy = [..])` | a frame rigidly attached to a link (tool tip, contact point) |
 //! | `wrench(FRAME)` | a wrench site: `actuator_torque` takes one [`Wrench`] per site, in declaration order |
 //! | `constraint(NAME = e)` | a holonomic constraint row `φ = e` |
@@ -95,8 +96,12 @@
 //!   `<child>`, `<origin xyz rpy>`, `<axis xyz>` (default `1 0 0`) and `<mimic>`. A non-unit
 //!   axis is normalised, as Pinocchio does (urdfdom keeps it as written). Numbers may have
 //!   signs, exponents and any whitespace (`" 15e-1 "`, `"+0"`, values across lines).
+//! - Joint limits: `<limit lower upper effort velocity>` becomes the coordinate's entry of
+//!   `JOINT_LIMITS` ([`JointLimits`]): a `continuous` joint's range is unbounded, an absent
+//!   `effort` or `velocity` is infinite, an absent `lower` or `upper` inside `<limit>` is 0 (as
+//!   urdfdom reads it), and a joint without `<limit>` is unbounded.
 //! - Ignored, as the established libraries do for statics: `<material>`, visuals, collisions,
-//!   inertia tensors, `<limit>`, `<safety_controller>`, `<calibration>`, `<dynamics>`,
+//!   inertia tensors, `<safety_controller>`, `<calibration>`, `<dynamics>`,
 //!   `<transmission>`, `<gazebo>` and any other element. A root link named `world` is a
 //!   link like any other (massless; its fixed joint places the robot).
 //! - xacro: a file is refused only when xacro markup is left outside comments, an element or
@@ -146,7 +151,8 @@ pub mod __private {
     pub use statics_runtime::math;
     pub use statics_runtime::nalgebra;
     pub use statics_runtime::{
-        ConstrainedStatics, Evaluation, FrameId, Notation, OperationCount, Real, Wrench,
+        ConstrainedStatics, Evaluation, FrameId, JointLimits, Notation, OperationCount, Real,
+        Wrench,
     };
 
     /// An entry of the generated `OPERATION_COUNTS` from the counts in the field order of

@@ -7,7 +7,8 @@
 //!   random configurations each, and every derivative against finite differences
 //!   (`common::check_robot`);
 //! - Pinocchio 4.1 (`pinocchio.json`, written by `pinocchio_oracle.py` outside CI): `V(q) −
-//!   V(q₀)` and `g(q)` on 50 configurations, every frame's pose and Jacobian on the first 10.
+//!   V(q₀)` and `g(q)` on 50 configurations, every frame's pose and Jacobian on the first 10,
+//!   and the joint limits (`JOINT_LIMITS`, exactly).
 //!
 //! Relative tolerance 1e-9 for Pinocchio (the reference's is 1e-10). With `--nocapture` the
 //! test prints the worst relative error of each robot against Pinocchio.
@@ -106,6 +107,41 @@ where
         })
         .collect();
     assert_eq!(order.len(), N, "{file}: the same coordinates");
+    // Limits as Pinocchio reads them (a continuous joint has no range there; ours is ±∞).
+    // urdfdom's number parsing is not always correctly rounded: an ulp apart is the same.
+    let same = |a: f64, b: f64| a == b || (a - b).abs() <= 1e-15 * a.abs().max(1.0);
+    for (k, l) in entry["limits"]
+        .as_array()
+        .expect("limits")
+        .iter()
+        .enumerate()
+    {
+        let ours = R::JOINT_LIMITS[order[k]];
+        let theirs: Vec<Option<f64>> = l
+            .as_array()
+            .expect("4 limits")
+            .iter()
+            .map(Value::as_f64)
+            .collect();
+        let expected = [
+            theirs[0].unwrap_or(f64::NEG_INFINITY),
+            theirs[1].unwrap_or(f64::INFINITY),
+            theirs[2].unwrap_or(f64::NAN),
+            theirs[3].unwrap_or(f64::NAN),
+        ];
+        let got = [ours.lower, ours.upper, ours.effort, ours.velocity];
+        for ((what, a), b) in ["lower", "upper", "effort", "velocity"]
+            .iter()
+            .zip(got)
+            .zip(expected)
+        {
+            assert!(
+                same(a, b),
+                "{file}: {what} limit of {}: {a} vs Pinocchio's {b}",
+                names[k]
+            );
+        }
+    }
     let mut worst = 0.0f64;
     let mut check = |what: &str, ours: &[f64], theirs: &[f64]| {
         let e = relative_error(ours, theirs);

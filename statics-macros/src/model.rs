@@ -80,6 +80,26 @@ pub enum JointKind {
     Fixed,
 }
 
+/// The limits of a joint coordinate; an absent bound is infinite (see the runtime's
+/// `JointLimits`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    pub lower: f64,
+    pub upper: f64,
+    pub effort: f64,
+    pub velocity: f64,
+}
+
+impl Limits {
+    /// No limit at all.
+    pub const UNBOUNDED: Limits = Limits {
+        lower: f64::NEG_INFINITY,
+        upper: f64::INFINITY,
+        effort: f64::INFINITY,
+        velocity: f64::INFINITY,
+    };
+}
+
 /// A rigid body.
 #[derive(Clone, Debug)]
 pub struct Link {
@@ -157,6 +177,8 @@ pub struct Model {
     pub params: Vec<String>,
     /// Names of the joint coordinates, in `q` order.
     pub coords: Vec<String>,
+    /// The limits of each coordinate, in `q` order.
+    pub limits: Vec<Limits>,
     pub links: Vec<Link>,
     /// Joints in an order where every parent link is placed before its child.
     pub joints: Vec<Joint>,

@@ -30,6 +30,7 @@ pub use nalgebra;
 
 mod evaluation;
 mod frame;
+mod limits;
 pub mod math;
 mod notation;
 mod robot;
@@ -38,6 +39,7 @@ mod wrench;
 
 pub use evaluation::{Evaluation, OperationCount};
 pub use frame::FrameId;
+pub use limits::JointLimits;
 pub use math::Real;
 pub use notation::Notation;
 pub use robot::ConstrainedStatics;

@@ -1,6 +1,6 @@
 //! The trait every derived robot implements.
 
-use crate::{Evaluation, FrameId, Real, Wrench};
+use crate::{Evaluation, FrameId, JointLimits, Real, Wrench};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 /// The closed-form statics of a robot with `N` joint coordinates, `K` holonomic constraints and
@@ -26,6 +26,9 @@ pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize, T: 
     const CONSTRAINTS: usize = K;
     /// Joint coordinate names, in the order of `q`.
     const JOINT_NAMES: [&'static str; N];
+    /// The limits of each joint coordinate, in the order of `q` (see [`JointLimits`] for
+    /// absent values).
+    const JOINT_LIMITS: [JointLimits; N];
     /// Frame names (links first, then declared frames), in `FrameId::index` order.
     const FRAME_NAMES: &'static [&'static str];
     /// Constraint row names, in the order of `φ` and `λ`.

@@ -41,6 +41,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
         joints,
         root,
         coords,
+        limits,
     } = tree;
     let frames = frames(cx, raw, &links, &mut names);
     let gravity = match &raw.gravity {
@@ -61,6 +62,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
     Some(Model {
         params: raw.params.iter().map(|p| p.name.to_string()).collect(),
         coords,
+        limits,
         links,
         joints,
         root,

@@ -3,7 +3,8 @@
 
 use super::resolve::{constant_axis, declare, expr, vec_expr, Names, Scope};
 use crate::ctxt::{suggestion, Ctxt};
-use crate::model::{Expr, Joint, JointKind, Link, Motion};
+use crate::model::{Expr, Joint, JointKind, Limits, Link, Motion};
+use crate::parse::expr::RawExpr;
 use crate::parse::{keys, RawJoint, RawRobot};
 use proc_macro2::Span;
 use std::collections::BTreeMap;
@@ -17,6 +18,8 @@ pub struct Tree {
     pub root: usize,
     /// Joint coordinate names, in `q` order.
     pub coords: Vec<String>,
+    /// The limits of each coordinate, in `q` order.
+    pub limits: Vec<Limits>,
 }
 
 /// Checks the attribute-described tree; registers link and joint names in `names`.
@@ -47,6 +50,7 @@ pub fn attribute_tree(
         v.sort();
         v.into_iter().map(|(_, k)| k).collect()
     };
+    let limits = coordinate_limits(cx, raw, names, &kinds, coords.len());
     let mut ends = JointEnds::new(raw);
     // Whether a link name was declared twice or a joint's link is missing or unknown: the tree
     // checks below would then report consequences of that error, not mistakes of their own.
@@ -63,6 +67,7 @@ pub fn attribute_tree(
             joints: Vec::new(),
             root,
             coords,
+            limits,
         });
     }
     Some(Tree {
@@ -70,7 +75,78 @@ pub fn attribute_tree(
         joints: parent_first(&joints, root),
         root,
         coords,
+        limits,
     })
+}
+
+/// The `limits`, `effort` and `velocity` of each coordinate (numbers: `JOINT_LIMITS` is a
+/// constant); unbounded where absent.
+fn coordinate_limits(
+    cx: &mut Ctxt,
+    raw: &RawRobot,
+    names: &Names,
+    kinds: &[Option<JointKind>],
+    count: usize,
+) -> Vec<Limits> {
+    let mut out = vec![Limits::UNBOUNDED; count];
+    for (j, kind) in raw.joints.iter().zip(kinds) {
+        let first = j
+            .limits
+            .as_ref()
+            .map(|r| r.span)
+            .or(j.effort.as_ref().map(RawExpr::span))
+            .or(j.velocity.as_ref().map(RawExpr::span));
+        if *kind == Some(JointKind::Fixed) {
+            if let Some(at) = first {
+                cx.error(at, format!("joint `{}` is fixed and has no limits: remove `limits`, `effort` and `velocity`", j.name));
+            }
+            continue;
+        }
+        let Some(&c) = names.coords.get(&j.name.to_string()) else {
+            continue;
+        };
+        let number = |cx: &mut Ctxt, e: &RawExpr, what: &str| {
+            let v = expr(cx, e, names, Scope::Parameters)?;
+            let v = v.as_constant();
+            if v.is_none() {
+                cx.error_between(e.span(), e.end_span(), format!("the {what} of joint `{}` must be a number (`JOINT_LIMITS` is a constant), e.g. `limits = [-2.9, 2.9], effort = 87.0`", j.name));
+            }
+            v
+        };
+        let mut l = Limits::UNBOUNDED;
+        if let Some(r) = &j.limits {
+            let lower = number(cx, &r.lower, "lower limit");
+            let upper = number(cx, &r.upper, "upper limit");
+            if let (Some(lower), Some(upper)) = (lower, upper) {
+                if lower > upper {
+                    cx.error(r.span, format!("the lower limit of joint `{}` is above its upper limit: write `limits = [{upper:?}, {lower:?}]`", j.name));
+                }
+                (l.lower, l.upper) = (lower, upper);
+            }
+        }
+        for (what, e, slot) in [
+            ("effort", &j.effort, &mut l.effort),
+            ("velocity", &j.velocity, &mut l.velocity),
+        ] {
+            let Some(e) = e else { continue };
+            let Some(v) = number(cx, e, what) else {
+                continue;
+            };
+            if v < 0.0 {
+                cx.error_between(
+                    e.span(),
+                    e.end_span(),
+                    format!(
+                        "the {what} limit of joint `{}` is negative ({v}): it bounds a magnitude",
+                        j.name
+                    ),
+                );
+            }
+            *slot = v;
+        }
+        out[c] = l;
+    }
+    out
 }
 
 /// Each joint's kind (`None` when wrong, reported); joint names are registered as

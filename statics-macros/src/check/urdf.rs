@@ -20,7 +20,7 @@ use super::merge;
 use super::resolve::{expr, Names, Scope};
 use super::tree::Tree;
 use crate::ctxt::{suggestion, Ctxt};
-use crate::model::{Constraint, ConstraintKind, Expr, Joint, JointKind, Link, Motion};
+use crate::model::{Constraint, ConstraintKind, Expr, Joint, JointKind, Limits, Link, Motion};
 use crate::parse::urdf::MimicMode;
 use crate::parse::RawRobot;
 use crate::urdf::desc::{self, Description, Diag, JointType};
@@ -366,6 +366,7 @@ fn finish(
         .collect();
     merge::merge_fixed(&mut links, &joints, b.root);
     rows.extend(mimic_rows(desc, &b));
+    let limits = coordinate_limits(cx, raw, desc, &b, lit_span);
     if cx.has_errors() {
         return None;
     }
@@ -374,7 +375,56 @@ fn finish(
         joints,
         root: b.root,
         coords: b.coords.into_iter().map(|(n, _)| n).collect(),
+        limits,
     })
+}
+
+/// Each coordinate's `<limit>`: the range of a `continuous` joint is unbounded, an absent
+/// `effort` or `velocity` is infinite, and inside `<limit>` an absent `lower` or `upper` is 0
+/// (as urdfdom reads it); no `<limit>` at all is unbounded.
+fn coordinate_limits(
+    cx: &mut Ctxt,
+    raw: &RawRobot,
+    desc: &Description,
+    b: &Built,
+    lit_span: Span,
+) -> Vec<Limits> {
+    let file = raw
+        .urdf
+        .path
+        .as_ref()
+        .map(syn::LitStr::value)
+        .unwrap_or_default();
+    let mut out = Vec::with_capacity(b.coords.len());
+    for (name, ji) in &b.coords {
+        let j = &desc.joints[*ji];
+        let Some(l) = &j.limit else {
+            out.push(Limits::UNBOUNDED);
+            continue;
+        };
+        let range = if j.kind == JointType::Continuous {
+            (f64::NEG_INFINITY, f64::INFINITY)
+        } else {
+            (l.lower.unwrap_or(0.0), l.upper.unwrap_or(0.0))
+        };
+        let limits = Limits {
+            lower: range.0,
+            upper: range.1,
+            effort: l.effort.unwrap_or(f64::INFINITY),
+            velocity: l.velocity.unwrap_or(f64::INFINITY),
+        };
+        let at = format!("{file}:{}:{}", l.pos.row, l.pos.col);
+        if limits.lower > limits.upper {
+            cx.error(lit_span, format!("{at}: joint `{name}`: the lower limit {} is above the upper limit {}: swap them", limits.lower, limits.upper));
+        }
+        for (what, v) in [("effort", limits.effort), ("velocity", limits.velocity)] {
+            if v < 0.0 {
+                cx.error(lit_span, format!("{at}: joint `{name}`: the {what} limit is negative ({v}): it bounds a magnitude"));
+            }
+        }
+        out.push(limits);
+    }
+    out
 }
 
 /// Link names as frames, coordinates and fixed joints; a coordinate may not have a

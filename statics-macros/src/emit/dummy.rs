@@ -58,6 +58,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 pub const DOF: usize = 0;
                 pub const CONSTRAINTS: usize = 0;
                 pub const JOINT_NAMES: &'static [&'static str] = &[];
+                pub const JOINT_LIMITS: &'static [#p::JointLimits] = &[];
                 pub const FRAME_NAMES: &'static [&'static str] = &[];
                 pub const CONSTRAINT_NAMES: &'static [&'static str] = &[];
                 pub const UNILATERAL: &'static [bool] = &[];
@@ -72,6 +73,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
 
             impl #trait_impl_generics #p::ConstrainedStatics<__N, __K, __W, __T> for #name #ty_generics #where_clause {
                 const JOINT_NAMES: [&'static str; __N] = [""; __N];
+                const JOINT_LIMITS: [#p::JointLimits; __N] = [#p::JointLimits::UNBOUNDED; __N];
                 const FRAME_NAMES: &'static [&'static str] = &[];
                 const CONSTRAINT_NAMES: [&'static str; __K] = [""; __K];
                 const UNILATERAL: [bool; __K] = [false; __K];

@@ -8,7 +8,7 @@ use super::counts::OpCount;
 use super::formulas::{document, Notation};
 use super::locals::Locals;
 use super::methods::{forward, inherent, Types, METHODS};
-use crate::model::Model;
+use crate::model::{Limits, Model};
 use crate::statics::Symbolic;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
@@ -106,6 +106,7 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         #[automatically_derived]
         impl<#t: __cs::Real> __cs::ConstrainedStatics<#nl, #kl, #wl, #t> for #self_ty {
             const JOINT_NAMES: [&'static str; #nl] = #path::JOINT_NAMES;
+            const JOINT_LIMITS: [__cs::JointLimits; #nl] = #path::JOINT_LIMITS;
             const FRAME_NAMES: &'static [&'static str] = &#path::FRAME_NAMES;
             const CONSTRAINT_NAMES: [&'static str; #kl] = #path::CONSTRAINT_NAMES;
             const UNILATERAL: [bool; #kl] = #path::UNILATERAL;
@@ -129,6 +130,7 @@ fn constants(code: &Codegen, (formulas_text, formulas_latex): (&str, &str)) -> T
     let frame_names = model.frame_names();
     let fl = usize_lit(frame_names.len());
     let joint_names = &model.coords;
+    let joint_limits = model.limits.iter().map(limits);
     let constraint_names: Vec<&String> = model.constraints.iter().map(|c| &c.name).collect();
     let unilateral: Vec<bool> = model.constraints.iter().map(|c| c.unilateral).collect();
     let wrench_frames: Vec<&String> = model.wrenches.iter().map(|&f| &frame_names[f]).collect();
@@ -148,6 +150,9 @@ fn constants(code: &Codegen, (formulas_text, formulas_latex): (&str, &str)) -> T
         pub const CONSTRAINTS: usize = #kl;
         /// Joint coordinate names, in the order of `q`.
         pub const JOINT_NAMES: [&'static str; #nl] = [#(#joint_names),*];
+        /// The limits of each joint coordinate, in the order of `q` (infinite where none is
+        /// given).
+        pub const JOINT_LIMITS: [__cs::JointLimits; #nl] = [#(#joint_limits),*];
         /// Frame names: links, then declared frames.
         pub const FRAME_NAMES: [&'static str; #fl] = [#(#frame_names),*];
         /// Constraint row names, in the order of `φ` and `λ`.
@@ -185,4 +190,28 @@ fn constants(code: &Codegen, (formulas_text, formulas_latex): (&str, &str)) -> T
             }
         }
     }
+}
+
+/// `JointLimits::new(lower, upper, effort, velocity)`, or `JointLimits::UNBOUNDED`.
+fn limits(l: &Limits) -> TokenStream {
+    if *l == Limits::UNBOUNDED {
+        return quote!(__cs::JointLimits::UNBOUNDED);
+    }
+    let [a, b, c, d] = [l.lower, l.upper, l.effort, l.velocity].map(|v| {
+        if v.is_infinite() {
+            if v > 0.0 {
+                quote!(::core::primitive::f64::INFINITY)
+            } else {
+                quote!(::core::primitive::f64::NEG_INFINITY)
+            }
+        } else {
+            let lit = Literal::f64_unsuffixed(v.abs());
+            if v < 0.0 {
+                quote!(-#lit)
+            } else {
+                quote!(#lit)
+            }
+        }
+    });
+    quote!(__cs::JointLimits::new(#a, #b, #c, #d))
 }

@@ -42,7 +42,9 @@ pub const URDF_ITEMS: [&str; 3] = ["urdf", "urdf_mass", "urdf_mimic"];
 pub const LINK: [&str; 2] = ["mass", "com"];
 
 /// Settings of `joint(NAME, KIND, ...)`.
-pub const JOINT: [&str; 5] = ["parent", "child", "axis", "xyz", "rpy"];
+pub const JOINT: [&str; 8] = [
+    "parent", "child", "axis", "xyz", "rpy", "limits", "effort", "velocity",
+];
 
 /// The joint kinds of the attribute grammar.
 pub const JOINT_KINDS: [&str; 3] = ["revolute", "prismatic", "fixed"];

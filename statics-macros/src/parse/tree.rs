@@ -36,7 +36,17 @@ pub struct RawLink {
     pub com: Option<Vec3>,
 }
 
-/// `joint(NAME, KIND, parent = A, child = B, axis = .., xyz = [..], rpy = [..])`.
+/// `limits = [lower, upper]`.
+#[derive(Clone, Debug)]
+pub struct RawRange {
+    pub lower: RawExpr,
+    pub upper: RawExpr,
+    /// The brackets.
+    pub span: Span,
+}
+
+/// `joint(NAME, KIND, parent = A, child = B, axis = .., xyz = [..], rpy = [..],
+/// limits = [lo, hi], effort = e, velocity = v)`.
 #[derive(Clone, Debug)]
 pub struct RawJoint {
     pub name: Ident,
@@ -46,6 +56,9 @@ pub struct RawJoint {
     pub axis: Option<AxisSpec>,
     pub xyz: Option<Vec3>,
     pub rpy: Option<Vec3>,
+    pub limits: Option<RawRange>,
+    pub effort: Option<RawExpr>,
+    pub velocity: Option<RawExpr>,
 }
 
 /// `frame(NAME, link = L, xyz = [..], rpy = [..])`.
@@ -106,6 +119,8 @@ pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawJoint> {
     let (mut parent, mut child, mut axis_slot) =
         (Slot::default(), Slot::default(), Slot::default());
     let (mut xyz, mut rpy) = (Slot::default(), Slot::default());
+    let (mut limits, mut effort, mut velocity) =
+        (Slot::default(), Slot::default(), Slot::default());
     for a in rest {
         let Some(a) = known_key(cx, "joint", a, &keys::JOINT) else {
             continue;
@@ -130,6 +145,19 @@ pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawJoint> {
                 let slot = if k == "xyz" { &mut xyz } else { &mut rpy };
                 slot.set(cx, &k, e);
             }
+            Arg::KeyValue(k, v) if k == "limits" => {
+                let r = range(cx, &v);
+                limits.set(cx, &k, r);
+            }
+            Arg::KeyValue(k, v) if k == "effort" || k == "velocity" => {
+                let e = expr::parse(cx, &v);
+                let slot = if k == "effort" {
+                    &mut effort
+                } else {
+                    &mut velocity
+                };
+                slot.set(cx, &k, e);
+            }
             Arg::KeyValue(k, _) | Arg::Flag(k) => unknown_key(cx, "joint", &k, &keys::JOINT),
             Arg::Positional(e) => {
                 cx.error_spanned(&e, format!("unexpected value; a joint reads `{example}`"))
@@ -144,7 +172,32 @@ pub fn joint(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawJoint> {
         axis: axis_slot.get(),
         xyz: xyz.get(),
         rpy: rpy.get(),
+        limits: limits.get(),
+        effort: effort.get(),
+        velocity: velocity.get(),
     })
+}
+
+/// `[lower, upper]`.
+fn range(cx: &mut Ctxt, v: &Expr) -> Option<RawRange> {
+    match v {
+        Expr::Array(arr) if arr.elems.len() == 2 => {
+            let lower = expr::parse(cx, &arr.elems[0]);
+            let upper = expr::parse(cx, &arr.elems[1]);
+            Some(RawRange {
+                lower: lower?,
+                upper: upper?,
+                span: arr.span(),
+            })
+        }
+        _ => {
+            cx.error_spanned(
+                v,
+                "expected the lower and upper limit in brackets: `limits = [-2.9, 2.9]`",
+            );
+            None
+        }
+    }
 }
 
 pub fn frame(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawFrame> {

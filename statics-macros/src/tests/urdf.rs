@@ -445,7 +445,8 @@ fn elements_of_real_files_are_ignored_and_numbers_read_as_written() {
   <link name="upper"><inertial><origin xyz="0.1 0 0.25"/><mass value="1.5"/></inertial></link>
   <link name="fore"><inertial><origin xyz="0.2 0 0"/><mass value="0"/></inertial></link>
   <joint name="fix" type="fixed"><parent link="world"/><child link="base"/><origin xyz="0 0 0.5"/></joint>
-  <joint name="q1" type="revolute"><parent link="base"/><child link="upper"/><axis xyz="0 0 1"/></joint>
+  <joint name="q1" type="revolute"><parent link="base"/><child link="upper"/><axis xyz="0 0 1"/>
+    <limit lower="-2.9" upper="2.9" effort="87" velocity="2.175"/></joint>
   <joint name="q2" type="prismatic"><parent link="upper"/><child link="fore"/><origin xyz="0.3 0 0"/><axis xyz="0.6 0 0.8"/></joint>
 </robot>
 "#;
@@ -517,4 +518,68 @@ fn corpus_expansion_times() {
         let name = path.file_name().unwrap_or_default().to_string_lossy();
         println!("{name}: {:.1?}", times[2]);
     }
+}
+
+/// `<limit>`: as written; a continuous joint's range and absent effort or velocity unbounded,
+/// an absent `lower`/`upper` inside `<limit>` 0 (urdfdom); no `<limit>`: unbounded.
+#[test]
+fn joint_limits_are_read() {
+    use crate::model::Limits;
+    let text = arm(r#"  <link name="fore"/><link name="tip"/>
+  <joint name="q1" type="revolute"><parent link="base"/><child link="upper"/>
+    <limit lower="-1.5" upper="2.5e0" effort="87" velocity="2.175"/></joint>
+  <joint name="q2" type="continuous"><parent link="upper"/><child link="fore"/>
+    <limit effort="12" velocity="3" lower="-1" upper="1"/></joint>
+  <joint name="q3" type="prismatic"><parent link="fore"/><child link="tip"/><limit upper="0.04"/></joint>
+"#);
+    let path = temp_file(text.as_bytes());
+    let model = model_of(&input(&path, "", ""), None);
+    let inf = f64::INFINITY;
+    assert_eq!(
+        model.limits,
+        [
+            Limits {
+                lower: -1.5,
+                upper: 2.5,
+                effort: 87.0,
+                velocity: 2.175
+            },
+            Limits {
+                lower: -inf,
+                upper: inf,
+                effort: 12.0,
+                velocity: 3.0
+            },
+            Limits {
+                lower: 0.0,
+                upper: 0.04,
+                effort: inf,
+                velocity: inf
+            },
+        ]
+    );
+    assert_eq!(
+        model_of(&input(&temp_file(arm(Q1).as_bytes()), "", ""), None).limits,
+        [Limits::UNBOUNDED]
+    );
+    let bad = |limit: &str| {
+        errors_for(&arm(&Q1.replace(
+            "<axis xyz=\"0 0 1\"/>",
+            &format!("<axis xyz=\"0 0 1\"/>{limit}"),
+        )))
+    };
+    let e = bad("<limit lower=\"1\" upper=\"-1\"/>");
+    assert_error(
+        &e,
+        "6:66",
+        &["joint `q1`: the lower limit 1 is above the upper limit -1"],
+    );
+    let e = bad("<limit effort=\"-5\"/>");
+    assert_error(
+        &e,
+        "6:66",
+        &["joint `q1`: the effort limit is negative (-5)"],
+    );
+    let e = bad("<limit lower=\"x\"/>");
+    assert_error(&e, "6:80", &["`x` is not a finite number"]);
 }

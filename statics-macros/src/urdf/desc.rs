@@ -51,6 +51,16 @@ pub struct Mimic {
     pub offset: f64,
 }
 
+/// `<limit lower upper effort velocity>`, each attribute as written (absent: `None`).
+#[derive(Clone, Debug)]
+pub struct Limit {
+    pub pos: Pos,
+    pub lower: Option<f64>,
+    pub upper: Option<f64>,
+    pub effort: Option<f64>,
+    pub velocity: Option<f64>,
+}
+
 /// `<joint>`.
 #[derive(Clone, Debug)]
 pub struct Joint {
@@ -64,6 +74,7 @@ pub struct Joint {
     /// Unit axis (`1 0 0` when `<axis>` is absent; unused for fixed joints).
     pub axis: [f64; 3],
     pub mimic: Option<Mimic>,
+    pub limit: Option<Limit>,
 }
 
 /// The links and joints of a URDF file, in document order.

@@ -417,6 +417,10 @@ impl Reader<'_, '_> {
             None => Some(None),
             Some(m) => self.mimic(m, kind),
         };
+        let limit = match child(node, "limit") {
+            None => Some(None),
+            Some(l) => self.limit(l).map(Some),
+        };
         let (xyz, rpy) = origin?;
         Some(Joint {
             name,
@@ -428,6 +432,22 @@ impl Reader<'_, '_> {
             rpy,
             axis: axis?,
             mimic: mimic?,
+            limit: limit?,
+        })
+    }
+
+    /// `<limit>`: its numbers as written.
+    fn limit(&mut self, node: Node) -> Option<Limit> {
+        let lower = self.number(node, "lower");
+        let upper = self.number(node, "upper");
+        let effort = self.number(node, "effort");
+        let velocity = self.number(node, "velocity");
+        Some(Limit {
+            pos: self.node_pos(node),
+            lower: lower?,
+            upper: upper?,
+            effort: effort?,
+            velocity: velocity?,
         })
     }
 

@@ -2,7 +2,7 @@
 
 use super::chain;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
-use statics_runtime::{ConstrainedStatics, FrameId, Wrench};
+use statics_runtime::{ConstrainedStatics, FrameId, JointLimits, Wrench};
 
 /// Standard gravity used by every test robot.
 pub const G: f64 = 9.81;
@@ -20,6 +20,7 @@ pub struct RailPendulum {
 
 impl ConstrainedStatics<1, 1, 0> for RailPendulum {
     const JOINT_NAMES: [&'static str; 1] = ["q"];
+    const JOINT_LIMITS: [JointLimits; 1] = [JointLimits::UNBOUNDED; 1];
     const FRAME_NAMES: &'static [&'static str] = &["link", "tip"];
     const CONSTRAINT_NAMES: [&'static str; 1] = ["rail"];
     const UNILATERAL: [bool; 1] = [false];
@@ -139,6 +140,7 @@ impl<const K: usize> Arm2R<K> {
 
 impl<const K: usize> ConstrainedStatics<2, K, 1> for Arm2R<K> {
     const JOINT_NAMES: [&'static str; 2] = ["shoulder", "elbow"];
+    const JOINT_LIMITS: [JointLimits; 2] = [JointLimits::UNBOUNDED; 2];
     const FRAME_NAMES: &'static [&'static str] = &["link1", "link2", "ee"];
     const CONSTRAINT_NAMES: [&'static str; K] = ["plane"; K];
     const UNILATERAL: [bool; K] = [true; K];
@@ -262,6 +264,7 @@ impl FourBar {
 
 impl ConstrainedStatics<3, 2, 1> for FourBar {
     const JOINT_NAMES: [&'static str; 3] = ["crank", "coupler", "rocker"];
+    const JOINT_LIMITS: [JointLimits; 3] = [JointLimits::UNBOUNDED; 3];
     const FRAME_NAMES: &'static [&'static str] = &["crank", "coupler", "rocker", "mid", "tip"];
     const CONSTRAINT_NAMES: [&'static str; 2] = ["close_x", "close_y"];
     const UNILATERAL: [bool; 2] = [false, false];

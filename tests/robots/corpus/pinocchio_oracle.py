@@ -10,7 +10,9 @@ For every URDF file of this folder, read byte-for-byte as shipped, Pinocchio bui
 fixed-base model (`buildModelFromUrdf`) and, at CONFIGS random configurations within the
 file's limits (continuous joints in [-pi, pi]), this script records:
 
-* the coordinates: the moving joints that do not mimic another, with their values;
+* the coordinates: the moving joints that do not mimic another, with their values, and their
+  limits as Pinocchio reads them (lower, upper, effort, velocity; no range for continuous
+  joints, which Pinocchio stores as a unit complex number);
 * V(q) - V(q_0): Pinocchio leaves bodies welded to the world out of its potential energy,
   so only differences are comparable;
 * g(q) = computeGeneralizedGravity, and for every link (a BODY frame) its world position,
@@ -132,7 +134,20 @@ def robot(path):
                 "frames": frames,
             }
         )
-    return {"coordinates": coords, "configs": configs}
+    limits = []
+    for c in coords:
+        jid = model.getJointId(c)
+        iq, iv = model.joints[jid].idx_q, model.joints[jid].idx_v
+        rotary = model.joints[jid].nq == 2  # continuous: (cos, sin), no range
+        limits.append(
+            [
+                None if rotary else num(model.lowerPositionLimit[iq]),
+                None if rotary else num(model.upperPositionLimit[iq]),
+                num(model.effortLimit[iv]),
+                num(model.velocityLimit[iv]),
+            ]
+        )
+    return {"coordinates": coords, "limits": limits, "configs": configs}
 
 
 def main():

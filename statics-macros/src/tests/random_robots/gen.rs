@@ -3,7 +3,7 @@
 //! (extra frames become massless links on fixed joints there).
 
 use crate::model::{
-    Constraint, ConstraintKind, Expr, Frame, Joint, JointKind, Link, Model, Motion,
+    Constraint, ConstraintKind, Expr, Frame, Joint, JointKind, Limits, Link, Model, Motion,
 };
 use statics_reference::{JointType, RefJoint, RefRobot, SplitMix64};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -285,6 +285,7 @@ pub fn robot(rng: &mut SplitMix64, max_joints: usize) -> Robot {
     let model = Model {
         params: (0..params.len()).map(|k| format!("p{k}")).collect(),
         coords: order.iter().map(|&j| format!("j{j}")).collect(),
+        limits: vec![Limits::UNBOUNDED; order.len()],
         links,
         joints,
         root: 0,
