@@ -1,7 +1,8 @@
 //! Gravity compensation of a Franka Emika Panda read from its URDF at compile time: the joint
 //! torques that hold the arm still in its "ready" pose, with the hand, and with a payload in it.
 //!
-//! Run with `cargo run --example panda_gravity`.
+//! Run with `cargo run --example panda_gravity`; `cargo run --example panda_gravity -- --report`
+//! first prints what the derive made of the file (`MODEL_REPORT`).
 
 use constrained_statics::nalgebra::SVector;
 use constrained_statics::ConstrainedStatics;
@@ -26,6 +27,9 @@ fn print_torques(label: &str, tau: &SVector<f64, 8>) {
 }
 
 fn main() {
+    if std::env::args().any(|a| a == "--report") {
+        println!("{}", Panda::MODEL_REPORT);
+    }
     // The "ready" pose, fingers 2 cm open.
     let ready = [
         0.0,

@@ -128,6 +128,45 @@
 //! - A malformed file is a compile error on the path literal naming `file:line:col` and the
 //!   fix. Files over 16 MiB and files with a DTD (hence entity declarations) are rejected.
 //!
+//! ## What did it do with my file?
+//!
+//! Every derived robot has `MODEL_REPORT`, a text saying what the derive made of its
+//! description: the coordinates in `q` order with their joint types, axes (in the joint
+//! frame) and limits, the fixed joints, the masses merged across them, the mimic joints and
+//! what became of each, the constraint rows, and for a robot file every element it read past,
+//! with counts. `cargo run --example panda_gravity -- --report` prints the Panda's:
+//!
+//! ```text
+//! Panda, from URDF file `tests/robots/panda.urdf`: 8 coordinates, 13 frames, 0 constraint rows, 0 wrench sites
+//!
+//! coordinates, in the order of q:
+//!    0 panda_joint1         revolute   axis [0, 0, 1]           limits [-2.8973, 2.8973], effort 87, velocity 2.175
+//!    …
+//!    7 panda_finger_joint1  prismatic  axis [0, 1, 0]           limits [0, 0.04], effort 100, velocity 0.2
+//!
+//! fixed joints (3): panda_joint8, panda_hand_joint, panda_hand_tcp_joint
+//!
+//! masses merged across fixed joints:
+//!   panda_link7 carries 0.735522 kg, its own and that of panda_link8, panda_hand_tcp
+//!
+//! mimic joints:
+//!   panda_finger_joint2 = 1 · panda_finger_joint1 + 0: substituted (no coordinate)
+//!
+//! read past (not used for statics):
+//!   11 × <inertia> in <inertial>
+//! ```
+//!
+//! ```
+//! use constrained_statics::ConstrainedStatics;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(urdf = "tests/robots/corpus/ur5_robot.urdf")]
+//! struct Ur5;
+//!
+//! assert!(Ur5::MODEL_REPORT.contains("6 coordinates"));
+//! assert!(Ur5::MODEL_REPORT.contains("× <transmission> in <robot>"));
+//! ```
+//!
 //! ## Build settings
 //!
 //! The derive does its algebra while your crate compiles. Build it optimised, even in debug

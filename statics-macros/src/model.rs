@@ -120,9 +120,7 @@ pub struct Motion {
 /// A joint between a parent and a child link.
 #[derive(Clone, Debug)]
 pub struct Joint {
-    /// As declared; the pipeline refers to joints by index and to coordinates by name, so only
-    /// tests read it.
-    #[cfg_attr(not(test), allow(dead_code))]
+    /// As declared (the pipeline refers to joints by index; `MODEL_REPORT` names them).
     pub name: String,
     pub kind: JointKind,
     pub parent: usize,
@@ -170,6 +168,22 @@ pub struct Constraint {
     pub kind: ConstraintKind,
 }
 
+/// What the derive made of the description, for `MODEL_REPORT`: the parts that the model
+/// itself does not keep, worded for a reader.
+#[derive(Clone, Debug, Default)]
+pub struct Report {
+    /// Where the robot comes from: `attributes`, or the file as the attribute writes it.
+    pub source: String,
+    /// The joint type of each coordinate, as its source names it.
+    pub kinds: Vec<&'static str>,
+    /// The rigid groups whose constant masses were merged into one body.
+    pub merged: Vec<String>,
+    /// The mimic joints and what became of each.
+    pub mimics: Vec<String>,
+    /// The elements read past, with how many there are.
+    pub ignored: Vec<(String, usize)>,
+}
+
 /// A validated robot.
 #[derive(Clone, Debug)]
 pub struct Model {
@@ -192,6 +206,8 @@ pub struct Model {
     /// Frame index of each wrench site.
     pub wrenches: Vec<usize>,
     pub constraints: Vec<Constraint>,
+    /// What `MODEL_REPORT` says besides the model itself.
+    pub report: Report,
 }
 
 impl Model {

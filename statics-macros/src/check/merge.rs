@@ -59,9 +59,19 @@ fn constants(v: &[Expr; 3]) -> Option<[f64; 3]> {
     ])
 }
 
+/// A rigid group whose masses were merged.
+pub struct Merged {
+    /// The link that carries the merged mass.
+    pub carrier: usize,
+    /// Every link whose mass went into it (the carrier first).
+    pub members: Vec<usize>,
+    pub mass: f64,
+}
+
 /// Merges constant masses within rigid groups. `joints` are in parent-first order, with
 /// constant origins (as read from URDF).
-pub fn merge_fixed(links: &mut [Link], joints: &[Joint], root: usize) {
+pub fn merge_fixed(links: &mut [Link], joints: &[Joint], root: usize) -> Vec<Merged> {
+    let mut merged = Vec::new();
     let n = links.len();
     // Top link of each link's group, and the link's pose in the top link's frame.
     let mut top: Vec<usize> = (0..n).collect();
@@ -117,5 +127,11 @@ pub fn merge_fixed(links: &mut [Link], joints: &[Joint], root: usize) {
             links[carrier].mass = Expr::Num(total);
             links[carrier].com = Expr::vec3(in_top[carrier].apply_inverse(com_top));
         }
+        merged.push(Merged {
+            carrier,
+            members,
+            mass: total,
+        });
     }
+    merged
 }

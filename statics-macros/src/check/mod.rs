@@ -42,6 +42,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
         root,
         coords,
         limits,
+        report,
     } = tree;
     let frames = frames(cx, raw, &links, &mut names);
     let gravity = match &raw.gravity {
@@ -70,6 +71,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
         gravity,
         wrenches,
         constraints,
+        report,
     })
 }
 

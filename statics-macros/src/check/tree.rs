@@ -3,7 +3,7 @@
 
 use super::resolve::{constant_axis, declare, expr, vec_expr, Names, Scope};
 use crate::ctxt::{suggestion, Ctxt};
-use crate::model::{Expr, Joint, JointKind, Limits, Link, Motion};
+use crate::model::{Expr, Joint, JointKind, Limits, Link, Motion, Report};
 use crate::parse::expr::RawExpr;
 use crate::parse::{keys, RawJoint, RawRobot};
 use proc_macro2::Span;
@@ -20,6 +20,8 @@ pub struct Tree {
     pub coords: Vec<String>,
     /// The limits of each coordinate, in `q` order.
     pub limits: Vec<Limits>,
+    /// What `MODEL_REPORT` says of the tree.
+    pub report: Report,
 }
 
 /// Checks the attribute-described tree; registers link and joint names in `names`.
@@ -51,6 +53,20 @@ pub fn attribute_tree(
         v.into_iter().map(|(_, k)| k).collect()
     };
     let limits = coordinate_limits(cx, raw, names, &kinds, coords.len());
+    let report = Report {
+        source: "attributes".to_string(),
+        kinds: coords
+            .iter()
+            .map(|c| {
+                let kind = raw.joints.iter().zip(&kinds).find(|(j, _)| j.name == c);
+                match kind.and_then(|(_, k)| *k) {
+                    Some(JointKind::Prismatic) => "prismatic",
+                    _ => "revolute",
+                }
+            })
+            .collect(),
+        ..Report::default()
+    };
     let mut ends = JointEnds::new(raw);
     // Whether a link name was declared twice or a joint's link is missing or unknown: the tree
     // checks below would then report consequences of that error, not mistakes of their own.
@@ -68,6 +84,7 @@ pub fn attribute_tree(
             root,
             coords,
             limits,
+            report,
         });
     }
     Some(Tree {
@@ -76,6 +93,7 @@ pub fn attribute_tree(
         root,
         coords,
         limits,
+        report,
     })
 }
 

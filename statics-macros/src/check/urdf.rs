@@ -20,7 +20,9 @@ use super::merge;
 use super::resolve::{expr, Names, Scope};
 use super::tree::Tree;
 use crate::ctxt::{suggestion, Ctxt};
-use crate::model::{Constraint, ConstraintKind, Expr, Joint, JointKind, Limits, Link, Motion};
+use crate::model::{
+    Constraint, ConstraintKind, Expr, Joint, JointKind, Limits, Link, Motion, Report,
+};
 use crate::parse::urdf::MimicMode;
 use crate::parse::RawRobot;
 use crate::urdf::desc::{self, Description, Diag, JointType};
@@ -364,9 +366,10 @@ fn finish(
             }
         })
         .collect();
-    merge::merge_fixed(&mut links, &joints, b.root);
+    let merged = merge::merge_fixed(&mut links, &joints, b.root);
     rows.extend(mimic_rows(desc, &b));
     let limits = coordinate_limits(cx, raw, desc, &b, lit_span);
+    let report = report(raw, desc, &b, &merged);
     if cx.has_errors() {
         return None;
     }
@@ -376,7 +379,68 @@ fn finish(
         root: b.root,
         coords: b.coords.into_iter().map(|(n, _)| n).collect(),
         limits,
+        report,
     })
+}
+
+/// What `MODEL_REPORT` says of the file: the joint type of each coordinate, the merged rigid
+/// groups, the mimic joints, and what was read past.
+fn report(raw: &RawRobot, desc: &Description, b: &Built, merged: &[merge::Merged]) -> Report {
+    let kinds = b
+        .coords
+        .iter()
+        .map(|(_, ji)| match desc.joints[*ji].kind {
+            JointType::Continuous => "continuous",
+            JointType::Prismatic => "prismatic",
+            _ => "revolute",
+        })
+        .collect();
+    let link = |l: usize| desc.links[l].name.as_str();
+    let merged = merged
+        .iter()
+        .map(|m| {
+            let others: Vec<&str> = m.members[1..].iter().map(|&l| link(l)).collect();
+            format!(
+                "{} carries {} kg, its own and that of {}",
+                link(m.carrier),
+                m.mass,
+                others.join(", ")
+            )
+        })
+        .collect();
+    let coord_name = |c: usize| b.coords[c].0.as_str();
+    let mut mimics = Vec::new();
+    for &ji in &b.order {
+        let j = &desc.joints[ji];
+        let Some(m) = &j.mimic else { continue };
+        let line = match (&b.motion[ji], b.coords.iter().any(|(_, c)| *c == ji)) {
+            (_, true) => format!(
+                "{} = {} · {} + {}: a coordinate of its own, tied by the row `{}_mimic`",
+                j.name, m.multiplier, m.joint, m.offset, j.name
+            ),
+            (Some(mo), false) => format!(
+                "{} = {} · {} + {}: substituted (no coordinate)",
+                j.name,
+                mo.multiplier,
+                coord_name(mo.coord),
+                mo.offset
+            ),
+            (None, false) => format!("{}: mimics {}, not resolved", j.name, m.joint),
+        };
+        mimics.push(line);
+    }
+    Report {
+        source: raw
+            .urdf
+            .path
+            .as_ref()
+            .map(|p| format!("URDF file `{}`", p.value()))
+            .unwrap_or_default(),
+        kinds,
+        merged,
+        mimics,
+        ignored: desc.ignored.iter().map(|(k, &n)| (k.clone(), n)).collect(),
+    }
 }
 
 /// Each coordinate's `<limit>`: the range of a `continuous` joint is unbounded, an absent

@@ -65,6 +65,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 pub const WRENCH_FRAMES: &'static [&'static str] = &[];
                 pub const FORMULAS_TEXT: &'static str = "";
                 pub const FORMULAS_LATEX: &'static str = "";
+                pub const MODEL_REPORT: &'static str = "";
                 pub const OPERATION_COUNTS: &'static [(&'static str, #p::OperationCount)] = &[];
                 pub fn formulas(notation: #p::Notation) -> &'static str { #unreachable }
                 pub fn frame(name: &str) -> ::core::option::Option<#p::FrameId<Self>> { #unreachable }

@@ -6,7 +6,7 @@
 //! expressions into straight-line code with common subexpressions bound by `let` in
 //! topological order (`plan` chooses the bindings, `terms` the shape of sums and products,
 //! `constant` the numbers, `counts` the operation counts); `formulas` prints the same plan as
-//! text and LaTeX; `names` makes identifiers of user names; `dummy` writes the placeholder
+//! text and LaTeX; `report` writes `MODEL_REPORT`; `names` makes identifiers of user names; `dummy` writes the placeholder
 //! impls after an error.
 
 pub mod block;
@@ -21,5 +21,6 @@ mod locals;
 pub mod methods;
 pub mod names;
 pub mod plan;
+mod report;
 pub mod robot;
 pub mod terms;

@@ -87,7 +87,7 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         .zip(&bodies.methods)
         .map(|(m, body)| inherent(m, &types, &method_generics, body));
     let forwards = METHODS.iter().map(|m| forward(m, &types, &path));
-    let constants = constants(code, formulas);
+    let constants = constants(code, name, formulas);
     let frame_aliases = super::frames::aliases(&nl);
     let frame_methods = bodies.frame_methods;
     quote! {
@@ -119,7 +119,11 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
 }
 
 /// The inherent constants, `formulas` and `frame`.
-fn constants(code: &Codegen, (formulas_text, formulas_latex): (&str, &str)) -> TokenStream {
+fn constants(
+    code: &Codegen,
+    name: &Ident,
+    (formulas_text, formulas_latex): (&str, &str),
+) -> TokenStream {
     let model = code.model;
     let v = &code.sym.vars;
     let (nl, kl, wl) = (
@@ -143,6 +147,7 @@ fn constants(code: &Codegen, (formulas_text, formulas_latex): (&str, &str)) -> T
         quote!(__cs::count(#name, [#(#c),*]))
     });
     let op_len = usize_lit(code.ops.len());
+    let model_report = super::report::report(&name.to_string(), model);
     quote! {
         /// Number of joint coordinates.
         pub const DOF: usize = #nl;
@@ -167,6 +172,11 @@ fn constants(code: &Codegen, (formulas_text, formulas_latex): (&str, &str)) -> T
         pub const FORMULAS_TEXT: &'static str = #formulas_text;
         /// The same formulas as LaTeX (`aligned` environments).
         pub const FORMULAS_LATEX: &'static str = #formulas_latex;
+
+        /// What the derive made of the robot's description: the coordinates with their joint
+        /// types, axes and limits, the fixed joints, the masses merged across them, the mimic
+        /// joints, the constraint rows, and what was read past in a robot file.
+        pub const MODEL_REPORT: &'static str = #model_report;
 
         /// Arithmetic of each generated function, counted on the emitted code. Frame
         /// functions are counted per frame: `frame_jacobian(name)`, and `frame_pose(name)`

@@ -486,9 +486,78 @@ fn elements_of_real_files_are_ignored_and_numbers_read_as_written() {
 "#;
     let model = |text: &str| {
         let path = temp_file(text.as_bytes());
-        format!("{:?}", model_of(&input(&path, "", ""), None))
+        model_of(&input(&path, "", ""), None)
     };
-    assert_eq!(model(odd), model(plain));
+    let (mut odd, mut plain) = (model(odd), model(plain));
+    // What was read past is reported (`MODEL_REPORT`), by element and count.
+    let ignored: Vec<(&str, usize)> = odd
+        .report
+        .ignored
+        .iter()
+        .map(|(w, n)| (w.as_str(), *n))
+        .collect();
+    assert_eq!(
+        ignored,
+        [
+            ("<calibration> in <joint>", 1),
+            ("<collision> in <link>", 1),
+            ("<dynamics> in <joint>", 1),
+            ("<gazebo> in <robot>", 2),
+            ("<inertia> in <inertial>", 1),
+            ("<material> in <robot>", 1),
+            ("<safety_controller> in <joint>", 1),
+            ("<transmission> in <robot>", 1),
+            ("<visual> in <link>", 2),
+        ]
+    );
+    assert!(plain.report.ignored.is_empty());
+    (odd.report, plain.report) = Default::default();
+    assert_eq!(format!("{odd:?}"), format!("{plain:?}"));
+}
+
+/// `MODEL_REPORT` of a file: coordinates with types, axes and limits, fixed joints, merged
+/// masses, mimic joints (substituted, or coupled under `urdf_mimic = constraint`).
+#[test]
+fn model_report_says_what_was_read() {
+    let text = r#"<robot name="gripper">
+  <link name="base"><inertial><origin xyz="0 0 0"/><mass value="1"/></inertial></link>
+  <link name="palm"><inertial><origin xyz="0 0 0.1"/><mass value="0.5"/></inertial></link>
+  <link name="left"/><link name="right"/>
+  <joint name="mount" type="fixed"><parent link="base"/><child link="palm"/></joint>
+  <joint name="grip" type="prismatic"><parent link="palm"/><child link="left"/><axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.04" effort="20" velocity="0.1"/></joint>
+  <joint name="mirror" type="prismatic"><parent link="palm"/><child link="right"/><axis xyz="0 -1 0"/>
+    <mimic joint="grip" multiplier="1" offset="0"/></joint>
+  <transmission name="t"/>
+</robot>
+"#;
+    let path = temp_file(text.as_bytes());
+    let report = |extra: &str| {
+        let input = input(&path, extra, "");
+        match crate::generate(&input, None) {
+            Ok(e) => e.generated.tokens.to_string(),
+            Err(e) => panic!("{e}"),
+        }
+    };
+    let substituted = report("");
+    for line in [
+        "1 coordinates, 4 frames, 0 constraint rows",
+        "0 grip  prismatic  axis [0, 1, 0]           limits [0, 0.04], effort 20, velocity 0.1",
+        "fixed joints (1): mount",
+        "base carries 1.5 kg, its own and that of palm",
+        "mirror = 1 · grip + 0: substituted (no coordinate)",
+        "1 × <transmission> in <robot>",
+    ] {
+        assert!(substituted.contains(line), "`{line}` in {substituted}");
+    }
+    let coupled = report("#[statics(urdf_mimic = constraint)]");
+    for line in [
+        "1 mirror  prismatic  axis [0, -1, 0]",
+        "mirror = 1 · grip + 0: a coordinate of its own, tied by the row `mirror_mimic`",
+        "mirror_mimic (bilateral)",
+    ] {
+        assert!(coupled.contains(line), "`{line}` in {coupled}");
+    }
 }
 
 /// The derive's run time on each real file of `tests/robots/corpus/` (median of 5), by hand:

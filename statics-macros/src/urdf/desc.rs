@@ -77,11 +77,24 @@ pub struct Joint {
     pub limit: Option<Limit>,
 }
 
-/// The links and joints of a URDF file, in document order.
+/// The links and joints of a URDF file, in document order, and what was read past.
 #[derive(Clone, Debug, Default)]
 pub struct Description {
     pub links: Vec<Link>,
     pub joints: Vec<Joint>,
+    /// Elements that were not read (`<visual> in <link>`, `<transmission> in <robot>`), with
+    /// how many there are.
+    pub ignored: std::collections::BTreeMap<String, usize>,
+}
+
+impl Description {
+    /// Counts a child of `<robot>` that is not read.
+    pub fn ignore(&mut self, tag: &str) {
+        *self
+            .ignored
+            .entry(format!("<{tag}> in <robot>"))
+            .or_insert(0) += 1;
+    }
 }
 
 /// Error messages, each `file:line:col: message`.

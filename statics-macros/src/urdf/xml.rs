@@ -15,6 +15,8 @@ pub const MAX_NODES: u32 = 4_000_000;
 struct Reader<'a, 'input> {
     doc: &'a Document<'input>,
     diag: &'a mut Diag,
+    /// What was read past inside links and joints, one entry per element.
+    ignored: Vec<String>,
 }
 
 /// Parses URDF text; `None` when errors were reported into `diag`.
@@ -31,9 +33,16 @@ pub fn parse(text: &str, diag: &mut Diag) -> Option<Description> {
             return None;
         }
     };
-    let mut r = Reader { doc: &doc, diag };
+    let mut r = Reader {
+        doc: &doc,
+        diag,
+        ignored: Vec::new(),
+    };
     let before = r.diag.errors.len();
-    let desc = r.robot();
+    let mut desc = r.robot();
+    for what in std::mem::take(&mut r.ignored) {
+        *desc.ignored.entry(what).or_insert(0) += 1;
+    }
     (r.diag.errors.len() == before).then_some(desc)
 }
 
@@ -161,7 +170,7 @@ impl Reader<'_, '_> {
                         }
                     }
                 }
-                _ => {}
+                other => desc.ignore(other),
             }
         }
         if desc.links.is_empty() && self.diag.errors.is_empty() {
@@ -195,6 +204,17 @@ impl Reader<'_, '_> {
             }
         }
         None
+    }
+
+    /// Counts the element children of `node` that are not in `read` as ignored.
+    fn ignore_others(&mut self, node: Node, read: &[&str]) {
+        let parent = node.tag_name().name();
+        for c in node.children().filter(Node::is_element) {
+            let tag = c.tag_name().name();
+            if !read.contains(&tag) {
+                self.ignored.push(format!("<{tag}> in <{parent}>"));
+            }
+        }
     }
 
     /// A required attribute, reported at its element when missing.
@@ -312,6 +332,7 @@ impl Reader<'_, '_> {
     }
 
     fn link(&mut self, node: Node) -> Option<Link> {
+        self.ignore_others(node, &["inertial"]);
         let name = self.name(node, "link");
         let pos = self.node_pos(node);
         let inertial = match child(node, "inertial") {
@@ -326,6 +347,7 @@ impl Reader<'_, '_> {
     }
 
     fn inertial(&mut self, node: Node) -> Option<Inertial> {
+        self.ignore_others(node, &["origin", "mass"]);
         let origin = self.origin(node);
         let mass = match child(node, "mass") {
             None => {
@@ -376,6 +398,10 @@ impl Reader<'_, '_> {
     }
 
     fn joint(&mut self, node: Node) -> Option<Joint> {
+        self.ignore_others(
+            node,
+            &["parent", "child", "origin", "axis", "mimic", "limit"],
+        );
         let pos = self.node_pos(node);
         let name = self.name(node, "joint")?;
         let kind = match self.required(
@@ -478,6 +504,7 @@ impl Reader<'_, '_> {
     /// Pinocchio do).
     fn mimic(&mut self, node: Node, kind: Option<JointType>) -> Option<Option<Mimic>> {
         if kind == Some(JointType::Fixed) {
+            self.ignored.push("<mimic> on a fixed joint".to_string());
             return Some(None);
         }
         let pos = self.node_pos(node);
