@@ -55,7 +55,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
     let mut constraints = constraints::resolve(cx, &raw.constraints, &names);
     urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
     if coords.is_empty() && !cx.has_errors() {
-        no_moving_joint(cx, raw, span);
+        no_moving_joint(cx, raw, source, span);
     }
     if cx.has_errors() {
         return None;
@@ -167,13 +167,20 @@ fn wrench_sites(cx: &mut Ctxt, raw: &RawRobot, names: &Names) -> Vec<usize> {
 }
 
 /// The error for a robot without a coordinate, at what made every joint fixed.
-fn no_moving_joint(cx: &mut Ctxt, raw: &RawRobot, span: Span) {
+fn no_moving_joint(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span) {
     let fixed = raw.joints.iter().find_map(|j| j.kind.as_ref());
     match (&raw.urdf.path, fixed) {
-        (Some(path), _) => cx.error(
-            path.span(),
-            "the robot has no moving joint: the URDF file's joints are all fixed (or mimic joints); a robot needs a revolute, continuous or prismatic joint",
-        ),
+        (Some(path), _) => {
+            // At the <robot> element: the mistake is the file's as a whole.
+            let at = source
+                .and_then(|s| Some((s.written.as_str(), s.read.as_ref().ok()?.robot)))
+                .map(|(file, p)| format!("{file}:{}:{}: ", p.row, p.col))
+                .unwrap_or_default();
+            cx.error(
+                path.span(),
+                format!("{at}the robot has no moving joint: the URDF file's joints are all fixed (or mimic joints); a robot needs a revolute, continuous or prismatic joint"),
+            )
+        }
         (None, Some(kind)) => cx.error(
             kind.span(),
             "the robot has no moving joint, every joint is `fixed`: make one `revolute` or `prismatic` (with an `axis`)",

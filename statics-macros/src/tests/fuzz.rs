@@ -20,9 +20,8 @@
 //! [`KNOWN`] fail the run too).
 //!
 //! URDF: the `urdf = "..."` seeds of `tests/urdf.rs` are fuzzed at the attribute level (paths,
-//! `urdf_mass`, `urdf_mimic`, with relative paths resolved against the repository root), but
-//! the XML text itself is not mutated here; a byte-level mutator of the fixture files (written
-//! to a temporary directory used as `base_dir`) would be the next step.
+//! `urdf_mass`, `urdf_mimic`, with relative paths resolved against the repository root); the
+//! XML text itself is mutated by `tests/urdf/xml_fuzz.rs`.
 
 pub(super) mod mutate;
 

@@ -3,6 +3,7 @@
 
 mod figures;
 mod limits;
+mod xml_fuzz;
 
 use crate::model::Model;
 use std::path::PathBuf;
@@ -37,7 +38,7 @@ fn input(path: &std::path::Path, extra: &str, fields: &str) -> syn::DeriveInput 
 }
 
 /// The `compile_error!` messages of an expansion (empty when it succeeded).
-fn messages(tokens: proc_macro2::TokenStream) -> Vec<String> {
+pub fn messages(tokens: proc_macro2::TokenStream) -> Vec<String> {
     let file: syn::File = syn::parse2(tokens).expect("expansion parses");
     file.items
         .iter()

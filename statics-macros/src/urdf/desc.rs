@@ -2,7 +2,7 @@
 //! and the collector of positioned error messages.
 
 /// A position in the file, 1-based.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Pos {
     pub row: u32,
     pub col: u32,
@@ -80,6 +80,8 @@ pub struct Joint {
 /// The links and joints of a URDF file, in document order, and what was read past.
 #[derive(Clone, Debug, Default)]
 pub struct Description {
+    /// Where `<robot>` is.
+    pub robot: Pos,
     pub links: Vec<Link>,
     pub joints: Vec<Joint>,
     /// Elements that were not read (`<visual> in <link>`, `<transmission> in <robot>`), with

@@ -79,7 +79,7 @@ pub fn read(path: &Path, written: &str) -> Result<String, String> {
     if bytes.len() as u64 > MAX_URDF_BYTES {
         return Err(too_large(bytes.len() as u64));
     }
-    text(bytes).map_err(|e| format!("`{shown}` {e}"))
+    text(bytes).map_err(|e| format!("{written}:{e}"))
 }
 
 /// For a file that does not exist: the likely meant file of its directory, or that the
@@ -100,7 +100,8 @@ fn nearby(path: &Path) -> String {
     crate::ctxt::suggestion(name, names.iter().map(String::as_str))
 }
 
-/// UTF-8 text (a UTF-8 byte-order mark is dropped).
+/// UTF-8 text (a UTF-8 byte-order mark is dropped); otherwise `line:col: message` at the
+/// first invalid byte.
 pub fn text(bytes: Vec<u8>) -> Result<String, String> {
     match String::from_utf8(bytes) {
         Ok(mut s) => {
@@ -109,9 +110,14 @@ pub fn text(bytes: Vec<u8>) -> Result<String, String> {
             }
             Ok(s)
         }
-        Err(e) => Err(format!(
-            "is not UTF-8 text (invalid byte at offset {}): save the URDF as UTF-8",
-            e.utf8_error().valid_up_to()
-        )),
+        Err(e) => {
+            let at = e.utf8_error().valid_up_to();
+            let valid = String::from_utf8_lossy(&e.as_bytes()[..at]).into_owned();
+            let line = valid.matches('\n').count() + 1;
+            let col = valid.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+            Err(format!(
+                "{line}:{col}: the file is not UTF-8 text (invalid byte at offset {at}): save the URDF as UTF-8"
+            ))
+        }
     }
 }

@@ -123,6 +123,7 @@ impl Reader<'_, '_> {
     fn robot(&mut self) -> Description {
         let mut desc = Description::default();
         let robot = self.doc.root_element();
+        desc.robot = self.node_pos(robot);
         // A namespace declaration alone is not xacro (xacro leaves it on <robot> and its
         // markup in comments); what xacro would still have to expand is.
         if let Some((p, what)) = self.xacro_leftover() {

@@ -55,9 +55,13 @@ fn file_errors() {
     let e = errors_for(std::str::from_utf8(&big).unwrap());
     assert!(e.iter().any(|e| e.contains("is too large")), "{e:?}");
     // Not UTF-8.
-    let path = temp_file(b"<robot name=\"\xff\"/>");
+    let path = temp_file(b"<robot>\n  <link name=\"a\xff\"/>");
     let e = messages(crate::expand(&input(&path, "", ""), None));
-    assert!(e.iter().any(|e| e.contains("is not UTF-8 text")), "{e:?}");
+    let at = format!(
+        "{}:2:16: the file is not UTF-8 text (invalid byte at offset 23)",
+        path.display()
+    );
+    assert!(e.iter().any(|e| e.starts_with(&at)), "{e:?}");
     // A directory, and a device that never ends: no read, no hang.
     let e = messages(crate::expand(&input(&std::env::temp_dir(), "", ""), None));
     assert!(
