@@ -6,7 +6,8 @@
 //! ([`mutate::Mutator`]: deletions, duplications, swaps, huge/tiny/NaN-like/negative/suffixed
 //! numbers and constant expressions such as `1e200 * 1e200`, near-miss and swapped names,
 //! truncation, regrouping, splices of other inputs, random text that tokenizes), parses the
-//! result as a `DeriveInput` (cases that do not parse are counted and skipped), and calls
+//! result as a `DeriveInput` (mutants that do not parse are counted and skipped: a case is a
+//! mutant that reaches the macro), and calls
 //! `crate::expand` under `catch_unwind`. Every expansion must return code or
 //! `compile_error!`s, never panic, and its output must parse as a `syn::File` (outputs whose
 //! token structure, string literals aside, already parsed are not parsed again: parsing costs
@@ -15,7 +16,10 @@
 //!
 //! The RNG is SplitMix64 with a fixed seed: a run is reproducible.
 //!
-//! Environment: `STATICS_FUZZ_CASES` (total cases, split over two tests; default 100,000),
+//! There is no exemption: every output that does not parse fails the run, whatever the input.
+//!
+//! Environment: `STATICS_FUZZ_CASES` (cases that reach the macro, split over two tests;
+//! default 100,000),
 //! `STATICS_FUZZ_SEED` (default fixed), `STATICS_FUZZ_STRICT=1` (the known findings listed in
 //! [`KNOWN`] fail the run too).
 //!
@@ -196,19 +200,6 @@ fn trim(backtrace: &str) -> String {
 /// joint names); add an entry here only while a new finding is being fixed.
 const KNOWN: &[(&str, &str, &str)] = &[];
 
-/// Output that does not parse, known: a Rust keyword used as a name (`joint(struct, ...)`)
-/// becomes a `let` binding (`let [[struct]] = q.data.0;`).
-const KNOWN_KEYWORD: &str =
-    "a Rust keyword as a joint name is bound by `let` in the generated code";
-
-const KEYWORDS: &[&str] = &[
-    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern",
-    "false", "fn", "for", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub",
-    "ref", "return", "self", "Self", "static", "struct", "super", "trait", "true", "type",
-    "unsafe", "use", "where", "while", "abstract", "become", "box", "do", "final", "macro",
-    "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
-];
-
 /// A hash of the token structure of `ts`, with the text of string literals left out (error
 /// messages and docs vary between cases; any string literal can stand where another does, so
 /// two outputs with one structure either both parse or both do not).
@@ -245,25 +236,6 @@ fn has_compile_error(ts: proc_macro2::TokenStream) -> bool {
     })
 }
 
-/// Whether a `statics` attribute of `input` contains a keyword.
-fn names_a_keyword(input: &syn::DeriveInput) -> bool {
-    fn walk(ts: proc_macro2::TokenStream) -> bool {
-        ts.into_iter().any(|t| match t {
-            proc_macro2::TokenTree::Ident(i) => KEYWORDS.contains(&i.to_string().as_str()),
-            proc_macro2::TokenTree::Group(g) => walk(g.stream()),
-            _ => false,
-        })
-    }
-    input
-        .attrs
-        .iter()
-        .filter(|a| a.path().is_ident("statics"))
-        .any(|a| match &a.meta {
-            syn::Meta::List(l) => walk(l.tokens.clone()),
-            _ => false,
-        })
-}
-
 fn known(location: &str, message: &str) -> Option<&'static str> {
     KNOWN
         .iter()
@@ -273,6 +245,9 @@ fn known(location: &str, message: &str) -> Option<&'static str> {
 
 #[derive(Default)]
 struct Stats {
+    /// Mutants made.
+    attempts: u64,
+    /// Mutants that parse as a derive input, so reach the macro (what `cases` counts).
     cases: u64,
     unparseable: u64,
     code: u64,
@@ -280,14 +255,13 @@ struct Stats {
     /// By panic location: count, message, first input, backtrace.
     panics: BTreeMap<String, (u64, String, String, String)>,
     bad_output: Vec<String>,
-    known_bad_output: u64,
     /// Outputs whose token structure had parsed before (not parsed again).
     parse_cached: u64,
     /// The slowest expansion and its input.
     slowest: (std::time::Duration, String),
 }
 
-/// `cases` mutated inputs from `seed`.
+/// Mutants from `seed` until `cases` of them reach the macro (at most 20 attempts per case).
 fn fuzz(cases: u64, seed: u64) -> Stats {
     install_hook();
     let inputs = seeds();
@@ -302,8 +276,8 @@ fn fuzz(cases: u64, seed: u64) -> Stats {
     let mut stats = Stats::default();
     let mut parsed = std::collections::HashSet::new();
     FUZZING.with(|f| *f.borrow_mut() = Some(Vec::new()));
-    for _ in 0..cases {
-        stats.cases += 1;
+    while stats.cases < cases && stats.attempts < 20 * cases {
+        stats.attempts += 1;
         let w = m.rng.next_f64() * weights[weights.len() - 1];
         let mut toks = seeds[weights.iter().position(|&c| c > w).unwrap_or(0)].clone();
         let edits = 1 + (m.rng.next_u64().trailing_ones() as usize).min(3);
@@ -315,6 +289,7 @@ fn fuzz(cases: u64, seed: u64) -> Stats {
             stats.unparseable += 1;
             continue;
         };
+        stats.cases += 1;
         let t0 = std::time::Instant::now();
         let result = panic::catch_unwind(AssertUnwindSafe(|| crate::expand(&input, Some(&base))));
         if t0.elapsed() > stats.slowest.0 {
@@ -334,13 +309,9 @@ fn fuzz(cases: u64, seed: u64) -> Stats {
                 if parsed.contains(&shape) {
                     stats.parse_cached += 1;
                 } else if let Err(e) = syn::parse2::<syn::File>(out.clone()) {
-                    if names_a_keyword(&input) && env("STATICS_FUZZ_STRICT", 0) == 0 {
-                        stats.known_bad_output += 1;
-                    } else {
-                        stats
-                            .bad_output
-                            .push(format!("{e}\ninput: {ts}\noutput: {out}"));
-                    }
+                    stats
+                        .bad_output
+                        .push(format!("{e}\ninput: {ts}\noutput: {out}"));
                 } else {
                     parsed.insert(shape);
                 }
@@ -371,14 +342,14 @@ fn run(part: u64) {
     let s = fuzz(cases, seed);
     let panics: u64 = s.panics.values().map(|p| p.0).sum();
     eprintln!(
-        "fuzz part {part}: {} cases in {:.2?}: {} did not parse as a derive input; {} expanded to code, {} to compile errors, {panics} panicked, {} gave output that does not parse (+{} known)",
+        "fuzz part {part}: {} cases reached the macro in {:.2?} ({} mutants, {} did not parse as a derive input): {} expanded to code, {} to compile errors, {panics} panicked, {} gave output that does not parse",
         s.cases,
         start.elapsed(),
+        s.attempts,
         s.unparseable,
         s.code,
         s.errors,
         s.bad_output.len(),
-        s.known_bad_output
     );
     eprintln!(
         "fuzz part {part}: {} outputs had the token structure of an output that parsed before",
@@ -388,12 +359,6 @@ fn run(part: u64) {
         "fuzz part {part}: slowest expansion {:.2?}: {}",
         s.slowest.0, s.slowest.1
     );
-    if s.known_bad_output > 0 {
-        eprintln!(
-            "KNOWN FINDING ({KNOWN_KEYWORD}): {} outputs do not parse",
-            s.known_bad_output
-        );
-    }
     let strict = env("STATICS_FUZZ_STRICT", 0) != 0;
     let mut report = String::new();
     for (location, (count, message, input, backtrace)) in &s.panics {
@@ -412,9 +377,11 @@ fn run(part: u64) {
         report.is_empty(),
         "the derive panicked or wrote invalid code:{report}"
     );
-    assert!(
-        s.code + s.errors > s.cases / 2,
-        "too few cases reached expand"
+    assert_eq!(s.cases, cases, "too few mutants parse as a derive input");
+    assert_eq!(
+        s.code + s.errors,
+        s.cases,
+        "every case that reached the macro returned"
     );
 }
 
