@@ -453,12 +453,7 @@ fn coordinate_limits(
     b: &Built,
     lit_span: Span,
 ) -> Vec<Limits> {
-    let file = raw
-        .urdf
-        .path
-        .as_ref()
-        .map(syn::LitStr::value)
-        .unwrap_or_default();
+    let file = written(raw);
     let mut out = Vec::with_capacity(b.coords.len());
     for (name, ji) in &b.coords {
         let j = &desc.joints[*ji];
@@ -501,12 +496,7 @@ fn register_names(
     b: &Built,
     lit_span: Span,
 ) {
-    let file = raw
-        .urdf
-        .path
-        .as_ref()
-        .map(syn::LitStr::value)
-        .unwrap_or_default();
+    let file = written(raw);
     for (name, ji) in &b.coords {
         let p = desc.joints[*ji].pos;
         if names.params.contains_key(name) {
@@ -620,4 +610,13 @@ pub fn append_rows(
         }
         constraints.push(row);
     }
+}
+
+/// The file as the attribute writes it (what messages name).
+fn written(raw: &RawRobot) -> String {
+    raw.urdf
+        .path
+        .as_ref()
+        .map(syn::LitStr::value)
+        .unwrap_or_default()
 }
