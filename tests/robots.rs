@@ -272,3 +272,29 @@ fn branched_tree_with_fixed_joint() {
         .expect("reference robot");
     check_robot(&torso, &reference, CONFIGS, 4);
 }
+
+/// The Jacobian's linear rows are checked against their own scale: a 1e-9 relative error in
+/// millimetre-sized linear rows passes the whole-matrix comparison but not the block one.
+#[test]
+fn jacobian_blocks_catch_errors_in_small_linear_rows() {
+    use constrained_statics::nalgebra::{DMatrix, SMatrix};
+    let reference = DMatrix::from_fn(6, 2, |r, c| {
+        if r < 3 {
+            1e-3 * (1.0 + (r + c) as f64)
+        } else {
+            1.0
+        }
+    });
+    let mut ours = SMatrix::<f64, 6, 2>::from_fn(|r, c| reference[(r, c)]);
+    common::assert_jacobian_blocks("exact", &ours, &reference);
+    ours[(1, 0)] += 2e-12;
+    common::assert_close(
+        "whole",
+        ours.as_slice(),
+        reference.as_slice(),
+        common::REFERENCE_TOLERANCE,
+    );
+    let caught =
+        std::panic::catch_unwind(|| common::assert_jacobian_blocks("perturbed", &ours, &reference));
+    assert!(caught.is_err(), "the linear block's error is found");
+}

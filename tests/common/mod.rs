@@ -27,6 +27,38 @@ pub fn assert_close(what: &str, a: &[f64], b: &[f64], tol: f64) {
     }
 }
 
+/// The linear rows (0–2) and the angular rows (3–5) of a Jacobian each against their own
+/// scale: with millimetre links the linear rows are a thousandth of the angular ones, and a
+/// relative error there would hide under the angular rows' scale. A block's scale is its
+/// largest entry, at least 1e-6 of the whole Jacobian's (so rounding in a block that is zero
+/// on one side and 1e-17 on the other is not an error).
+pub fn assert_jacobian_blocks<const N: usize>(
+    what: &str,
+    ours: &SMatrix<f64, 6, N>,
+    reference: &DMatrix<f64>,
+) {
+    let whole = ours
+        .iter()
+        .chain(reference.iter())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    for (block, rows) in [("linear", 0..3), ("angular", 3..6)] {
+        let a: Vec<f64> = rows
+            .clone()
+            .flat_map(|r| (0..N).map(move |c| ours[(r, c)]))
+            .collect();
+        let b: Vec<f64> = rows
+            .flat_map(|r| (0..N).map(move |c| reference[(r, c)]))
+            .collect();
+        let scale = a.iter().chain(&b).fold(1e-6 * whole, |m, x| m.max(x.abs()));
+        for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+            assert!(
+                (x - y).abs() <= REFERENCE_TOLERANCE * scale,
+                "{what}, {block} rows, entry {i}: {x} vs {y} (block scale {scale:e})"
+            );
+        }
+    }
+}
+
 /// Central differences of a vector function of `q`, as columns.
 pub fn fd_columns<const N: usize, const M: usize>(
     q: &SVector<f64, N>,
@@ -116,6 +148,7 @@ pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
                 &dm(&jref),
                 REFERENCE_TOLERANCE,
             );
+            assert_jacobian_blocks(&format!("frame_jacobian({name})"), &jac, &jref);
             // The linear rows are the derivative of the generated position.
             let fd = fd_columns(&q, |q| robot.frame_position(f, q));
             assert_close(
