@@ -15,7 +15,7 @@
 
 mod common;
 
-use common::check_robot;
+use common::{check_robot, relative_error};
 use constrained_statics::nalgebra::SVector;
 use constrained_statics::ConstrainedStatics;
 use serde_json::Value;
@@ -72,16 +72,6 @@ fn floats(v: &Value) -> Vec<f64> {
         .iter()
         .map(|x| x.as_f64().expect("a number"))
         .collect()
-}
-
-/// The largest `|a − b| / max(1, max|a|, max|b|)` over the entries.
-fn relative_error(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len(), "sizes differ");
-    let scale = a.iter().chain(b).fold(1.0f64, |m, x| m.max(x.abs()));
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs() / scale)
-        .fold(0.0, f64::max)
 }
 
 /// The robot against Pinocchio's values of `file`; returns the worst relative error.

@@ -15,14 +15,33 @@ pub const FD_TOLERANCE: f64 = 1e-6;
 
 /// `|a − b| ≤ tol · max(1, |a|, |b|)` entry by entry, with a message naming the quantity.
 pub fn assert_close(what: &str, a: &[f64], b: &[f64], tol: f64) {
+    assert_within(what, a, b, tol, 1.0);
+}
+
+/// `max(floor, max|a|, max|b|)`: the scale errors are measured against.
+fn scale(a: &[f64], b: &[f64], floor: f64) -> f64 {
+    a.iter().chain(b).fold(floor, |m, x| m.max(x.abs()))
+}
+
+/// The largest `|a − b|` relative to `max(1, max|a|, max|b|)`.
+pub fn relative_error(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "sizes differ");
+    let s = scale(a, b, 1.0);
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() / s)
+        .fold(0.0, f64::max)
+}
+
+/// `|a − b| ≤ tol · max(floor, |a|, |b|)` entry by entry.
+fn assert_within(what: &str, a: &[f64], b: &[f64], tol: f64, floor: f64) {
     assert_eq!(a.len(), b.len(), "{what}: sizes differ");
-    let scale = a.iter().chain(b).fold(1.0f64, |m, x| m.max(x.abs()));
+    let allowed = tol * scale(a, b, floor);
     for (i, (x, y)) in a.iter().zip(b).enumerate() {
         assert!(
-            (x - y).abs() <= tol * scale,
-            "{what}[{i}]: {x} vs {y} (difference {:e}, allowed {:e})",
+            (x - y).abs() <= allowed,
+            "{what}[{i}]: {x} vs {y} (difference {:e}, allowed {allowed:e})",
             (x - y).abs(),
-            tol * scale
         );
     }
 }

@@ -97,6 +97,39 @@ pub fn attribute_tree(
     })
 }
 
+/// Which setting of a joint's limits a problem is about.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum LimitPart {
+    Range,
+    Effort,
+    Velocity,
+}
+
+/// What is wrong with `l`, from any source: a range whose lower end is above its upper end, a
+/// negative effort or velocity (they bound magnitudes).
+pub fn limit_problems(l: &Limits) -> Vec<(LimitPart, String)> {
+    let mut out = Vec::new();
+    if l.lower > l.upper {
+        let (lower, upper) = (l.lower, l.upper);
+        out.push((
+            LimitPart::Range,
+            format!("the lower limit {lower} is above the upper limit {upper}"),
+        ));
+    }
+    for (part, what, v) in [
+        (LimitPart::Effort, "effort", l.effort),
+        (LimitPart::Velocity, "velocity", l.velocity),
+    ] {
+        if v < 0.0 {
+            out.push((
+                part,
+                format!("the {what} limit is negative ({v}): it bounds a magnitude"),
+            ));
+        }
+    }
+    out
+}
+
 /// The `limits`, `effort` and `velocity` of each coordinate (numbers: `JOINT_LIMITS` is a
 /// constant); unbounded where absent.
 fn coordinate_limits(
@@ -136,9 +169,6 @@ fn coordinate_limits(
             let lower = number(cx, &r.lower, "lower limit");
             let upper = number(cx, &r.upper, "upper limit");
             if let (Some(lower), Some(upper)) = (lower, upper) {
-                if lower > upper {
-                    cx.error(r.span, format!("the lower limit of joint `{}` is above its upper limit: write `limits = [{upper:?}, {lower:?}]`", j.name));
-                }
                 (l.lower, l.upper) = (lower, upper);
             }
         }
@@ -146,21 +176,25 @@ fn coordinate_limits(
             ("effort", &j.effort, &mut l.effort),
             ("velocity", &j.velocity, &mut l.velocity),
         ] {
-            let Some(e) = e else { continue };
-            let Some(v) = number(cx, e, what) else {
-                continue;
-            };
-            if v < 0.0 {
-                cx.error_between(
-                    e.span(),
-                    e.end_span(),
-                    format!(
-                        "the {what} limit of joint `{}` is negative ({v}): it bounds a magnitude",
-                        j.name
-                    ),
-                );
+            if let Some(v) = e.as_ref().and_then(|e| number(cx, e, what)) {
+                *slot = v;
             }
-            *slot = v;
+        }
+        for (part, problem) in limit_problems(&l) {
+            let name = &j.name;
+            match (part, &j.limits, &j.effort, &j.velocity) {
+                (LimitPart::Range, Some(r), _, _) => cx.error(
+                    r.span,
+                    format!(
+                        "joint `{name}`: {problem}: write `limits = [{:?}, {:?}]`",
+                        l.upper, l.lower
+                    ),
+                ),
+                (LimitPart::Effort, _, Some(e), _) | (LimitPart::Velocity, _, _, Some(e)) => {
+                    cx.error_between(e.span(), e.end_span(), format!("joint `{name}`: {problem}"))
+                }
+                _ => {}
+            }
         }
         out[c] = l;
     }

@@ -18,7 +18,7 @@
 
 use super::merge;
 use super::resolve::{expr, Names, Scope};
-use super::tree::Tree;
+use super::tree::{limit_problems, LimitPart, Tree};
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{
     Constraint, ConstraintKind, Expr, Joint, JointKind, Limits, Link, Motion, Report,
@@ -430,12 +430,7 @@ fn report(raw: &RawRobot, desc: &Description, b: &Built, merged: &[merge::Merged
         mimics.push(line);
     }
     Report {
-        source: raw
-            .urdf
-            .path
-            .as_ref()
-            .map(|p| format!("URDF file `{}`", p.value()))
-            .unwrap_or_default(),
+        source: format!("URDF file `{}`", written(raw)),
         kinds,
         merged,
         mimics,
@@ -473,13 +468,13 @@ fn coordinate_limits(
             velocity: l.velocity.unwrap_or(f64::INFINITY),
         };
         let at = format!("{file}:{}:{}", l.pos.row, l.pos.col);
-        if limits.lower > limits.upper {
-            cx.error(lit_span, format!("{at}: joint `{name}`: the lower limit {} is above the upper limit {}: swap them", limits.lower, limits.upper));
-        }
-        for (what, v) in [("effort", limits.effort), ("velocity", limits.velocity)] {
-            if v < 0.0 {
-                cx.error(lit_span, format!("{at}: joint `{name}`: the {what} limit is negative ({v}): it bounds a magnitude"));
-            }
+        for (part, problem) in limit_problems(&limits) {
+            let fix = if part == LimitPart::Range {
+                ": swap them"
+            } else {
+                ""
+            };
+            cx.error(lit_span, format!("{at}: joint `{name}`: {problem}{fix}"));
         }
         out.push(limits);
     }

@@ -207,21 +207,6 @@ fn limits(l: &Limits) -> TokenStream {
     if *l == Limits::UNBOUNDED {
         return quote!(__cs::JointLimits::UNBOUNDED);
     }
-    let [a, b, c, d] = [l.lower, l.upper, l.effort, l.velocity].map(|v| {
-        if v.is_infinite() {
-            if v > 0.0 {
-                quote!(::core::primitive::f64::INFINITY)
-            } else {
-                quote!(::core::primitive::f64::NEG_INFINITY)
-            }
-        } else {
-            let lit = Literal::f64_unsuffixed(v.abs());
-            if v < 0.0 {
-                quote!(-#lit)
-            } else {
-                quote!(#lit)
-            }
-        }
-    });
+    let [a, b, c, d] = [l.lower, l.upper, l.effort, l.velocity].map(super::constant::plain);
     quote!(__cs::JointLimits::new(#a, #b, #c, #d))
 }

@@ -5,12 +5,13 @@
 //! writes one line per input (`label hash`) to `<file>` when it does not exist, and otherwise
 //! compares against it and lists every input whose output changed. The corpus: every derive
 //! input of the workspace (tests, examples, snapshots), every UI test, 400 random robots as
-//! attributes and as URDF files, 3,000 mutated URDF files and 30,000 mutated attribute inputs
+//! attributes and as URDF files, 3,000 URDF files mutated as the XML fuzzer does and 30,000 mutated attribute inputs
 //! (the fuzzer's mutator, fixed seed; about 20,700 of them parse as a derive input). Hashes are of the token text: spans are not compared
 //! (the UI tests compare those).
 
 use super::fuzz::mutate::{stream, tree, Mutator};
 use super::random_robots::gen;
+use super::urdf::xml_fuzz::{mutate, Seed};
 use statics_reference::SplitMix64;
 use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
@@ -19,51 +20,6 @@ fn hash(tokens: &proc_macro2::TokenStream) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
     tokens.to_string().hash(&mut h);
     h.finish()
-}
-
-/// Deletes, duplicates or edits a few lines or characters of URDF text.
-fn mutate_text(rng: &mut SplitMix64, text: &str) -> String {
-    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    for _ in 0..1 + rng.next_u64() % 3 {
-        if lines.is_empty() {
-            break;
-        }
-        let i = (rng.next_u64() % lines.len() as u64) as usize;
-        match rng.next_u64() % 5 {
-            0 => {
-                lines.remove(i);
-            }
-            1 => {
-                let l = lines[i].clone();
-                lines.insert(i, l);
-            }
-            2 => {
-                let chars: Vec<char> = lines[i].chars().collect();
-                if !chars.is_empty() {
-                    let k = (rng.next_u64() % chars.len() as u64) as usize;
-                    let mut c = chars;
-                    c.remove(k);
-                    lines[i] = c.into_iter().collect();
-                }
-            }
-            3 => {
-                const WORDS: [&str; 8] = ["-1", "nan", "1e400", "x", "fixed", "planar", "\"", "<"];
-                let w = WORDS[(rng.next_u64() % WORDS.len() as u64) as usize];
-                let chars: Vec<char> = lines[i].chars().collect();
-                let k = (rng.next_u64() % (chars.len() as u64 + 1)) as usize;
-                let mut c = chars;
-                for (j, ch) in w.chars().enumerate() {
-                    c.insert(k + j, ch);
-                }
-                lines[i] = c.into_iter().collect();
-            }
-            _ => {
-                let j = (rng.next_u64() % lines.len() as u64) as usize;
-                lines.swap(i, j);
-            }
-        }
-    }
-    lines.join("\n")
 }
 
 #[test]
@@ -119,8 +75,9 @@ fn fingerprints() {
         std::fs::write(dir.join(&name), text).expect("write URDF");
         push(format!("urdf{i}"), &urdf_input(&name), &dir);
     }
+    let files: Vec<Seed> = urdfs.iter().cloned().map(Seed::new).collect();
     for i in 0..3000 {
-        let text = mutate_text(&mut rng, &urdfs[i % urdfs.len()]);
+        let text = mutate(&mut rng, &files[i % files.len()]);
         let name = format!("mutant{}.urdf", i % 10);
         std::fs::write(dir.join(&name), text).expect("write URDF");
         push(format!("urdf_mutant{i}"), &urdf_input(&name), &dir);

@@ -29,18 +29,12 @@
 
 pub(super) mod mutate;
 
+use super::env;
 use mutate::{stream, tree, Mutator, Tok};
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::panic::{self, AssertUnwindSafe};
 use std::path::Path;
-
-fn env(key: &str, default: u64) -> u64 {
-    std::env::var(key)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
 
 /// The derive inputs in the `.rs` files of `dir`.
 fn inputs_in(dir: &Path, out: &mut Vec<syn::DeriveInput>) {

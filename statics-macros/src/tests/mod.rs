@@ -3,6 +3,14 @@
 mod snapshots;
 mod urdf;
 
+/// The number in the environment variable `key`, or `default`.
+pub fn env(key: &str, default: u64) -> u64 {
+    std::env::var(key)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
 /// Expands a derive input and formats the result like `cargo expand` would.
 pub fn expand_pretty(input: &str) -> String {
     let input: syn::DeriveInput = syn::parse_str(input).expect("test input parses");

@@ -23,6 +23,7 @@
 
 pub(super) mod gen;
 
+use super::env;
 use super::sym_props::num::{Dual, Num};
 use crate::model::{Expr, JointKind, Model};
 use crate::statics::{self, Symbolic};
@@ -32,13 +33,6 @@ use std::collections::BTreeMap;
 
 const TOLERANCE: f64 = 1e-10;
 const STIFFNESS_TOLERANCE: f64 = 1e-5;
-
-fn env(key: &str, default: u64) -> u64 {
-    std::env::var(key)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
 
 /// Magnitudes: every operation on absolute values, for the scale of a constraint row.
 #[derive(Clone, Debug)]

@@ -3,7 +3,7 @@
 
 mod figures;
 mod limits;
-mod xml_fuzz;
+pub mod xml_fuzz;
 
 use crate::model::Model;
 use std::path::PathBuf;
@@ -561,11 +561,11 @@ fn model_report_says_what_was_read() {
     }
 }
 
-/// The derive's run time on each real file of `tests/robots/corpus/` (median of 5), by hand:
-/// `cargo test -p statics-macros --release --lib corpus_expansion_times -- --ignored --nocapture`.
+/// Every real file of `tests/robots/corpus/` derives without an error. With
+/// `STATICS_FIGURES=1` the derive's run time on each is printed (median of 5; in release:
+/// `STATICS_FIGURES=1 cargo test -p statics-macros --release --lib corpus_files_derive -- --nocapture`).
 #[test]
-#[ignore = "timings, run by hand"]
-fn corpus_expansion_times() {
+fn corpus_files_derive() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/robots/corpus");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .expect("the corpus")
@@ -574,19 +574,28 @@ fn corpus_expansion_times() {
         .filter(|p| p.extension().is_some_and(|x| x == "urdf"))
         .collect();
     files.sort();
+    assert!(files.len() >= 13, "the corpus has {} files", files.len());
+    let repeats = if crate::tests::env("STATICS_FIGURES", 0) != 0 {
+        5
+    } else {
+        1
+    };
     for path in files {
-        let mut times: Vec<std::time::Duration> = (0..5)
+        let mut times: Vec<std::time::Duration> = (0..repeats)
             .map(|_| {
                 let t = std::time::Instant::now();
                 let tokens = crate::expand(&input(&path, "", ""), None);
                 let elapsed = t.elapsed();
-                assert!(messages(tokens).is_empty(), "{} derives", path.display());
+                let errors = messages(tokens);
+                assert!(errors.is_empty(), "{}: {errors:?}", path.display());
                 elapsed
             })
             .collect();
         times.sort();
-        let name = path.file_name().unwrap_or_default().to_string_lossy();
-        println!("{name}: {:.1?}", times[2]);
+        if repeats > 1 {
+            let name = path.file_name().unwrap_or_default().to_string_lossy();
+            println!("{name}: {:.1?}", times[repeats / 2]);
+        }
     }
 }
 

@@ -89,16 +89,6 @@ pub struct Description {
     pub ignored: std::collections::BTreeMap<String, usize>,
 }
 
-impl Description {
-    /// Counts a child of `<robot>` that is not read.
-    pub fn ignore(&mut self, tag: &str) {
-        *self
-            .ignored
-            .entry(format!("<{tag}> in <robot>"))
-            .or_insert(0) += 1;
-    }
-}
-
 /// Error messages, each `file:line:col: message`.
 pub struct Diag {
     pub file: String,

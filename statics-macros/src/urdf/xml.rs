@@ -15,8 +15,8 @@ pub const MAX_NODES: u32 = 4_000_000;
 struct Reader<'a, 'input> {
     doc: &'a Document<'input>,
     diag: &'a mut Diag,
-    /// What was read past inside links and joints, one entry per element.
-    ignored: Vec<String>,
+    /// What was read past, with how many there are.
+    ignored: BTreeMap<String, usize>,
 }
 
 /// Parses URDF text; `None` when errors were reported into `diag`.
@@ -36,13 +36,11 @@ pub fn parse(text: &str, diag: &mut Diag) -> Option<Description> {
     let mut r = Reader {
         doc: &doc,
         diag,
-        ignored: Vec::new(),
+        ignored: BTreeMap::new(),
     };
     let before = r.diag.errors.len();
     let mut desc = r.robot();
-    for what in std::mem::take(&mut r.ignored) {
-        *desc.ignored.entry(what).or_insert(0) += 1;
-    }
+    desc.ignored = std::mem::take(&mut r.ignored);
     (r.diag.errors.len() == before).then_some(desc)
 }
 
@@ -171,7 +169,7 @@ impl Reader<'_, '_> {
                         }
                     }
                 }
-                other => desc.ignore(other),
+                other => self.ignore(other, "robot"),
             }
         }
         if desc.links.is_empty() && self.diag.errors.is_empty() {
@@ -207,13 +205,21 @@ impl Reader<'_, '_> {
         None
     }
 
-    /// Counts the element children of `node` that are not in `read` as ignored.
+    /// Counts an element `<tag>` in `<parent>` as read past.
+    fn ignore(&mut self, tag: &str, parent: &str) {
+        *self
+            .ignored
+            .entry(format!("<{tag}> in <{parent}>"))
+            .or_insert(0) += 1;
+    }
+
+    /// Counts the element children of `node` that are not in `read` as read past.
     fn ignore_others(&mut self, node: Node, read: &[&str]) {
         let parent = node.tag_name().name();
         for c in node.children().filter(Node::is_element) {
             let tag = c.tag_name().name();
             if !read.contains(&tag) {
-                self.ignored.push(format!("<{tag}> in <{parent}>"));
+                self.ignore(tag, parent);
             }
         }
     }
@@ -505,7 +511,7 @@ impl Reader<'_, '_> {
     /// Pinocchio do).
     fn mimic(&mut self, node: Node, kind: Option<JointType>) -> Option<Option<Mimic>> {
         if kind == Some(JointType::Fixed) {
-            self.ignored.push("<mimic> on a fixed joint".to_string());
+            self.ignore("mimic", "fixed joint");
             return Some(None);
         }
         let pos = self.node_pos(node);

@@ -10,22 +10,40 @@
 //! with a fixed seed: a run is reproducible.
 
 use super::temp_file;
+use crate::tests::env;
 use statics_reference::SplitMix64;
 use std::panic::{self, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 
-fn env(key: &str, default: u64) -> u64 {
-    std::env::var(key)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
-
 /// A seed file with the byte ranges of its elements and attribute values.
-struct Seed {
+pub struct Seed {
     text: String,
     elements: Vec<(usize, usize)>,
     values: Vec<(usize, usize)>,
+}
+
+impl Seed {
+    /// The seed of a well-formed file with at least one element inside the root.
+    pub fn new(text: String) -> Seed {
+        let doc = roxmltree::Document::parse(&text).expect("seeds are well-formed");
+        let mut elements = Vec::new();
+        let mut values = Vec::new();
+        for n in doc.descendants().filter(roxmltree::Node::is_element) {
+            if n.parent().is_some_and(|p| p.is_element()) {
+                elements.push((n.range().start, n.range().end));
+            }
+            values.extend(
+                n.attributes()
+                    .map(|a| (a.range_value().start, a.range_value().end)),
+            );
+        }
+        drop(doc);
+        Seed {
+            text,
+            elements,
+            values,
+        }
+    }
 }
 
 fn seeds() -> Vec<Seed> {
@@ -41,26 +59,7 @@ fn seeds() -> Vec<Seed> {
     files.sort();
     files
         .iter()
-        .map(|f| {
-            let text = std::fs::read_to_string(f).expect("a seed");
-            let doc = roxmltree::Document::parse(&text).expect("seeds are well-formed");
-            let mut elements = Vec::new();
-            let mut values = Vec::new();
-            for n in doc.descendants().filter(roxmltree::Node::is_element) {
-                if n.parent().is_some_and(|p| p.is_element()) {
-                    elements.push((n.range().start, n.range().end));
-                }
-                values.extend(
-                    n.attributes()
-                        .map(|a| (a.range_value().start, a.range_value().end)),
-                );
-            }
-            Seed {
-                text,
-                elements,
-                values,
-            }
-        })
+        .map(|f| Seed::new(std::fs::read_to_string(f).expect("a seed")))
         .collect()
 }
 
@@ -105,7 +104,7 @@ fn pick(rng: &mut SplitMix64, n: usize) -> usize {
 }
 
 /// One structured mutation of `seed`, then maybe one at the byte level.
-fn mutate(rng: &mut SplitMix64, seed: &Seed) -> Vec<u8> {
+pub fn mutate(rng: &mut SplitMix64, seed: &Seed) -> Vec<u8> {
     let t = seed.text.as_bytes();
     let el = |rng: &mut SplitMix64| seed.elements[pick(rng, seed.elements.len())];
     let mut out: Vec<u8> = match pick(rng, 6) {
