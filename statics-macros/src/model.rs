@@ -168,6 +168,16 @@ pub struct Constraint {
     pub kind: ConstraintKind,
 }
 
+/// A spring: one term of the potential `V(q)`.
+#[derive(Clone, Debug)]
+pub struct Spring {
+    pub name: String,
+    /// What it acts on, in words (`MODEL_REPORT`).
+    pub description: String,
+    /// Its energy over parameters, joint coordinates and frame positions.
+    pub energy: Expr,
+}
+
 /// What the derive made of the description, for `MODEL_REPORT`: the parts that the model
 /// itself does not keep, worded for a reader.
 #[derive(Clone, Debug, Default)]
@@ -206,6 +216,8 @@ pub struct Model {
     /// Frame index of each wrench site.
     pub wrenches: Vec<usize>,
     pub constraints: Vec<Constraint>,
+    /// Springs, in declaration order (their energies add to gravity's in `V`).
+    pub springs: Vec<Spring>,
     /// What `MODEL_REPORT` says besides the model itself.
     pub report: Report,
 }

@@ -1,6 +1,6 @@
-//! The quantities of constrained statics as symbolic expressions: potential, gravity torque and
-//! stiffness, frame poses and Jacobians, constraints, their Jacobian and curvature, wrench
-//! torques and the actuator torque.
+//! The quantities of constrained statics as symbolic expressions: potential (weight and
+//! springs), gravity torque and stiffness, frame poses and Jacobians, constraints, their
+//! Jacobian and curvature, wrench torques and the actuator torque.
 
 use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
 use crate::model::{ConstraintKind, JointKind, Model};
@@ -19,9 +19,18 @@ pub struct FrameSym {
 pub struct Symbolic {
     pub graph: Graph,
     pub vars: Vars,
+    /// `V = V_weight + V_springs`.
     pub potential: Id,
+    /// `g = ∂V/∂q`, both parts.
     pub gravity_torque: Vec<Id>,
+    /// `∂g/∂q = ∇²V`, both parts.
     pub gravity_stiffness: Vec<Vec<Id>>,
+    /// The potential of the links' weight alone, and its gradient.
+    pub weight_potential: Id,
+    pub weight_torque: Vec<Id>,
+    /// The potential of the springs alone, and its gradient.
+    pub spring_potential: Id,
+    pub spring_torque: Vec<Id>,
     pub frames: Vec<FrameSym>,
     pub constraints: Vec<Id>,
     /// Outward unit normal of each contact row (zero for other rows).
@@ -127,8 +136,9 @@ pub fn build(model: &Model) -> Symbolic {
         let mh = g.mul(m, h);
         potential = g.sub(potential, mh);
     }
-    let gravity_torque = gradient(&mut g, potential, &coords);
-    let gravity_stiffness = hessian(&mut g, potential, &coords);
+    let weight_potential = potential;
+    let weight_torque = gradient(&mut g, potential, &coords);
+    let weight_stiffness = hessian(&mut g, potential, &coords);
 
     let n_frames = model.links.len() + model.frames.len();
     let frames: Vec<FrameSym> = (0..n_frames)
@@ -136,6 +146,32 @@ pub fn build(model: &Model) -> Symbolic {
             position: kin.position(f),
             rotation: kin.rotation(&mut g, f),
             jacobian: frame_jacobian(&mut g, &vars, model, &kin, f),
+        })
+        .collect();
+
+    // The springs read the frame origins; their energy is differentiated apart from the
+    // weight's, so a robot without springs keeps the weight's expressions unchanged.
+    let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
+    let env = Env {
+        frames: &poses,
+        point: [Graph::ZERO; 3],
+    };
+    let mut spring_potential = Graph::ZERO;
+    for s in &model.springs {
+        let e = lower(&mut g, &vars, &s.energy, &env);
+        spring_potential = g.add(spring_potential, e);
+    }
+    let spring_torque = gradient(&mut g, spring_potential, &coords);
+    let spring_stiffness = hessian(&mut g, spring_potential, &coords);
+    let potential = g.add(weight_potential, spring_potential);
+    let gravity_torque: Vec<Id> = (0..vars.coords)
+        .map(|i| g.add(weight_torque[i], spring_torque[i]))
+        .collect();
+    let gravity_stiffness: Vec<Vec<Id>> = (0..vars.coords)
+        .map(|i| {
+            (0..vars.coords)
+                .map(|j| g.add(weight_stiffness[i][j], spring_stiffness[i][j]))
+                .collect()
         })
         .collect();
 
@@ -186,6 +222,10 @@ pub fn build(model: &Model) -> Symbolic {
         potential,
         gravity_torque,
         gravity_stiffness,
+        weight_potential,
+        weight_torque,
+        spring_potential,
+        spring_torque,
         frames,
         constraints,
         contact_normals,

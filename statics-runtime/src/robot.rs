@@ -38,18 +38,50 @@ pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize, T: 
     const UNILATERAL: [bool; K];
     /// The frame at which each declared wrench site acts, in the order of the `wrenches` array.
     const WRENCH_FRAMES: [&'static str; W];
+    /// The springs of the robot, in declaration order (none by default).
+    const SPRING_NAMES: &'static [&'static str] = &[];
 
     /// Looks a frame up by name (every link, and every declared frame).
     fn frame(name: &str) -> Option<FrameId<Self>>;
 
-    /// Gravitational potential energy `V(q)`, joules.
+    /// Potential energy `V(q) = V_weight(q) + V_springs(q)`, joules: the links' weight and the
+    /// energy stored in the springs.
     fn potential(&self, q: &SVector<T, N>) -> T;
 
-    /// Gravity torque `g(q) = ∂V/∂q`: the actuator torque that holds the robot against gravity.
+    /// Gravity torque `g(q) = ∂V/∂q`: the actuator torque that holds the robot still against
+    /// its weight **and its springs** (the lesson's `g`, of the whole potential). Its parts are
+    /// [`weight_torque`](Self::weight_torque) and [`spring_torque`](Self::spring_torque).
     fn gravity_torque(&self, q: &SVector<T, N>) -> SVector<T, N>;
 
-    /// Gravity stiffness `∂g/∂q = ∇²V` (symmetric `n × n`).
+    /// Gravity stiffness `∂g/∂q = ∇²V` (symmetric `n × n`), weight and springs.
     fn gravity_stiffness(&self, q: &SVector<T, N>) -> SMatrix<T, N, N>;
+
+    /// The part of `V` due to the links' weight. The default, for a robot without springs,
+    /// is [`potential`](Self::potential).
+    fn weight_potential(&self, q: &SVector<T, N>) -> T {
+        self.potential(q)
+    }
+
+    /// The part of `g` due to the links' weight, `∂V_weight/∂q`. The default, for a robot
+    /// without springs, is [`gravity_torque`](Self::gravity_torque).
+    fn weight_torque(&self, q: &SVector<T, N>) -> SVector<T, N> {
+        self.gravity_torque(q)
+    }
+
+    /// The energy stored in the springs, `V_springs(q)` (see the facade's spring conventions).
+    /// The default, for a robot without springs, is 0.
+    fn spring_potential(&self, q: &SVector<T, N>) -> T {
+        let _ = q;
+        T::zero()
+    }
+
+    /// The part of `g` due to the springs, `∂V_springs/∂q`: the torque the actuators supply
+    /// to hold the springs where they are (the springs themselves push the other way). The
+    /// default, for a robot without springs, is 0.
+    fn spring_torque(&self, q: &SVector<T, N>) -> SVector<T, N> {
+        let _ = q;
+        SVector::zeros()
+    }
 
     /// Origin of frame `f` in world coordinates.
     fn frame_position(&self, f: FrameId<Self>, q: &SVector<T, N>) -> Vector3<T>;

@@ -5,6 +5,7 @@
 //! normal points to the robot's side), so `∇φ = −n̂ᵀ J_x` and `J_φᵀ λ` is the torque with which
 //! the robot pushes into the surface with a force of `λ` newtons: `λ ≥ 0` is compressive.
 
+use super::algebra::{add, b, div, dot, mul, norm, point, sub};
 use super::resolve::{declare, expr, frame_ref, vec_expr, Names, Scope};
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Constraint, ConstraintKind, Expr};
@@ -12,32 +13,6 @@ use crate::parse::constraint::{RawConstraint, RawSurface};
 use crate::parse::expr::RawExpr;
 use std::collections::BTreeMap;
 use syn::Ident;
-
-fn b(e: Expr) -> Box<Expr> {
-    Box::new(e)
-}
-fn add(a: Expr, c: Expr) -> Expr {
-    Expr::Add(b(a), b(c))
-}
-fn sub(a: Expr, c: Expr) -> Expr {
-    Expr::Sub(b(a), b(c))
-}
-fn mul(a: Expr, c: Expr) -> Expr {
-    Expr::Mul(b(a), b(c))
-}
-fn div(a: Expr, c: Expr) -> Expr {
-    Expr::Div(b(a), b(c))
-}
-fn dot(a: &[Expr; 3], c: &[Expr; 3]) -> Expr {
-    let t = |k: usize| mul(a[k].clone(), c[k].clone());
-    add(add(t(0), t(1)), t(2))
-}
-fn norm(a: &[Expr; 3]) -> Expr {
-    Expr::Sqrt(b(dot(a, a)))
-}
-fn point(frame: usize) -> [Expr; 3] {
-    [0, 1, 2].map(|k| Expr::FramePos(frame, k))
-}
 
 /// A unit vector: normalised numerically when constant, symbolically otherwise.
 fn unit(cx: &mut Ctxt, v: [Expr; 3], span: proc_macro2::Span, what: &str) -> Option<[Expr; 3]> {

@@ -5,12 +5,15 @@
 //!
 //! One module per part: `tree` (the tree of `link`/`joint` items) or `urdf` (the tree of a
 //! URDF file's description, with `merge` for fixed-joint masses), `resolve` (names and
-//! expressions), `constraints` (one resolver per constraint kind); this module checks frames,
-//! gravity and wrench sites and puts the model together.
+//! expressions), `constraints` (one resolver per constraint kind), `springs` (one term of
+//! the potential per spring), `algebra` (the expressions both build); this module checks
+//! frames, gravity and wrench sites and puts the model together.
 
+mod algebra;
 mod constraints;
 mod merge;
 mod resolve;
+mod springs;
 mod tree;
 mod urdf;
 
@@ -54,6 +57,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
     let wrenches = wrench_sites(cx, raw, &names);
     let mut constraints = constraints::resolve(cx, &raw.constraints, &names);
     urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
+    let springs = springs::resolve(cx, &raw.springs, &joints, &names);
     if coords.is_empty() && !cx.has_errors() {
         no_moving_joint(cx, raw, source, span);
     }
@@ -71,6 +75,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
         gravity,
         wrenches,
         constraints,
+        springs,
         report,
     })
 }

@@ -63,6 +63,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 pub const CONSTRAINT_NAMES: &'static [&'static str] = &[];
                 pub const UNILATERAL: &'static [bool] = &[];
                 pub const WRENCH_FRAMES: &'static [&'static str] = &[];
+                pub const SPRING_NAMES: &'static [&'static str] = &[];
                 pub const FORMULAS_TEXT: &'static str = "";
                 pub const FORMULAS_LATEX: &'static str = "";
                 pub const MODEL_REPORT: &'static str = "";

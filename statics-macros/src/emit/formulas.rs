@@ -332,6 +332,19 @@ pub fn document(
     }
     let potential = [(doc.label("V".into(), "V".into()), sym.potential)];
     doc.section("potential energy", &potential);
+    if !model.springs.is_empty() {
+        let parts = [
+            (
+                doc.label("V_weight".into(), "V_{\\mathrm{weight}}".into()),
+                sym.weight_potential,
+            ),
+            (
+                doc.label("V_springs".into(), "V_{\\mathrm{springs}}".into()),
+                sym.spring_potential,
+            ),
+        ];
+        doc.section("its parts: the links' weight and the springs", &parts);
+    }
     let grav: Vec<(String, Id)> = model
         .coords
         .iter()

@@ -93,27 +93,55 @@ use Arg::{Frame, Lambda, Wrenches, Q};
 use Dim::{Fixed, K, N};
 
 /// Every generated method, in the order the impls list them.
-pub const METHODS: [Method; 14] = [
+pub const METHODS: [Method; 18] = [
     Method {
         name: "potential",
-        doc: "Gravitational potential energy `V(q)`, joules.",
+        doc: "Potential energy `V(q)` (the links' weight and the springs), joules.",
         args: &[Q],
         output: Output::Scalar,
         value: Value::Expressions(|s| vec![s.potential]),
     },
     Method {
         name: "gravity_torque",
-        doc: "Gravity torque `g(q) = ∂V/∂q`.",
+        doc: "Gravity torque `g(q) = ∂V/∂q` (weight and springs): the torque that holds the robot still.",
         args: &[Q],
         output: Output::Vector(N),
         value: Value::Expressions(|s| s.gravity_torque.clone()),
     },
     Method {
         name: "gravity_stiffness",
-        doc: "Gravity stiffness `∂g/∂q = ∇²V`.",
+        doc: "Gravity stiffness `∂g/∂q = ∇²V` (weight and springs).",
         args: &[Q],
         output: Output::Matrix(N, N),
         value: Value::Expressions(|s| s.gravity_stiffness.concat()),
+    },
+    Method {
+        name: "weight_potential",
+        doc: "The part of `V(q)` due to the links' weight, joules.",
+        args: &[Q],
+        output: Output::Scalar,
+        value: Value::Expressions(|s| vec![s.weight_potential]),
+    },
+    Method {
+        name: "weight_torque",
+        doc: "The part of `g(q)` due to the links' weight: `∂V_weight/∂q`.",
+        args: &[Q],
+        output: Output::Vector(N),
+        value: Value::Expressions(|s| s.weight_torque.clone()),
+    },
+    Method {
+        name: "spring_potential",
+        doc: "The part of `V(q)` stored in the springs, joules (0 without springs).",
+        args: &[Q],
+        output: Output::Scalar,
+        value: Value::Expressions(|s| vec![s.spring_potential]),
+    },
+    Method {
+        name: "spring_torque",
+        doc: "The part of `g(q)` due to the springs: `∂V_springs/∂q` (the torque that holds them stretched).",
+        args: &[Q],
+        output: Output::Vector(N),
+        value: Value::Expressions(|s| s.spring_torque.clone()),
     },
     Method {
         name: "frame_position",

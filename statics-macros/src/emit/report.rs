@@ -69,6 +69,12 @@ pub fn report(name: &str, model: &Model) -> String {
             .collect();
         section(&mut out, "constraint rows, in the order of φ and λ", &rows);
     }
+    let springs: Vec<String> = model
+        .springs
+        .iter()
+        .map(|s| format!("{}: {}", s.name, s.description))
+        .collect();
+    section(&mut out, "springs (terms of V)", &springs);
     if !r.ignored.is_empty() {
         let items: Vec<String> = r
             .ignored

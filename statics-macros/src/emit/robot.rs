@@ -111,6 +111,7 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
             const CONSTRAINT_NAMES: [&'static str; #kl] = #path::CONSTRAINT_NAMES;
             const UNILATERAL: [bool; #kl] = #path::UNILATERAL;
             const WRENCH_FRAMES: [&'static str; #wl] = #path::WRENCH_FRAMES;
+            const SPRING_NAMES: &'static [&'static str] = &#path::SPRING_NAMES;
             #[inline]
             fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> { #path::frame(name) }
             #(#forwards)*
@@ -138,6 +139,8 @@ fn constants(
     let constraint_names: Vec<&String> = model.constraints.iter().map(|c| &c.name).collect();
     let unilateral: Vec<bool> = model.constraints.iter().map(|c| c.unilateral).collect();
     let wrench_frames: Vec<&String> = model.wrenches.iter().map(|&f| &frame_names[f]).collect();
+    let spring_names: Vec<&String> = model.springs.iter().map(|s| &s.name).collect();
+    let sl = usize_lit(spring_names.len());
     let frame_arms = frame_names.iter().enumerate().map(|(i, f)| {
         let i = Literal::u16_unsuffixed(i as u16);
         quote!(#f => ::core::option::Option::Some(__cs::FrameId::__new(#i)),)
@@ -166,6 +169,8 @@ fn constants(
         pub const UNILATERAL: [bool; #kl] = [#(#unilateral),*];
         /// Frames of the declared wrench sites, in the order of the `wrenches` array.
         pub const WRENCH_FRAMES: [&'static str; #wl] = [#(#wrench_frames),*];
+        /// Spring names, in declaration order (their energies make `spring_potential`).
+        pub const SPRING_NAMES: [&'static str; #sl] = [#(#spring_names),*];
 
         /// The robot's formulas — `V`, `g(q)`, `φ`, `J_φ` and the frame origins — as plain
         /// text, with common subexpressions named (what the generated code computes).

@@ -232,3 +232,30 @@ pub fn vec3(cx: &mut Ctxt, v: &Expr) -> Option<Vec3> {
         span: arr.span(),
     })
 }
+
+/// `[a, b]`: two frame or link names, the value of `key` (`frames`, `between`).
+pub fn frame_pair(cx: &mut Ctxt, v: &Expr, key: &str) -> Option<(Ident, Ident)> {
+    if let Expr::Array(arr) = v {
+        if arr.elems.len() == 2 {
+            let a = ident_value(cx, &arr.elems[0], "a frame or link name");
+            let b = ident_value(cx, &arr.elems[1], "a frame or link name");
+            return Some((a?, b?));
+        }
+        let n = arr.elems.len();
+        let first = match arr.elems.first() {
+            Some(Expr::Path(p)) => p.path.get_ident().map(|i| i.to_string()),
+            _ => None,
+        };
+        let fix = match (n, first) {
+            (1, Some(f)) => format!("`{key} = [{f}, <frame or link>]`"),
+            _ => format!("`{key} = [a, b]`"),
+        };
+        cx.error_spanned(
+            v,
+            format!("expected two frames or links, found {n}: write {fix}"),
+        );
+        return None;
+    }
+    cx.error_spanned(v, "expected two frames: `[a, b]`");
+    None
+}

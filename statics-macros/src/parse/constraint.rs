@@ -13,7 +13,9 @@
 //! ```
 
 use super::args::Vec3;
-use super::args::{arg_span, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot};
+use super::args::{
+    arg_span, frame_pair, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot,
+};
 use super::expr::{self, RawExpr};
 use super::keys;
 use crate::ctxt::Ctxt;
@@ -285,7 +287,7 @@ fn closure(
         };
         match a {
             Arg::KeyValue(k, v) if k == "frames" => {
-                let pair = frame_pair(cx, &v);
+                let pair = frame_pair(cx, &v, "frames");
                 frames.set(cx, &k, pair);
             }
             Arg::KeyValue(k, v) if (k == "axes" || k == "align") && kind == "closure" => {
@@ -341,32 +343,6 @@ fn closure(
         axes,
         align,
     })
-}
-
-fn frame_pair(cx: &mut Ctxt, v: &Expr) -> Option<(Ident, Ident)> {
-    if let Expr::Array(arr) = v {
-        if arr.elems.len() == 2 {
-            let a = ident_value(cx, &arr.elems[0], "a frame or link name");
-            let b = ident_value(cx, &arr.elems[1], "a frame or link name");
-            return Some((a?, b?));
-        }
-        let n = arr.elems.len();
-        let first = match arr.elems.first() {
-            Some(Expr::Path(p)) => p.path.get_ident().map(|i| i.to_string()),
-            _ => None,
-        };
-        let fix = match (n, first) {
-            (1, Some(f)) => format!("`frames = [{f}, <frame or link>]`"),
-            _ => "`frames = [a, b]`".to_string(),
-        };
-        cx.error_spanned(
-            v,
-            format!("expected two frames or links, found {n}: write {fix}"),
-        );
-        return None;
-    }
-    cx.error_spanned(v, "expected two frames: `[a, b]`");
-    None
 }
 
 fn coupling(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<RawConstraint> {

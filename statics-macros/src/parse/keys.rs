@@ -2,7 +2,7 @@
 //! these, and "expected one of ..." messages and did-you-mean suggestions are built from them.
 
 /// The items of a `#[statics(...)]` list, in the order messages list them.
-pub const ITEMS: [&str; 14] = [
+pub const ITEMS: [&str; 15] = [
     "gravity",
     "link",
     "joint",
@@ -13,6 +13,7 @@ pub const ITEMS: [&str; 14] = [
     "closure",
     "distance",
     "coupling",
+    "spring",
     "urdf",
     "urdf_mass",
     "urdf_mimic",
@@ -20,7 +21,7 @@ pub const ITEMS: [&str; 14] = [
 ];
 
 /// Items written `item(...)`.
-pub const LIST_ITEMS: [&str; 9] = [
+pub const LIST_ITEMS: [&str; 10] = [
     "link",
     "joint",
     "frame",
@@ -30,6 +31,7 @@ pub const LIST_ITEMS: [&str; 9] = [
     "closure",
     "distance",
     "coupling",
+    "spring",
 ];
 
 /// The structured constraint items (besides `constraint(NAME = e)`).
@@ -77,6 +79,16 @@ pub const DISTANCE: [&str; 2] = ["frames", "length"];
 
 /// Settings of `coupling(NAME, ...)`.
 pub const COUPLING: [&str; 4] = ["joint", "source", "ratio", "offset"];
+
+/// Settings of `spring(NAME, ...)`.
+pub const SPRING: [&str; 6] = [
+    "joint",
+    "between",
+    "stiffness",
+    "rest",
+    "rest_length",
+    "force",
+];
 
 /// World axes, as written in `axis = x` and `axes = [x, y]`.
 pub const AXES: [&str; 3] = ["x", "y", "z"];

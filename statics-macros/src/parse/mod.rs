@@ -13,19 +13,21 @@
 //! wrench(FRAME, ...)
 //! constraint(NAME = e, ...)
 //! contact(...), closure(...), distance(...), coupling(...)     see `constraint`
+//! spring(NAME, joint = J | between = [A, B], ...)              see `spring`
 //! urdf = "robot.urdf", urdf_mass(LINK = e, ...), urdf_mimic = substitute | constraint
 //! crate = "path::to::constrained_statics"
 //! ```
 //!
 //! One module per part: [`args`] (shared argument shapes), [`keys`] (the grammar's words),
 //! [`fields`] (the struct), [`tree`] (links, joints, frames, wrenches), [`constraint`],
-//! [`urdf`], and [`expr`] (the expression language of every value).
+//! [`spring`], [`urdf`], and [`expr`] (the expression language of every value).
 
 pub mod args;
 pub mod constraint;
 pub mod expr;
 mod fields;
 pub mod keys;
+pub mod spring;
 pub mod tree;
 pub mod urdf;
 
@@ -54,6 +56,8 @@ pub struct RawRobot {
     pub wrenches: Vec<Ident>,
     /// Constraints, contacts, loop closures, distances and couplings, in declaration order.
     pub constraints: Vec<RawConstraint>,
+    /// Joint springs, springs between frames and constant-force springs, in declaration order.
+    pub springs: Vec<spring::RawSpring>,
     /// `urdf = "..."`, `urdf_mass(...)`, `urdf_mimic = ...`: the robot read from a URDF file.
     pub urdf: urdf::RawUrdf,
 }
@@ -106,6 +110,7 @@ fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
         (k, None, Some(args)) if keys::CONSTRAINT_ITEMS.contains(&k) => raw
             .constraints
             .extend(constraint::structured(cx, &item.key, args)),
+        ("spring", None, Some(args)) => raw.springs.extend(spring::spring(cx, &item.key, args)),
         ("crate", Some(v), None) => krate(cx, &v, raw),
         (k, value, args) if keys::URDF_ITEMS.contains(&k) => {
             urdf::item(cx, &item.key, value, args, &mut raw.urdf)

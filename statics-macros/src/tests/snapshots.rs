@@ -25,6 +25,25 @@ pub const PENDULUM: &str = r#"
 struct Pendulum { l: f64, m: f64, g: f64, x0: f64 }
 "#;
 
+/// One spring of each kind on a 2R arm: a torsion spring on the elbow, a zero-length spring
+/// from a post to the elbow and a gas spring to the tip.
+pub const SPRUNG_2R: &str = r#"
+#[statics(gravity = [0.0, -g, 0.0])]
+#[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]), link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+#[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+#[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+#[statics(frame(post, link = base, xyz = [0.0, h, 0.0]), frame(tip, link = fore, xyz = [l2, 0.0, 0.0]))]
+#[statics(spring(elbow, joint = q2, stiffness = k2, rest = 0.0))]
+#[statics(spring(balancer, between = [post, fore], stiffness = k1, rest_length = 0.0))]
+#[statics(spring(gas, between = [post, tip], force = f))]
+struct Sprung2R { l1: f64, l2: f64, m1: f64, m2: f64, g: f64, h: f64, k1: f64, k2: f64, f: f64 }
+"#;
+
+#[test]
+fn sprung_2r_generated_code() {
+    insta::assert_snapshot!(expand_pretty(SPRUNG_2R));
+}
+
 #[test]
 fn planar_2r_generated_code() {
     insta::assert_snapshot!(expand_pretty(PLANAR_2R));

@@ -293,6 +293,7 @@ pub fn robot(rng: &mut SplitMix64, max_joints: usize) -> Robot {
         gravity,
         wrenches,
         constraints,
+        springs: Vec::new(),
         report: Default::default(),
     };
     let has_mimic = mimic.iter().any(Option::is_some);
