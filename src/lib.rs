@@ -37,6 +37,8 @@
 //! | frame Jacobian | `6 × n`, rows 0–2 linear velocity of the origin, rows 3–5 angular velocity, world axes |
 //! | joint order | declaration order of the non-fixed joints (`JOINT_NAMES`); from URDF, depth-first from the root |
 //! | rotations | `rpy = [r, p, y]` means `R = Rz(y)·Ry(p)·Rx(r)` (URDF) |
+//! | potential | `V(q) = V_weight(q) + V_springs(q)`; `g = ∂V/∂q` (`gravity_torque`) and `∇²V` (`gravity_stiffness`) include the springs; `weight_*` and `spring_*` give each part |
+//! | spring torque | `spring_torque = ∂V_springs/∂q`: what the actuators supply to hold the springs stretched (the springs push the other way) |
 //! | units | SI: metres, radians, kilograms, newtons, newton-metres |
 //!
 //! ## Attribute grammar
@@ -60,11 +62,16 @@
 //! | `closure(NAME, frames = [A, B], axes = [x, y, z], align = [x, y, z])` | a loop closure: rows `NAME_x`, ... for `p_A = p_B` along the listed world axes (all three by default) and `NAME_rx`, ... aligning the orientations about them |
 //! | `distance(NAME, frames = [A, B], length = d)` | a rod between two frames: `φ = ‖p_A − p_B‖ − d` |
 //! | `coupling(NAME, joint = J, source = I, ratio = a, offset = b)` | a gear or linkage: `φ = q_J − (a·q_I + b)` (`ratio` 1, `offset` 0 by default) |
+//! | `spring(NAME, joint = J, stiffness = k, rest = θ0)` | a torsion (revolute) or linear (prismatic) spring on joint `J`: `V = ½ k (θ − θ0)²`, `θ` the joint's value (a mimic joint's `a·q + b`) |
+//! | `spring(NAME, between = [A, B], stiffness = k, rest_length = L0)` | a spring between two frame origins: `V = ½ k (‖p_A − p_B‖ − L0)²`; with the literal `rest_length = 0.0` a zero-length spring, `V = ½ k ‖p_A − p_B‖²` (no square root: smooth where the frames meet) |
+//! | `spring(NAME, between = [A, B], force = F)` | a constant-force (gas) spring: `V = F ‖p_A − p_B‖`; `F > 0` pulls the frames together, `F < 0` pushes them apart. Its gradient is undefined where the frames meet (so is that of a spring with `L0 > 0`) |
 //! | `crate = "path"` | where the facade is when it is renamed in `Cargo.toml` (`crate = "statics"`) |
 //!
 //! Every value is an expression of struct fields and numbers, with `+ - * /`, `sin`, `cos`,
 //! `sqrt` and `powi(e, n)`; constraints may also use joint coordinates and the world
-//! coordinates of frame origins, `ee.x`, `ee.y`, `ee.z`.
+//! coordinates of frame origins, `ee.x`, `ee.y`, `ee.z`. Springs may be added to a robot read
+//! from a URDF file (naming its joints and links), and their parameters may be struct fields
+//! (stiffness `≥ 0` and rest length `≥ 0` are checked when they are numbers).
 //!
 //! ## URDF
 //!

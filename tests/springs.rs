@@ -38,14 +38,29 @@ fn joint_spring_matches_the_hand_formula() {
         let (mgl, k) = (p.m * p.g * p.l, p.k);
         let v = mgl * q.cos() + 0.5 * k * (q - p.q0).powi(2);
         assert_close("V", &[p.potential(&qv)], &[v], 1e-14);
-        assert_close("V_weight", &[p.weight_potential(&qv)], &[mgl * q.cos()], 1e-14);
+        assert_close(
+            "V_weight",
+            &[p.weight_potential(&qv)],
+            &[mgl * q.cos()],
+            1e-14,
+        );
         let vs = 0.5 * k * (q - p.q0).powi(2);
         assert_close("V_springs", &[p.spring_potential(&qv)], &[vs], 1e-14);
         let g = -mgl * q.sin() + k * (q - p.q0);
         assert_close("g", p.gravity_torque(&qv).as_slice(), &[g], 1e-14);
-        assert_close("spring torque", p.spring_torque(&qv).as_slice(), &[k * (q - p.q0)], 1e-14);
+        assert_close(
+            "spring torque",
+            p.spring_torque(&qv).as_slice(),
+            &[k * (q - p.q0)],
+            1e-14,
+        );
         let h = -mgl * q.cos() + k;
-        assert_close("stiffness", p.gravity_stiffness(&qv).as_slice(), &[h], 1e-14);
+        assert_close(
+            "stiffness",
+            p.gravity_stiffness(&qv).as_slice(),
+            &[h],
+            1e-14,
+        );
     }
     assert_eq!(SpringPendulum::SPRING_NAMES, ["torsion"]);
     assert!(SpringPendulum::MODEL_REPORT.contains("torsion: on joint q"));
@@ -89,7 +104,12 @@ fn zero_length_spring_balances_a_pendulum_exactly() {
         assert!(p.gravity_stiffness(&q)[(0, 0)].abs() <= 1e-14 * scale * 10.0);
         // Each part alone is not zero: the spring holds the weight.
         let w = p.weight_torque(&q)[0];
-        assert_close("spring cancels weight", p.spring_torque(&q).as_slice(), &[-w], 1e-13);
+        assert_close(
+            "spring cancels weight",
+            p.spring_torque(&q).as_slice(),
+            &[-w],
+            1e-13,
+        );
     }
 }
 
@@ -129,10 +149,98 @@ fn frame_springs_match_hand_formulas_and_differences() {
         assert_close("V_weight", &[r.weight_potential(&q)], &[vw], 1e-14);
         assert_close("V", &[r.potential(&q)], &[vw + vs], 1e-14);
         let fd = fd_columns(&q, |q| SVector::<f64, 1>::new(r.spring_potential(q)));
-        assert_close("spring torque vs FD", r.spring_torque(&q).as_slice(), fd.as_slice(), 1e-7);
+        assert_close(
+            "spring torque vs FD",
+            r.spring_torque(&q).as_slice(),
+            fd.as_slice(),
+            1e-7,
+        );
         let g = r.weight_torque(&q) + r.spring_torque(&q);
-        assert_close("g = weight + springs", r.gravity_torque(&q).as_slice(), g.as_slice(), 1e-14);
+        assert_close(
+            "g = weight + springs",
+            r.gravity_torque(&q).as_slice(),
+            g.as_slice(),
+            1e-14,
+        );
         let fd = fd_columns(&q, |q| r.gravity_torque(q));
-        assert_close("stiffness vs FD", r.gravity_stiffness(&q).as_slice(), fd.as_slice(), 1e-6);
+        assert_close(
+            "stiffness vs FD",
+            r.gravity_stiffness(&q).as_slice(),
+            fd.as_slice(),
+            1e-6,
+        );
     }
+}
+
+/// The Panda from its URDF with one spring of each kind on top (a gravity-balancing spring at
+/// the shoulder, a torsion spring on joint 4, a linear spring on the mimic finger, a gas
+/// spring from the base to the hand), parameters as struct fields.
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "tests/robots/panda.urdf")]
+#[statics(frame(post, link = panda_link0, xyz = [0.0, 0.0, 0.6]), frame(eye, link = panda_link2, xyz = [0.0, -0.15, 0.0]))]
+#[statics(spring(shoulder, between = [post, eye], stiffness = k_shoulder, rest_length = 0.0))]
+#[statics(spring(elbow, joint = panda_joint4, stiffness = k_elbow, rest = -1.5))]
+#[statics(spring(finger, joint = panda_finger_joint2, stiffness = 200.0, rest = 0.01))]
+#[statics(spring(strut, between = [panda_link0, panda_hand_tcp], force = strut_force))]
+#[statics(spring(coil, between = [panda_link1, panda_link5], stiffness = 150.0, rest_length = 0.3))]
+struct SprungPanda {
+    k_shoulder: f64,
+    k_elbow: f64,
+    strut_force: f64,
+}
+
+#[test]
+fn springs_on_a_urdf_robot_match_the_reference() {
+    use statics_reference::{load_fixture, RefSpring};
+    let robot = SprungPanda {
+        k_shoulder: 900.0,
+        k_elbow: 12.0,
+        strut_force: -60.0,
+    };
+    let mut reference = load_fixture("panda.urdf");
+    reference
+        .add_frame("post", "panda_link0", [0.0, 0.0, 0.6], [0.0; 3])
+        .expect("frame");
+    reference
+        .add_frame("eye", "panda_link2", [0.0, -0.15, 0.0], [0.0; 3])
+        .expect("frame");
+    let s = |name: &str| name.to_string();
+    let springs = [
+        RefSpring::Frames {
+            name: s("shoulder"),
+            a: s("post"),
+            b: s("eye"),
+            stiffness: 900.0,
+            rest_length: 0.0,
+        },
+        RefSpring::Joint {
+            name: s("elbow"),
+            joint: s("panda_joint4"),
+            stiffness: 12.0,
+            rest: -1.5,
+        },
+        RefSpring::Joint {
+            name: s("finger"),
+            joint: s("panda_finger_joint2"),
+            stiffness: 200.0,
+            rest: 0.01,
+        },
+        RefSpring::Force {
+            name: s("strut"),
+            a: s("panda_link0"),
+            b: s("panda_hand_tcp"),
+            force: -60.0,
+        },
+        RefSpring::Frames {
+            name: s("coil"),
+            a: s("panda_link1"),
+            b: s("panda_link5"),
+            stiffness: 150.0,
+            rest_length: 0.3,
+        },
+    ];
+    for spring in springs {
+        reference.add_spring(spring).expect("valid spring");
+    }
+    common::check_robot(&robot, &reference, 300, 41);
 }

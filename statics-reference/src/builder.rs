@@ -4,8 +4,9 @@
 use nalgebra::Vector3;
 
 use crate::model::{pose_xyz_rpy, Drive, JointType, RefFrame, RefJoint, RefLink, RefRobot};
+use crate::springs::RefSpring;
 
-/// Collects links, joints and frames, then validates them into a [`RefRobot`].
+/// Collects links, joints, frames and springs, then validates them into a [`RefRobot`].
 #[derive(Clone, Debug)]
 pub struct RefRobotBuilder {
     name: String,
@@ -13,6 +14,7 @@ pub struct RefRobotBuilder {
     joints: Vec<RefJoint>,
     frames: Vec<RefFrame>,
     gravity: Vector3<f64>,
+    springs: Vec<RefSpring>,
 }
 
 impl RefRobotBuilder {
@@ -24,6 +26,7 @@ impl RefRobotBuilder {
             joints: Vec::new(),
             frames: Vec::new(),
             gravity: crate::DEFAULT_GRAVITY,
+            springs: Vec::new(),
         }
     }
 
@@ -59,12 +62,59 @@ impl RefRobotBuilder {
         self
     }
 
+    /// Adds a joint spring `V = ½ k (θ − θ₀)²` on the non-fixed joint `joint`, with
+    /// stiffness `k = stiffness` and rest value `θ₀ = rest` (see [`RefSpring::Joint`]).
+    pub fn joint_spring(mut self, name: &str, joint: &str, stiffness: f64, rest: f64) -> Self {
+        self.springs.push(RefSpring::Joint {
+            name: name.to_owned(),
+            joint: joint.to_owned(),
+            stiffness,
+            rest,
+        });
+        self
+    }
+
+    /// Adds a spring `V = ½ k (L − L₀)²` between the origins of the links or frames `a`
+    /// and `b`, with `k = stiffness` and `L₀ = rest_length ≥ 0` (0: zero-length spring;
+    /// see [`RefSpring::Frames`]).
+    pub fn frame_spring(
+        mut self,
+        name: &str,
+        a: &str,
+        b: &str,
+        stiffness: f64,
+        rest_length: f64,
+    ) -> Self {
+        self.springs.push(RefSpring::Frames {
+            name: name.to_owned(),
+            a: a.to_owned(),
+            b: b.to_owned(),
+            stiffness,
+            rest_length,
+        });
+        self
+    }
+
+    /// Adds a constant-force spring `V = F L` between the origins of the links or frames
+    /// `a` and `b`, with `F = force` (positive pulls them together; see
+    /// [`RefSpring::Force`]).
+    pub fn force_spring(mut self, name: &str, a: &str, b: &str, force: f64) -> Self {
+        self.springs.push(RefSpring::Force {
+            name: name.to_owned(),
+            a: a.to_owned(),
+            b: b.to_owned(),
+            force,
+        });
+        self
+    }
+
     /// Validates the description and derives the tree structure.
     ///
     /// # Errors
     /// Duplicate names, unknown links, a link with two parents, not exactly one root,
     /// a disconnected or cyclic graph, a zero axis, a negative or non-finite mass,
-    /// a mimic of an unknown or fixed joint, a mimic cycle.
+    /// a mimic of an unknown or fixed joint, a mimic cycle; every spring error of
+    /// [`RefRobot::add_spring`] (springs are checked in the order they were added).
     pub fn build(self) -> Result<RefRobot, String> {
         let RefRobotBuilder {
             name,
@@ -72,6 +122,7 @@ impl RefRobotBuilder {
             joints,
             frames,
             gravity,
+            springs,
         } = self;
         let find_link = |n: &str| links.iter().position(|l| l.name == n);
         for (i, link) in links.iter().enumerate() {
@@ -178,7 +229,7 @@ impl RefRobotBuilder {
             }
         }
 
-        Ok(RefRobot {
+        let mut robot = RefRobot {
             name,
             links,
             joints,
@@ -190,7 +241,12 @@ impl RefRobotBuilder {
             joint_links,
             drives,
             coordinates,
-        })
+            springs: Vec::new(),
+        };
+        for spring in springs {
+            robot.add_spring(spring)?;
+        }
+        Ok(robot)
     }
 }
 

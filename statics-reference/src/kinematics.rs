@@ -8,6 +8,8 @@
 //! - [`RefRobot::gravity_torque`] is the joint torque that *holds* the robot against
 //!   gravity, `τ = Σ mᵢ J_com,iᵀ (−g)`, which equals `∂V/∂q` for
 //!   `V = −Σ mᵢ g·p_com,i` ([`RefRobot::potential`]).
+//! - Both are gravity only; springs are in [`crate::springs`]
+//!   ([`RefRobot::total_potential`], [`RefRobot::total_torque`] add them).
 
 use nalgebra::{DMatrix, DVector, Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
@@ -105,6 +107,9 @@ impl RefRobot {
     }
 
     /// Gravitational potential energy `V(q) = −Σ mᵢ g·p_com,i` (J).
+    ///
+    /// Gravity only: springs are in [`Self::spring_potential`], the sum in
+    /// [`Self::total_potential`].
     pub fn potential(&self, q: &[f64]) -> f64 {
         self.com_positions(q)
             .iter()
@@ -167,6 +172,9 @@ impl RefRobot {
     /// `τ(q) = Σ mᵢ J_com,iᵀ (−g)`, with `J_com,i` the linear rows of
     /// [`Self::point_jacobian`] at link `i`'s centre of mass. Computed from the joint
     /// axes, independently of [`Self::potential`] (of which it is the gradient).
+    ///
+    /// Gravity only: springs are in [`Self::spring_torque`], the sum in
+    /// [`Self::total_torque`].
     pub fn gravity_torque(&self, q: &[f64]) -> DVector<f64> {
         let poses = self.link_poses(q);
         let mut tau = DVector::zeros(self.dof());

@@ -11,6 +11,12 @@
 //! the angular velocity in rows 3–5, world axes; [`RefRobot::gravity_torque`] is the
 //! holding torque `Σ mᵢ J_com,iᵀ (−g)` `= ∂V/∂q`.
 //!
+//! Springs ([`RefSpring`]: joint springs, springs between two frames, constant-force
+//! springs; contract in [`springs`]) are added with the builder or
+//! [`RefRobot::add_spring`] and kept apart from gravity: [`RefRobot::spring_potential`]
+//! and [`RefRobot::spring_torque`] are the springs alone, [`RefRobot::total_potential`]
+//! and [`RefRobot::total_torque`] gravity plus springs.
+//!
 //! ```
 //! use statics_reference::RefRobot;
 //! let robot = RefRobot::from_urdf(&statics_reference::read_fixture("panda.urdf")).unwrap();
@@ -24,6 +30,7 @@ mod builder;
 pub mod kinematics;
 pub mod model;
 pub mod sampling;
+pub mod springs;
 mod urdf;
 
 pub use builder::RefRobotBuilder;
@@ -32,6 +39,7 @@ pub use model::{
     pose_xyz_rpy, Drive, JointType, Mimic, RefFrame, RefJoint, RefLink, RefRobot, DEFAULT_GRAVITY,
 };
 pub use sampling::SplitMix64;
+pub use springs::RefSpring;
 
 use std::path::PathBuf;
 

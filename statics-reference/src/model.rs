@@ -7,6 +7,7 @@
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use crate::builder::RefRobotBuilder;
+use crate::springs::RefSpring;
 
 /// Standard gravity used by default: `(0, 0, -9.81)` m/s², world frame.
 pub const DEFAULT_GRAVITY: Vector3<f64> = Vector3::new(0.0, 0.0, -9.81);
@@ -151,8 +152,8 @@ pub struct Drive {
     pub offset: f64,
 }
 
-/// A validated robot tree with gravity, ready for the numeric functions in
-/// [`crate::kinematics`].
+/// A validated robot tree with gravity and springs, ready for the numeric functions in
+/// [`crate::kinematics`] and [`crate::springs`].
 #[derive(Clone, Debug)]
 pub struct RefRobot {
     pub(crate) name: String,
@@ -171,6 +172,8 @@ pub struct RefRobot {
     pub(crate) drives: Vec<Option<Drive>>,
     /// Joint index of each coordinate, in coordinate order.
     pub(crate) coordinates: Vec<usize>,
+    /// Validated springs (see [`RefRobot::add_spring`]); empty for a robot from URDF.
+    pub(crate) springs: Vec<RefSpring>,
 }
 
 impl RefRobot {
@@ -197,6 +200,32 @@ impl RefRobot {
     /// The extra frames.
     pub fn frames(&self) -> &[RefFrame] {
         &self.frames
+    }
+
+    /// Adds an extra frame attached to link `parent` at URDF-style `xyz`/`rpy` (for robots
+    /// read from a file, which the builder does not make).
+    ///
+    /// # Errors
+    /// If `parent` is not a link, or `name` is already a link or a frame.
+    pub fn add_frame(
+        &mut self,
+        name: &str,
+        parent: &str,
+        xyz: [f64; 3],
+        rpy: [f64; 3],
+    ) -> Result<(), String> {
+        if self.link_index(parent).is_none() {
+            return Err(format!("frame `{name}`: no link named `{parent}`"));
+        }
+        if self.link_index(name).is_some() || self.frames.iter().any(|f| f.name == name) {
+            return Err(format!("`{name}` is already a link or frame"));
+        }
+        self.frames.push(RefFrame {
+            name: name.to_owned(),
+            parent: parent.to_owned(),
+            origin: pose_xyz_rpy(xyz, rpy),
+        });
+        Ok(())
     }
 
     /// Gravity acceleration in the world frame.

@@ -124,18 +124,57 @@ pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
         let q: SVector<f64, N> = random_q(reference, &mut rng);
         let qs = q.as_slice();
         // Reference: potential, gravity, poses, Jacobians.
-        assert_close(
-            "potential",
-            &[robot.potential(&q)],
-            &[reference.potential(qs)],
-            REFERENCE_TOLERANCE,
-        );
+        // The weight and the springs part by part, and their sums.
+        let parts = [
+            (
+                "weight_potential",
+                robot.weight_potential(&q),
+                reference.potential(qs),
+            ),
+            (
+                "spring_potential",
+                robot.spring_potential(&q),
+                reference.spring_potential(qs),
+            ),
+            (
+                "potential",
+                robot.potential(&q),
+                reference.total_potential(qs),
+            ),
+        ];
+        for (what, ours, theirs) in parts {
+            assert_close(what, &[ours], &[theirs], REFERENCE_TOLERANCE);
+        }
         let g = robot.gravity_torque(&q);
-        assert_close(
-            "gravity_torque",
-            g.as_slice(),
-            reference.gravity_torque(qs).as_slice(),
-            REFERENCE_TOLERANCE,
+        let torques = [
+            (
+                "weight_torque",
+                robot.weight_torque(&q),
+                reference.gravity_torque(qs),
+            ),
+            (
+                "spring_torque",
+                robot.spring_torque(&q),
+                reference.spring_torque(qs),
+            ),
+            ("gravity_torque", g, reference.total_torque(qs)),
+        ];
+        for (what, ours, theirs) in torques {
+            assert_close(
+                what,
+                ours.as_slice(),
+                theirs.as_slice(),
+                REFERENCE_TOLERANCE,
+            );
+        }
+        assert_eq!(
+            R::SPRING_NAMES.to_vec(),
+            reference
+                .springs()
+                .iter()
+                .map(|s| s.name())
+                .collect::<Vec<_>>(),
+            "spring names"
         );
         for name in R::FRAME_NAMES {
             let f = R::frame(name).expect("every listed frame resolves");

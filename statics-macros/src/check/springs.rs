@@ -67,22 +67,41 @@ fn joint_spring(
 ) -> Option<Expr> {
     let k = stiffness_value(cx, names, stiffness);
     let rest = expr(cx, rest, names, Scope::Parameters);
+    let theta = joint_value(cx, joints, names, joint)?;
+    let stretch = sub(theta, rest?);
+    Some(half(mul(k?, Expr::Powi(b(stretch), 2))))
+}
+
+/// The value of joint `joint` in terms of its coordinate: `a·q_i + b` (a mimic joint's
+/// multiplier and offset), or `q_i`.
+fn joint_value(cx: &mut Ctxt, joints: &[Joint], names: &Names, joint: &Ident) -> Option<Expr> {
     let s = joint.to_string();
+    let fixed = || {
+        format!("`{s}` is a fixed joint: a spring needs a joint that moves (revolute, continuous or prismatic)")
+    };
     let Some(j) = joints.iter().find(|j| j.name == s) else {
-        let fixed = names.fixed_joints.contains(&s);
-        let msg = if fixed {
-            format!("`{s}` is a fixed joint: a spring needs a joint that moves (revolute, continuous or prismatic)")
+        // After an error elsewhere the tree's joints are not built: the coordinates still
+        // tell a moving joint from a missing one.
+        if let Some(&c) = names.coords.get(&s) {
+            return Some(Expr::Coord(c));
+        }
+        let msg = if names.fixed_joints.contains(&s) {
+            fixed()
         } else {
+            let known = joints.iter().map(|j| j.name.as_str());
+            let known: Vec<&str> = known
+                .chain(names.coords.keys().map(String::as_str))
+                .collect();
             format!(
                 "unknown joint `{s}` for a joint spring{}",
-                suggestion(&s, joints.iter().map(|j| j.name.as_str()))
+                suggestion(&s, known)
             )
         };
         cx.error(joint.span(), msg);
         return None;
     };
     let Some(m) = &j.motion else {
-        cx.error(joint.span(), format!("`{s}` is a fixed joint: a spring needs a joint that moves (revolute, continuous or prismatic); to hold a fixed part, give it no spring"));
+        cx.error(joint.span(), fixed());
         return None;
     };
     let mut theta = Expr::Coord(m.coord);
@@ -92,8 +111,7 @@ fn joint_spring(
     if m.offset != 0.0 {
         theta = add(theta, Expr::Num(m.offset));
     }
-    let stretch = sub(theta, rest?);
-    Some(half(mul(k?, Expr::Powi(b(stretch), 2))))
+    Some(theta)
 }
 
 /// `½ k (|p_A − p_B| − L0)²`, or `½ k |p_A − p_B|²` for a zero-length spring (no square root,
@@ -118,7 +136,7 @@ fn frame_spring(
             );
             None
         }
-        Some(v) if v == 0.0 => Some(half(mul(k, dot(&d, &d)))),
+        Some(0.0) => Some(half(mul(k, dot(&d, &d)))),
         _ => {
             let stretch = sub(norm(&d), l0);
             Some(half(mul(k, Expr::Powi(b(stretch), 2))))

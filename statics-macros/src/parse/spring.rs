@@ -124,7 +124,17 @@ fn combine(cx: &mut Ctxt, name: Ident, s: Settings) -> Option<RawSpring> {
         misplaced(cx, "rest_length", "a joint spring is relaxed at a joint value: write `rest = θ0` (radians or metres), not `rest_length`");
         misplaced(cx, "force", "a constant force acts between two frames (`between = [a, b], force = F`); a joint spring takes `stiffness` and `rest`");
         let stiffness = required(cx, &name, s.stiffness, "stiffness = k`");
-        let rest = required(cx, &name, s.rest, "rest = θ0` (the joint value where it is relaxed)");
+        // A `rest_length` written instead of `rest` is reported above, once.
+        let rest = if s.rest_length.given() {
+            s.rest.get()
+        } else {
+            required(
+                cx,
+                &name,
+                s.rest,
+                "rest = θ0` (the joint value where it is relaxed)",
+            )
+        };
         return Some(RawSpring {
             kind: RawSpringKind::Joint {
                 joint: s.joint.get()?,
@@ -138,7 +148,11 @@ fn combine(cx: &mut Ctxt, name: Ident, s: Settings) -> Option<RawSpring> {
     let frames = s.between.get();
     if s.force.given() {
         misplaced(cx, "stiffness", "a constant-force spring has no stiffness: give `force = F` or `stiffness = k, rest_length = L0`, not both");
-        misplaced(cx, "rest_length", "a constant-force spring has no rest length: its force is the same at every length");
+        misplaced(
+            cx,
+            "rest_length",
+            "a constant-force spring has no rest length: its force is the same at every length",
+        );
         return Some(RawSpring {
             kind: RawSpringKind::Force {
                 frames: frames?,

@@ -1,0 +1,14 @@
+// A negative stiffness is a sign mistake.
+use constrained_statics::ConstrainedStatics;
+
+#[derive(ConstrainedStatics)]
+#[statics(link(base), link(arm, mass = m, com = [l, 0.0, 0.0]), link(tool, mass = 0.2))]
+#[statics(joint(q1, revolute, parent = base, child = arm, axis = z))]
+#[statics(joint(flange, fixed, parent = arm, child = tool, xyz = [l, 0.0, 0.0]))]
+#[statics(spring(torsion, joint = q1, stiffness = -20.0, rest = 0.0))]
+struct Arm {
+    m: f64,
+    l: f64,
+}
+
+fn main() {}

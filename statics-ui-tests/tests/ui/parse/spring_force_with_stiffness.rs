@@ -1,0 +1,16 @@
+// A constant-force spring has no stiffness.
+use constrained_statics::ConstrainedStatics;
+
+#[derive(ConstrainedStatics)]
+#[statics(link(base), link(arm, mass = m, com = [l, 0.0, 0.0]), link(tool, mass = 0.2))]
+#[statics(joint(q1, revolute, parent = base, child = arm, axis = z))]
+#[statics(joint(flange, fixed, parent = arm, child = tool, xyz = [l, 0.0, 0.0]))]
+#[statics(spring(gas, between = [base, tool], force = f, stiffness = k))]
+struct Arm {
+    m: f64,
+    l: f64,
+    k: f64,
+    f: f64,
+}
+
+fn main() {}
