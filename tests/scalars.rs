@@ -163,3 +163,66 @@ fn dual_numbers_in_q_give_the_jacobian_column() {
         );
     }
 }
+
+/// A 2R arm with a spring of each kind whose parameters are dual numbers: the derivative of
+/// `V` and `g` with respect to a spring parameter, exact, against central differences.
+#[derive(ConstrainedStatics)]
+#[statics(gravity = [0.0, -9.81, 0.0])]
+#[statics(link(base), link(upper, mass = 2.0, com = [0.5, 0.0, 0.0]), link(fore, mass = 1.0, com = [0.35, 0.0, 0.0]))]
+#[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+#[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [1.0, 0.0, 0.0]))]
+#[statics(frame(post, link = base, xyz = [0.0, a, 0.0]), frame(tip, link = fore, xyz = [0.7, 0.0, 0.0]))]
+#[statics(spring(elbow, joint = q2, stiffness = k2, rest = r2))]
+#[statics(spring(balancer, between = [post, fore], stiffness = k1, rest_length = 0.0))]
+#[statics(spring(coil, between = [post, tip], stiffness = 50.0, rest_length = l0))]
+#[statics(spring(gas, between = [post, tip], force = f))]
+struct SprungArm<T> {
+    a: T,
+    k1: T,
+    k2: T,
+    r2: T,
+    l0: T,
+    f: T,
+}
+
+fn sprung(p: [Dual64; 6]) -> SprungArm<Dual64> {
+    let [a, k1, k2, r2, l0, f] = p;
+    SprungArm {
+        a,
+        k1,
+        k2,
+        r2,
+        l0,
+        f,
+    }
+}
+
+#[test]
+fn spring_parameter_sensitivities_are_exact() {
+    let base = [0.4, 300.0, 12.0, 0.3, 0.2, -20.0];
+    let mut rng = SplitMix64::new(7);
+    for _ in 0..50 {
+        let q = Vector2::new(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)).map(Dual64::from);
+        for p in 0..6 {
+            let seeded = |h: f64, d: f64| {
+                core::array::from_fn(|i| {
+                    let v = base[i] + if i == p { h } else { 0.0 };
+                    Dual64::new(v, if i == p { d } else { 0.0 })
+                })
+            };
+            let arm = sprung(seeded(0.0, 1.0));
+            let (v, g) = (arm.potential(&q), arm.gravity_torque(&q));
+            let h = 1e-6 * base[p].abs().max(1.0);
+            let (up, down) = (sprung(seeded(h, 0.0)), sprung(seeded(-h, 0.0)));
+            let dv = (up.potential(&q).re - down.potential(&q).re) / (2.0 * h);
+            assert!((v.eps - dv).abs() <= 1e-6 * dv.abs().max(1.0), "dV/dp{p}");
+            let dg = (up.gravity_torque(&q) - down.gravity_torque(&q)).map(|x| x.re / (2.0 * h));
+            for i in 0..2 {
+                assert!(
+                    (g[i].eps - dg[i]).abs() <= 1e-6 * dg[i].abs().max(1.0),
+                    "dg/dp{p}"
+                );
+            }
+        }
+    }
+}

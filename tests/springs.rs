@@ -244,3 +244,137 @@ fn springs_on_a_urdf_robot_match_the_reference() {
     }
     common::check_robot(&robot, &reference, 300, 41);
 }
+
+/// The classic parallelogram gravity balancer of a 2R arm: a crank at the base stays parallel
+/// to the forearm through a coupler parallel to the upper arm (a loop closure), so each link's
+/// absolute angle is that of one link pinned at the base; one zero-length spring from above
+/// the base to the upper arm and one to the crank then cancel the weight exactly when
+/// `k₁ a₁ b₁ = c₁` and `k₂ a₂ b₂ = c₂`, where `V_weight = c₁ sin θ₁ + c₂ sin θ₂` (θ from the
+/// horizontal, gravity −y).
+#[derive(ConstrainedStatics)]
+#[statics(gravity = [0.0, -g, 0.0])]
+#[statics(
+    link(base),
+    link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+    link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]),
+    link(crank, mass = mc, com = [r / 2.0, 0.0, 0.0]),
+    link(coupler, mass = mp, com = [l1 / 2.0, 0.0, 0.0])
+)]
+#[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+#[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+#[statics(joint(q3, revolute, parent = base, child = crank, axis = z))]
+#[statics(joint(q4, revolute, parent = crank, child = coupler, axis = z, xyz = [r, 0.0, 0.0]))]
+#[statics(
+    frame(coupler_end, link = coupler, xyz = [l1, 0.0, 0.0]),
+    frame(fore_pin, link = fore, xyz = [r, 0.0, 0.0]),
+    frame(anchor1, link = base, xyz = [0.0, a1, 0.0]),
+    frame(anchor2, link = base, xyz = [0.0, a2, 0.0]),
+    frame(eye1, link = upper, xyz = [b1, 0.0, 0.0]),
+    frame(eye2, link = crank, xyz = [b2, 0.0, 0.0])
+)]
+#[statics(closure(parallelogram, frames = [coupler_end, fore_pin], axes = [x, y]))]
+#[statics(spring(upper_spring, between = [anchor1, eye1], stiffness = k1, rest_length = 0.0))]
+#[statics(spring(fore_spring, between = [anchor2, eye2], stiffness = k2, rest_length = 0.0))]
+pub struct ParallelogramBalancer {
+    pub l1: f64,
+    pub l2: f64,
+    pub r: f64,
+    pub m1: f64,
+    pub m2: f64,
+    pub mc: f64,
+    pub mp: f64,
+    pub g: f64,
+    pub a1: f64,
+    pub a2: f64,
+    pub b1: f64,
+    pub b2: f64,
+    pub k1: f64,
+    pub k2: f64,
+}
+
+impl ParallelogramBalancer {
+    /// The arm with springs `k1`, `k2` (the rest as in the tests).
+    pub fn with_springs(k1: f64, k2: f64) -> Self {
+        ParallelogramBalancer {
+            l1: 0.6,
+            l2: 0.5,
+            r: 0.12,
+            m1: 3.0,
+            m2: 2.0,
+            mc: 0.4,
+            mp: 0.8,
+            g: 9.81,
+            a1: 0.25,
+            a2: 0.2,
+            b1: 0.3,
+            b2: 0.1,
+            k1,
+            k2,
+        }
+    }
+
+    /// The weight coefficients `(c₁, c₂)` of `V_weight = c₁ sin θ₁ + c₂ sin θ₂`.
+    pub fn weight_coefficients(&self) -> (f64, f64) {
+        let c1 = self.g * (self.m1 * self.l1 / 2.0 + self.m2 * self.l1 + self.mp * self.l1 / 2.0);
+        let c2 = self.g * (self.m2 * self.l2 / 2.0 + self.mc * self.r / 2.0 + self.mp * self.r);
+        (c1, c2)
+    }
+
+    /// The stiffnesses that balance the arm exactly: `kᵢ = cᵢ / (aᵢ bᵢ)`.
+    pub fn balancing_springs(&self) -> (f64, f64) {
+        let (c1, c2) = self.weight_coefficients();
+        (c1 / (self.a1 * self.b1), c2 / (self.a2 * self.b2))
+    }
+}
+
+/// The configuration of the parallelogram branch with upper arm at `θ₁` and forearm at `θ₂`
+/// (absolute angles): `q = (θ₁, θ₂ − θ₁, θ₂, θ₁ − θ₂)`.
+pub fn parallelogram_q(theta1: f64, theta2: f64) -> constrained_statics::nalgebra::Vector4<f64> {
+    constrained_statics::nalgebra::Vector4::new(theta1, theta2 - theta1, theta2, theta1 - theta2)
+}
+
+/// The gradient of `V` along the mechanism: `gᵀ ∂q/∂θᵢ` for the two absolute angles (the
+/// tangent directions of the parallelogram branch, from `parallelogram_q`).
+fn tangent_gradient(
+    r: &ParallelogramBalancer,
+    q: &constrained_statics::nalgebra::Vector4<f64>,
+) -> f64 {
+    use constrained_statics::nalgebra::Vector4;
+    let g = r.gravity_torque(q);
+    let along = [
+        Vector4::new(1.0, -1.0, 0.0, 1.0),
+        Vector4::new(0.0, 1.0, 1.0, -1.0),
+    ];
+    // Both directions keep φ = 0 to first order.
+    for t in &along {
+        assert!((r.constraint_jacobian(q) * t).amax() < 1e-14);
+    }
+    along.iter().map(|t| g.dot(t).abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn parallelogram_balancer_is_weightless_on_its_whole_range() {
+    let (k1, k2) = ParallelogramBalancer::with_springs(0.0, 0.0).balancing_springs();
+    let arm = ParallelogramBalancer::with_springs(k1, k2);
+    let unbalanced = ParallelogramBalancer::with_springs(0.0, 0.0);
+    let (c1, _) = arm.weight_coefficients();
+    let v0 = arm.potential(&parallelogram_q(0.0, 0.0));
+    let (mut worst_v, mut worst_g, mut unbalanced_g) = (0.0_f64, 0.0_f64, 0.0_f64);
+    for i in 0..40 {
+        for j in 0..40 {
+            let t1 = -1.5 + 3.0 * i as f64 / 39.0;
+            let t2 = -2.5 + 5.0 * j as f64 / 39.0;
+            let q = parallelogram_q(t1, t2);
+            assert!(arm.constraints(&q).amax() < 1e-14, "on the mechanism");
+            worst_v = worst_v.max((arm.potential(&q) - v0).abs());
+            worst_g = worst_g.max(tangent_gradient(&arm, &q));
+            unbalanced_g = unbalanced_g.max(tangent_gradient(&unbalanced, &q));
+        }
+    }
+    assert!(worst_v <= 1e-14 * c1 * 10.0, "V varies by {worst_v}");
+    assert!(worst_g <= 1e-13 * c1, "tangent gradient {worst_g}");
+    assert!(
+        unbalanced_g > 0.1 * c1,
+        "without springs the arm is not balanced"
+    );
+}

@@ -24,6 +24,7 @@
 #![warn(missing_docs)]
 
 use constrained_statics::nalgebra::{SMatrix, SVector, Vector1, Vector2, Vector3};
+type Vector0 = SVector<f64, 0>;
 use constrained_statics::solve::{
     check_unilateral, driven_torques, equilibrium, feasible_internal_force, kkt_step, multipliers,
     multipliers_least_squares, project, reaction_torques, svd, EquilibriumOptions,
@@ -105,6 +106,23 @@ pub struct Pendulum {
     pub x0: f64,
 }
 
+/// A pendulum held by the three kinds of spring: a torsion spring, a zero-length spring from
+/// above the pivot and a gas spring (whose square root is libm's under `no_std`).
+#[derive(ConstrainedStatics)]
+#[statics(gravity = [0.0, -9.81, 0.0])]
+#[statics(link(base), link(bob, mass = 1.0, com = [l, 0.0, 0.0]))]
+#[statics(joint(q, revolute, parent = base, child = bob, axis = z))]
+#[statics(frame(post, link = base, xyz = [0.0, 0.3, 0.0]), frame(tip, link = bob, xyz = [l, 0.0, 0.0]))]
+#[statics(spring(torsion, joint = q, stiffness = k, rest = 0.2))]
+#[statics(spring(balancer, between = [post, tip], stiffness = 30.0, rest_length = 0.0))]
+#[statics(spring(gas, between = [post, tip], force = -5.0))]
+pub struct SprungPendulum {
+    /// Rod length, m.
+    pub l: f64,
+    /// Torsion stiffness, N·m/rad.
+    pub k: f64,
+}
+
 /// The Franka Panda read from the repository's URDF fixture, with a payload mass on the hand,
 /// a wrench site at the tool centre point and a height constraint on the flange.
 #[derive(ConstrainedStatics)]
@@ -123,6 +141,8 @@ macro_rules! every_generated_function {
         let mut s = robot.potential(q);
         s += robot.gravity_torque(q).sum();
         s += robot.gravity_stiffness(q).sum();
+        s += robot.weight_potential(q) + robot.weight_torque(q).sum();
+        s += robot.spring_potential(q) + robot.spring_torque(q).sum();
         for name in <$ty>::FRAME_NAMES {
             let Some(f) = <$ty>::frame(name) else {
                 continue;
@@ -150,6 +170,7 @@ macro_rules! every_generated_function {
             + <$ty>::CONSTRAINT_NAMES.len()
             + <$ty>::UNILATERAL.len()
             + <$ty>::WRENCH_FRAMES.len()
+            + <$ty>::SPRING_NAMES.len()
             + <$ty>::OPERATION_COUNTS.len()
             + <$ty>::FORMULAS_TEXT.len()
             + <$ty>::FORMULAS_LATEX.len()
@@ -171,6 +192,8 @@ where
     R: ConstrainedStatics<N, K, W>,
 {
     let mut s = robot.potential(q) + robot.gravity_torque(q).sum();
+    s += robot.weight_potential(q) + robot.weight_torque(q).sum();
+    s += robot.spring_potential(q) + robot.spring_torque(q).sum() + R::SPRING_NAMES.len() as f64;
     s += robot.gravity_stiffness(q).sum() + robot.constraints(q).sum();
     s += robot.contact_normals(q).sum() + robot.constraint_jacobian(q).sum();
     s += robot.constraint_curvature(q, lambda).sum() + robot.wrench_torque(q, wrenches).sum();
@@ -261,6 +284,12 @@ pub fn run() -> Result<Summary, SolveError> {
     sizes += n;
     let tau_f32 = arm32.actuator_torque(&qf, &pushf, &lambdaf);
 
+    // Springs of every kind.
+    let sprung = SprungPendulum { l: 0.5, k: 4.0 };
+    let qs = Vector1::new(0.4);
+    let (s, n) = every_generated_function!(sprung, SprungPendulum, qs, [], Vector0::zeros());
+    checksum += s + through_the_trait(&sprung, &qs, &[], &Vector0::zeros());
+    sizes += n;
     // Pendulum (no wrench sites) and the Panda from URDF.
     let pendulum = Pendulum {
         l: 0.8,
