@@ -378,3 +378,64 @@ fn parallelogram_balancer_is_weightless_on_its_whole_range() {
         "without springs the arm is not balanced"
     );
 }
+
+#[test]
+fn the_linear_design_finds_the_balancing_springs() {
+    use constrained_statics::balance::{balance_linear, LinearBalanceOptions};
+    use constrained_statics::nalgebra::{Vector2, Vector4};
+    // The pendulum: one stiffness.
+    let (m, l, g, a, b) = (2.0, 0.5, 9.81, 0.3, 0.2);
+    let pendulum = |k: f64| BalancedPendulum { m, l, g, a, b, k };
+    let poses: Vec<Vector1<f64>> = (0..=50)
+        .map(|i| Vector1::new(-3.0 + 0.12 * i as f64))
+        .collect();
+    let design = balance_linear(
+        &poses,
+        |th: &Vector1<f64>, q: &Vector1<f64>| pendulum(th[0]).gravity_torque(q),
+        &LinearBalanceOptions::default(),
+    )
+    .expect("design");
+    let exact = m * g * l / (a * b);
+    assert!(
+        (design.theta[0] - exact).abs() <= 1e-12 * exact,
+        "k = {}",
+        design.theta[0]
+    );
+    assert!(design.rms_after <= 1e-12 * design.rms_before);
+    // The parallelogram: two stiffnesses, the torque along the mechanism.
+    let (k1, k2) = ParallelogramBalancer::with_springs(0.0, 0.0).balancing_springs();
+    let grid: Vec<Vector4<f64>> = (0..100)
+        .map(|i| parallelogram_q(-1.5 + 0.03 * i as f64, 2.0 - 0.045 * i as f64))
+        .collect();
+    let along = |r: &ParallelogramBalancer, q: &Vector4<f64>| {
+        let g = r.gravity_torque(q);
+        let t = [
+            Vector4::new(1.0, -1.0, 0.0, 1.0),
+            Vector4::new(0.0, 1.0, 1.0, -1.0),
+        ];
+        Vector4::new(g.dot(&t[0]), g.dot(&t[1]), 0.0, 0.0)
+    };
+    let design = balance_linear(
+        &grid,
+        |th: &Vector2<f64>, q: &Vector4<f64>| {
+            along(&ParallelogramBalancer::with_springs(th[0], th[1]), q)
+        },
+        &LinearBalanceOptions {
+            probe_scales: Vector2::new(100.0, 100.0),
+            ..LinearBalanceOptions::default()
+        },
+    )
+    .expect("design");
+    assert_eq!(design.rank, 2);
+    assert!(
+        (design.theta[0] - k1).abs() <= 1e-10 * k1,
+        "k1 = {} vs {k1}",
+        design.theta[0]
+    );
+    assert!(
+        (design.theta[1] - k2).abs() <= 1e-10 * k2,
+        "k2 = {} vs {k2}",
+        design.theta[1]
+    );
+    assert!(design.rms_after <= 1e-12 * design.rms_before);
+}

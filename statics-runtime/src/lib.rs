@@ -28,6 +28,7 @@
 
 pub use nalgebra;
 
+pub mod balance;
 mod evaluation;
 mod frame;
 mod limits;
