@@ -31,6 +31,7 @@ pub struct Symbolic {
     /// The potential of the springs alone, and its gradient.
     pub spring_potential: Id,
     pub spring_torque: Vec<Id>,
+    pub spring_stiffness: Vec<Vec<Id>>,
     pub frames: Vec<FrameSym>,
     pub constraints: Vec<Id>,
     /// Outward unit normal of each contact row (zero for other rows).
@@ -226,6 +227,7 @@ pub fn build(model: &Model) -> Symbolic {
         weight_torque,
         spring_potential,
         spring_torque,
+        spring_stiffness,
         frames,
         constraints,
         contact_normals,

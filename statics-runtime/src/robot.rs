@@ -83,6 +83,13 @@ pub trait ConstrainedStatics<const N: usize, const K: usize, const W: usize, T: 
         SVector::zeros()
     }
 
+    /// The part of `∂g/∂q` due to the springs, `∇²V_springs` (symmetric `n × n`). The
+    /// default, for a robot without springs, is 0.
+    fn spring_stiffness(&self, q: &SVector<T, N>) -> SMatrix<T, N, N> {
+        let _ = q;
+        SMatrix::zeros()
+    }
+
     /// Origin of frame `f` in world coordinates.
     fn frame_position(&self, f: FrameId<Self>, q: &SVector<T, N>) -> Vector3<T>;
 

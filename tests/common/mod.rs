@@ -238,6 +238,13 @@ pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
             fd_h.as_slice(),
             FD_TOLERANCE,
         );
+        let fd_springs = fd_columns(&q, |q| robot.spring_torque(q));
+        assert_close(
+            "spring_stiffness vs FD",
+            robot.spring_stiffness(&q).as_slice(),
+            fd_springs.as_slice(),
+            FD_TOLERANCE,
+        );
         let jphi = robot.constraint_jacobian(&q);
         let fd_jphi = fd_columns(&q, |q| robot.constraints(q));
         assert_close(

@@ -93,7 +93,7 @@ use Arg::{Frame, Lambda, Wrenches, Q};
 use Dim::{Fixed, K, N};
 
 /// Every generated method, in the order the impls list them.
-pub const METHODS: [Method; 18] = [
+pub const METHODS: [Method; 19] = [
     Method {
         name: "potential",
         doc: "Potential energy `V(q)` (the links' weight and the springs), joules.",
@@ -142,6 +142,13 @@ pub const METHODS: [Method; 18] = [
         args: &[Q],
         output: Output::Vector(N),
         value: Value::Expressions(|s| s.spring_torque.clone()),
+    },
+    Method {
+        name: "spring_stiffness",
+        doc: "The part of `∂g/∂q` due to the springs: `∇²V_springs`.",
+        args: &[Q],
+        output: Output::Matrix(N, N),
+        value: Value::Expressions(|s| s.spring_stiffness.concat()),
     },
     Method {
         name: "frame_position",

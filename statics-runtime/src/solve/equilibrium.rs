@@ -11,10 +11,14 @@
 //! solved by the nullspace method of [`kkt_step`]; scales it so `‖δq‖∞ ≤ max_step`; and
 //! backtracks (halving, Armijo condition `‖F(x + αδ)‖ ≤ (1 − 10⁻⁴α)‖F(x)‖`) on the residual norm
 //! `‖F‖ = (‖r‖² + ‖φ‖²)^{1/2}`. With `K = 0` this is plain gravity balance `τ_a = g(q) + ΣJᵀw`.
+//!
+//! Newton finds stable and unstable equilibria alike; the report carries the verdict
+//! ([`EquilibriumReport::stability`], from [`stability()`] at the converged `(q, λ)`).
 
 use super::error::SolveError;
 use super::kkt::kkt_step;
 use super::num::{check_eval, check_input, check_wrenches, finite, norm_inf, sqrt};
+use super::stability::{stability, StabilityOptions, StabilityReport};
 use crate::{ConstrainedStatics, Wrench};
 use nalgebra::SVector;
 
@@ -90,6 +94,12 @@ pub struct EquilibriumReport<const N: usize, const K: usize> {
     pub torque_residual: SVector<f64, N>,
     /// Final constraint values `φ(q)`.
     pub constraint_residual: SVector<f64, K>,
+    /// The stability of this equilibrium: [`stability()`] at the converged `(q, λ)` with the
+    /// given wrenches and [`StabilityOptions::default()`] (its own default rank tolerance, not
+    /// [`EquilibriumOptions::rank_tolerance`]; call [`stability()`] for other options). Every
+    /// row is held in `verdict`; unilateral rows with `|λᵢ| ≤ 1e-9` are flagged and released
+    /// in `released`. An `Err` here (a non-finite stiffness) does not fail the equilibrium.
+    pub stability: Result<StabilityReport<N, K>, SolveError>,
 }
 
 /// Residuals `(r, φ, ‖F‖)` at `(q, λ)`; `None` if any is non-finite.
@@ -155,6 +165,7 @@ where
         residual_norm: norm,
         torque_residual: r,
         constraint_residual: phi,
+        stability: stability(robot, &q, wrenches, &lambda, &StabilityOptions::default()),
     };
     for it in 0..options.max_iterations {
         if norm <= options.tolerance {

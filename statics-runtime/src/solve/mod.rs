@@ -12,6 +12,7 @@
 //! | do unilateral contacts pull? | [`check_unilateral`] |
 //! | which internal force keeps them pushing? | [`feasible_internal_force`] |
 //! | where does the robot settle under `τ_a`? | [`equilibrium()`] |
+//! | is that equilibrium stable? (reduced Hessian `Zᵀ H Z` of `ℒ = Π + λᵀφ` on `ker J_φ`) | [`stability()`] (also in [`EquilibriumReport::stability`]) |
 //! | nearest admissible configuration | [`project()`] |
 //! | torques of the driven joints of a mechanism | [`driven_torques`] |
 //! | SVD of any const-size matrix | [`svd()`] |
@@ -30,6 +31,7 @@ mod lp;
 pub mod multipliers;
 mod num;
 pub mod project;
+pub mod stability;
 pub mod svd;
 pub mod unilateral;
 
@@ -42,6 +44,7 @@ pub use multipliers::{
     reaction_torques, MultiplierOptions, MultiplierSolution,
 };
 pub use project::{project, ProjectionOptions, ProjectionReport};
+pub use stability::{stability, StabilityOptions, StabilityReport, Verdict};
 pub use svd::{svd, Svd};
 pub use unilateral::{
     check_unilateral, feasible_internal_force, unilateral_violations, InternalForce,

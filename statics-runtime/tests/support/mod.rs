@@ -4,6 +4,7 @@
 pub mod chain;
 pub mod fd;
 pub mod robots;
+pub mod stable;
 
 #[allow(unused_imports)]
 pub use robots::*;
