@@ -9,7 +9,8 @@
 //! 5. [Generic scalars](#5-generic-scalars)
 //! 6. [Formulas](#6-formulas)
 //! 7. [URDF](#7-urdf)
-//! 8. [Build settings and `no_std`](#8-build-settings-and-no_std)
+//! 8. [Springs, stability and counterbalancing](#8-springs-stability-and-counterbalancing)
+//! 9. [Build settings and `no_std`](#9-build-settings-and-no_std)
 //!
 //! # 1. A pendulum
 //!
@@ -194,6 +195,8 @@
 //! | where does it settle under `τ_a`? | [`equilibrium()`](crate::solve::equilibrium()) (Newton on `(q, λ)`) |
 //! | nearest `q` with `φ(q) = 0`? | [`project()`](crate::solve::project()) |
 //! | torques of the driven joints of a mechanism? | [`driven_torques`](crate::solve::driven_torques) |
+//! | is an equilibrium stable? | [`stability()`](crate::solve::stability()) (and every [`equilibrium()`](crate::solve::equilibrium()) report) |
+//! | which springs balance the weight? | [`balance_linear`](crate::balance::balance_linear), [`balance_nonlinear`](crate::balance::balance_nonlinear) |
 //!
 //! **Multipliers and their nullspace.** The 2R arm's tip in a corner touching a wall, the floor
 //! and a 30° ramp has three contact rows on two joints: one internal force (the three pushes
@@ -390,7 +393,78 @@
 //! assert!(tau[0].abs() < 1e-12); // joint 1 is vertical: gravity never loads it
 //! ```
 //!
-//! # 8. Build settings and `no_std`
+//! # 8. Springs, stability and counterbalancing
+//!
+//! `spring(...)` adds a term to the potential: on a joint (`½ k (θ − θ0)²`), between two frame
+//! origins (`½ k (L − L0)²`, the zero-length spring of gravity balancers with the literal
+//! `rest_length = 0.0`), or a constant force along the line between two frames (`F L`, a gas
+//! spring). `V`, `g = ∂V/∂q` and `∇²V` then include the springs; `weight_potential`,
+//! `weight_torque`, `spring_potential`, `spring_torque` and `spring_stiffness` give each part.
+//!
+//! An inverted pendulum with a torsion spring stands upright when `k > m g l`:
+//! [`stability()`](crate::solve::stability()) reduces the Hessian of the Lagrangian to the
+//! directions the constraints allow and reports its smallest eigenvalue (here `k − m g l`):
+//!
+//! ```
+//! use constrained_statics::nalgebra::{SVector, Vector1};
+//! use constrained_statics::solve::{stability, StabilityOptions, Verdict};
+//! use constrained_statics::ConstrainedStatics;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, 0.0, -g])]
+//! #[statics(link(base), link(rod, mass = m, com = [0.0, 0.0, l]))]
+//! #[statics(joint(q, revolute, parent = base, child = rod, axis = y))]
+//! #[statics(spring(torsion, joint = q, stiffness = k, rest = 0.0))]
+//! struct InvertedPendulum { m: f64, l: f64, g: f64, k: f64 }
+//!
+//! let upright = Vector1::new(0.0);
+//! let mgl = 1.5 * 9.81 * 0.4;
+//! for (k, verdict) in [(1.2 * mgl, Verdict::Stable), (0.8 * mgl, Verdict::Unstable), (mgl, Verdict::Critical)] {
+//!     let p = InvertedPendulum { m: 1.5, l: 0.4, g: 9.81, k };
+//!     assert_eq!(p.gravity_torque(&upright)[0], 0.0); // balanced: an equilibrium
+//!     let s = stability(&p, &upright, &[], &SVector::zeros(), &StabilityOptions::default()).unwrap();
+//!     assert_eq!(s.verdict, verdict);
+//!     assert!((s.smallest_eigenvalue.unwrap() - (k - mgl)).abs() < 1e-12);
+//! }
+//! ```
+//!
+//! A pendulum with a zero-length spring from `a` above its pivot to `b` along the rod is
+//! weightless at every angle when `k a b = m g l`;
+//! [`balance_linear`](crate::balance::balance_linear) finds that `k` from the torques at a few
+//! poses (the torque is affine in `k`; [`balance_nonlinear`](crate::balance::balance_nonlinear)
+//! takes parameters that are not, such as attachment points, with the exact Jacobian from dual
+//! numbers, as `examples/spring_balancer.rs` does for the Panda's shoulder):
+//!
+//! ```
+//! use constrained_statics::balance::{balance_linear, LinearBalanceOptions};
+//! use constrained_statics::nalgebra::Vector1;
+//! use constrained_statics::ConstrainedStatics;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, 0.0, -9.81])]
+//! #[statics(link(base), link(rod, mass = 2.0, com = [0.0, 0.0, 0.5]))]
+//! #[statics(joint(q, revolute, parent = base, child = rod, axis = y))]
+//! #[statics(frame(anchor, link = base, xyz = [0.0, 0.0, 0.3]),
+//!           frame(eye, link = rod, xyz = [0.0, 0.0, 0.2]))]
+//! #[statics(spring(balancer, between = [anchor, eye], stiffness = k, rest_length = 0.0))]
+//! struct Balanced { k: f64 }
+//!
+//! let poses: Vec<Vector1<f64>> = (0..=20).map(|i| Vector1::new(-3.0 + 0.3 * i as f64)).collect();
+//! let design = balance_linear(
+//!     &poses,
+//!     |k: &Vector1<f64>, q: &Vector1<f64>| Balanced { k: k[0] }.gravity_torque(q),
+//!     &LinearBalanceOptions::default(),
+//! )
+//! .unwrap();
+//! let k = design.theta[0];
+//! assert!((k - 2.0 * 9.81 * 0.5 / (0.3 * 0.2)).abs() < 1e-9); // 163.5 N/m
+//! assert!(design.rms_after < 1e-12 * design.rms_before);
+//! let q = Vector1::new(1.0_f64);
+//! let arm = Balanced { k };
+//! assert!((arm.weight_torque(&q)[0] + arm.spring_torque(&q)[0]).abs() < 1e-12);
+//! ```
+//!
+//! # 9. Build settings and `no_std`
 //!
 //! The derive does its algebra while your crate compiles; build it optimised even in debug
 //! builds (profiles of dependencies are ignored, so this goes in your own `Cargo.toml`):

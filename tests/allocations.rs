@@ -163,6 +163,10 @@ macro_rules! every_generated_function {
         black_box(robot.potential(q));
         black_box(robot.gravity_torque(q));
         black_box(robot.gravity_stiffness(q));
+        black_box((robot.weight_potential(q), robot.weight_torque(q)));
+        black_box((robot.spring_potential(q), robot.spring_torque(q)));
+        black_box(robot.spring_stiffness(q));
+        black_box(<$ty>::SPRING_NAMES);
         for name in <$ty>::FRAME_NAMES {
             let f = <$ty>::frame(black_box(name)).expect("every listed frame resolves");
             black_box(robot.frame_position(f, q));
@@ -206,6 +210,9 @@ fn through_the_trait<R, const N: usize, const K: usize, const W: usize>(
     black_box(robot.potential(q));
     black_box(robot.gravity_torque(q));
     black_box(robot.gravity_stiffness(q));
+    black_box((robot.weight_potential(q), robot.weight_torque(q)));
+    black_box((robot.spring_potential(q), robot.spring_torque(q)));
+    black_box((robot.spring_stiffness(q), R::SPRING_NAMES));
     for name in R::FRAME_NAMES {
         let f = R::frame(black_box(name)).expect("every listed frame resolves");
         black_box(robot.frame_position(f, q));
@@ -252,6 +259,37 @@ fn pendulum_generated_functions_allocate_nothing() {
     assert_eq!(n, 0, "inherent functions");
     let n = allocations(|| through_the_trait(&PENDULUM, &q, &[], &lambda));
     assert_eq!(n, 0, "through the trait");
+}
+
+/// A pendulum with a spring of each kind.
+#[derive(ConstrainedStatics)]
+#[statics(gravity = [0.0, -9.81, 0.0])]
+#[statics(link(base), link(bob, mass = 1.0, com = [0.5, 0.0, 0.0]))]
+#[statics(joint(q, revolute, parent = base, child = bob, axis = z))]
+#[statics(frame(post, link = base, xyz = [0.0, 0.3, 0.0]), frame(tip, link = bob, xyz = [0.5, 0.0, 0.0]))]
+#[statics(spring(torsion, joint = q, stiffness = k, rest = 0.2))]
+#[statics(spring(balancer, between = [post, tip], stiffness = 30.0, rest_length = 0.0))]
+#[statics(spring(coil, between = [post, tip], stiffness = 30.0, rest_length = 0.1))]
+#[statics(spring(gas, between = [post, tip], force = -5.0))]
+struct SprungPendulum {
+    k: f64,
+}
+
+#[test]
+fn sprung_generated_functions_and_stability_allocate_nothing() {
+    let robot = SprungPendulum { k: 4.0 };
+    let (q, lambda) = (Vector1::new(0.4), SVector::<f64, 0>::zeros());
+    let n = allocations(|| every_generated_function!(robot, SprungPendulum, q, [], lambda));
+    assert_eq!(n, 0, "inherent functions");
+    let n = allocations(|| through_the_trait(&robot, &q, &[], &lambda));
+    assert_eq!(n, 0, "through the trait");
+    let options = constrained_statics::solve::StabilityOptions::default();
+    let n = allocations(|| {
+        let s =
+            constrained_statics::solve::stability(black_box(&robot), &q, &[], &lambda, &options);
+        black_box(s.expect("finite"));
+    });
+    assert_eq!(n, 0, "stability");
 }
 
 #[test]

@@ -122,24 +122,8 @@ pub fn build(model: &Model) -> Symbolic {
     }
     let kin = Kinematics::new(&mut g, &vars, model);
 
-    // V = −Σ mᵢ gravity · cᵢ
-    let gravity: V3 = model
-        .gravity
-        .clone()
-        .map(|e| lower(&mut g, &vars, &e, &Env::EMPTY));
-    let mut potential = Graph::ZERO;
-    for (i, link) in model.links.iter().enumerate() {
-        let m = lower(&mut g, &vars, &link.mass, &Env::EMPTY);
-        if m == Graph::ZERO {
-            continue;
-        }
-        let h = dot(&mut g, &gravity, &kin.com[i]);
-        let mh = g.mul(m, h);
-        potential = g.sub(potential, mh);
-    }
-    let weight_potential = potential;
-    let weight_torque = gradient(&mut g, potential, &coords);
-    let weight_stiffness = hessian(&mut g, potential, &coords);
+    let energy = weight_energy(&mut g, &vars, model, &kin);
+    let weight = Part::of(&mut g, energy, &coords);
 
     let n_frames = model.links.len() + model.frames.len();
     let frames: Vec<FrameSym> = (0..n_frames)
@@ -152,29 +136,9 @@ pub fn build(model: &Model) -> Symbolic {
 
     // The springs read the frame origins; their energy is differentiated apart from the
     // weight's, so a robot without springs keeps the weight's expressions unchanged.
-    let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
-    let env = Env {
-        frames: &poses,
-        point: [Graph::ZERO; 3],
-    };
-    let mut spring_potential = Graph::ZERO;
-    for s in &model.springs {
-        let e = lower(&mut g, &vars, &s.energy, &env);
-        spring_potential = g.add(spring_potential, e);
-    }
-    let spring_torque = gradient(&mut g, spring_potential, &coords);
-    let spring_stiffness = hessian(&mut g, spring_potential, &coords);
-    let potential = g.add(weight_potential, spring_potential);
-    let gravity_torque: Vec<Id> = (0..vars.coords)
-        .map(|i| g.add(weight_torque[i], spring_torque[i]))
-        .collect();
-    let gravity_stiffness: Vec<Vec<Id>> = (0..vars.coords)
-        .map(|i| {
-            (0..vars.coords)
-                .map(|j| g.add(weight_stiffness[i][j], spring_stiffness[i][j]))
-                .collect()
-        })
-        .collect();
+    let energy = spring_energy(&mut g, &vars, model, &frames);
+    let springs = Part::of(&mut g, energy, &coords);
+    let whole = weight.plus(&mut g, &springs);
 
     let ConstraintRows {
         values: constraints,
@@ -208,7 +172,7 @@ pub fn build(model: &Model) -> Symbolic {
 
     let mut actuator_torque = Vec::with_capacity(vars.coords);
     for col in 0..vars.coords {
-        let mut tau = g.add(gravity_torque[col], wrench_torque[col]);
+        let mut tau = g.add(whole.torque[col], wrench_torque[col]);
         for (i, row) in constraint_jacobian.iter().enumerate() {
             let l = g.var(vars.multiplier(i));
             let t = g.mul(row[col], l);
@@ -220,14 +184,14 @@ pub fn build(model: &Model) -> Symbolic {
     Symbolic {
         graph: g,
         vars,
-        potential,
-        gravity_torque,
-        gravity_stiffness,
-        weight_potential,
-        weight_torque,
-        spring_potential,
-        spring_torque,
-        spring_stiffness,
+        potential: whole.energy,
+        gravity_torque: whole.torque,
+        gravity_stiffness: whole.stiffness,
+        weight_potential: weight.energy,
+        weight_torque: weight.torque,
+        spring_potential: springs.energy,
+        spring_torque: springs.torque,
+        spring_stiffness: springs.stiffness,
         frames,
         constraints,
         contact_normals,
@@ -237,6 +201,75 @@ pub fn build(model: &Model) -> Symbolic {
         wrench_stiffness,
         actuator_torque,
     }
+}
+
+/// A part of the potential with its gradient and Hessian.
+struct Part {
+    energy: Id,
+    torque: Vec<Id>,
+    stiffness: Vec<Vec<Id>>,
+}
+
+impl Part {
+    fn of(g: &mut Graph, energy: Id, coords: &[VarId]) -> Part {
+        Part {
+            energy,
+            torque: gradient(g, energy, coords),
+            stiffness: hessian(g, energy, coords),
+        }
+    }
+
+    /// The sum of two parts, term by term.
+    fn plus(&self, g: &mut Graph, other: &Part) -> Part {
+        let n = self.torque.len();
+        Part {
+            energy: g.add(self.energy, other.energy),
+            torque: (0..n)
+                .map(|i| g.add(self.torque[i], other.torque[i]))
+                .collect(),
+            stiffness: (0..n)
+                .map(|i| {
+                    (0..n)
+                        .map(|j| g.add(self.stiffness[i][j], other.stiffness[i][j]))
+                        .collect()
+                })
+                .collect(),
+        }
+    }
+}
+
+/// `V_weight = −Σ mᵢ gravity · cᵢ`.
+fn weight_energy(g: &mut Graph, vars: &Vars, model: &Model, kin: &Kinematics) -> Id {
+    let gravity: V3 = model
+        .gravity
+        .clone()
+        .map(|e| lower(g, vars, &e, &Env::EMPTY));
+    let mut potential = Graph::ZERO;
+    for (i, link) in model.links.iter().enumerate() {
+        let m = lower(g, vars, &link.mass, &Env::EMPTY);
+        if m == Graph::ZERO {
+            continue;
+        }
+        let h = dot(g, &gravity, &kin.com[i]);
+        let mh = g.mul(m, h);
+        potential = g.sub(potential, mh);
+    }
+    potential
+}
+
+/// `V_springs`: the sum of the springs' energies, over the frames' poses.
+fn spring_energy(g: &mut Graph, vars: &Vars, model: &Model, frames: &[FrameSym]) -> Id {
+    let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
+    let env = Env {
+        frames: &poses,
+        point: [Graph::ZERO; 3],
+    };
+    let mut energy = Graph::ZERO;
+    for s in &model.springs {
+        let e = lower(g, vars, &s.energy, &env);
+        energy = g.add(energy, e);
+    }
+    energy
 }
 
 /// The constraint rows: `φ`, the contact normals and `J_φ`.
