@@ -439,3 +439,59 @@ fn the_linear_design_finds_the_balancing_springs() {
     );
     assert!(design.rms_after <= 1e-12 * design.rms_before);
 }
+
+/// The zero-length balancer with its anchor height `a` as a design parameter, generic over
+/// the scalar so that dual numbers give the exact Jacobian of the generated torque.
+#[derive(ConstrainedStatics)]
+#[statics(gravity = [0.0, 0.0, -9.81])]
+#[statics(link(base), link(rod, mass = 2.0, com = [0.0, 0.0, 0.5]))]
+#[statics(joint(q, revolute, parent = base, child = rod, axis = y))]
+#[statics(frame(anchor, link = base, xyz = [0.0, 0.0, a]), frame(eye, link = rod, xyz = [0.0, 0.0, b]))]
+#[statics(spring(balancer, between = [anchor, eye], stiffness = k, rest_length = l0))]
+struct AnchorDesign<T> {
+    a: T,
+    b: T,
+    k: T,
+    l0: T,
+}
+
+#[test]
+fn the_nonlinear_design_finds_an_anchor_through_the_generated_code() {
+    use constrained_statics::balance::{balance_nonlinear, NonlinearBalanceOptions};
+    use constrained_statics::nalgebra::{SMatrix, U1};
+    use num_dual::DualSVec64;
+    type D = DualSVec64<1>;
+    let (b, k) = (0.2, 400.0);
+    let residual = |th: &Vector1<f64>, q: &Vector1<f64>| {
+        let c = D::from;
+        let arm = AnchorDesign {
+            a: D::from_re(th[0]).derivative(0),
+            b: c(b),
+            k: c(k),
+            l0: c(0.0),
+        };
+        let tau = arm.gravity_torque(&q.map(D::from));
+        let jac = SMatrix::<f64, 1, 1>::new(tau[0].eps.unwrap_generic(U1, U1)[0]);
+        (tau.map(|t| t.re), jac)
+    };
+    let poses: Vec<Vector1<f64>> = (0..=30)
+        .map(|i| Vector1::new(-2.5 + i as f64 / 6.0))
+        .collect();
+    let fit = balance_nonlinear(
+        &poses,
+        &Vector1::new(0.01),
+        residual,
+        &NonlinearBalanceOptions::default(),
+    )
+    .expect("converges");
+    let exact = 2.0 * 9.81 * 0.5 / (k * b);
+    assert!(
+        (fit.theta[0] - exact).abs() < 1e-12,
+        "a = {} vs {exact}",
+        fit.theta[0]
+    );
+    assert!(fit.final_rms < 1e-12 * fit.initial_rms);
+    // The formulas show the springs' part of V, in text and LaTeX.
+    assert!(AnchorDesign::<f64>::FORMULAS_TEXT.contains("V_springs = "));
+    assert!(AnchorDesign::<f64>::FORMULAS_LATEX.contains(r"V_{\mathrm{springs}}"));
+}
