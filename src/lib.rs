@@ -196,6 +196,7 @@ pub mod guide;
 pub mod __private {
     pub use statics_runtime::math;
     pub use statics_runtime::nalgebra;
+    pub use statics_runtime::regressor;
     pub use statics_runtime::{
         ConstrainedStatics, Evaluation, FrameId, JointLimits, Notation, OperationCount, Real,
         Wrench,

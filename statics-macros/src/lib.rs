@@ -32,6 +32,7 @@ mod geometry;
 mod kinematics;
 mod model;
 mod parse;
+mod regressor;
 mod statics;
 mod sym;
 mod urdf;

@@ -4,6 +4,7 @@
 
 use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
 use crate::model::{ConstraintKind, JointKind, Model};
+use crate::regressor::Regressor;
 use crate::sym::{gradient, hessian, substitute, Graph, Id, VarId};
 use std::collections::BTreeMap;
 
@@ -41,6 +42,10 @@ pub struct Symbolic {
     pub wrench_torque: Vec<Id>,
     pub wrench_stiffness: Vec<Vec<Id>>,
     pub actuator_torque: Vec<Id>,
+    /// `π`: `(m, m·cx, m·cy, m·cz)` of every link.
+    pub inertial: Vec<Id>,
+    /// `y(q)`, `Y(q)` and the base columns.
+    pub regressor: Regressor,
 }
 
 fn dot(g: &mut Graph, a: &V3, b: &V3) -> Id {
@@ -181,6 +186,10 @@ pub fn build(model: &Model) -> Symbolic {
         actuator_torque.push(tau);
     }
 
+    // Last, so that the nodes of every other quantity keep their order.
+    let regressor = crate::regressor::build(&mut g, &vars, model, &frames);
+    let inertial = inertial_parameters(&mut g, &vars, model);
+
     Symbolic {
         graph: g,
         vars,
@@ -200,7 +209,23 @@ pub fn build(model: &Model) -> Symbolic {
         wrench_torque,
         wrench_stiffness,
         actuator_torque,
+        inertial,
+        regressor,
     }
+}
+
+/// `(m, m·cx, m·cy, m·cz)` of every link, from its mass and centre of mass.
+fn inertial_parameters(g: &mut Graph, vars: &Vars, model: &Model) -> Vec<Id> {
+    let mut out = Vec::with_capacity(4 * model.links.len());
+    for link in &model.links {
+        let m = lower(g, vars, &link.mass, &Env::EMPTY);
+        out.push(m);
+        for c in &link.com {
+            let c = lower(g, vars, c, &Env::EMPTY);
+            out.push(g.mul(m, c));
+        }
+    }
+    out
 }
 
 /// A part of the potential with its gradient and Hessian.

@@ -56,6 +56,8 @@ fn expressions(code: &mut Codegen, m: &Method, roots: Vec<crate::sym::Id>) -> To
     let dim = |d: Dim| match d {
         Dim::N => code.sym.vars.coords,
         Dim::K => code.sym.vars.constraints,
+        Dim::P => code.sym.regressor.names.len(),
+        Dim::B => code.sym.regressor.base.len(),
         Dim::Fixed(v) => v,
     };
     match m.output {

@@ -28,6 +28,8 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
         n: quote!(__N),
         k: quote!(__K),
         w: quote!(__W),
+        p: quote!(0),
+        b: quote!(0),
     };
     let methods = METHODS.iter().map(|m| {
         let (method, generics, sig) = (
@@ -37,7 +39,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
         );
         quote!(pub fn #method #generics #sig { #unreachable })
     });
-    let trait_methods = METHODS.iter().map(|m| {
+    let trait_methods = METHODS.iter().filter(|m| m.in_trait).map(|m| {
         let (method, sig) = (format_ident!("{}", m.name), types.signature(m));
         quote!(fn #method #sig { #unreachable })
     });
@@ -64,6 +66,8 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
                 pub const UNILATERAL: &'static [bool] = &[];
                 pub const WRENCH_FRAMES: &'static [&'static str] = &[];
                 pub const SPRING_NAMES: &'static [&'static str] = &[];
+                pub const INERTIAL_PARAMETERS: &'static [&'static str] = &[];
+                pub const BASE_PARAMETERS: &'static [&'static str] = &[];
                 pub const FORMULAS_TEXT: &'static str = "";
                 pub const FORMULAS_LATEX: &'static str = "";
                 pub const MODEL_REPORT: &'static str = "";

@@ -28,6 +28,10 @@ pub enum Dim {
     N,
     /// The number of constraint rows.
     K,
+    /// The number of inertial parameters (4 per link).
+    P,
+    /// The number of base parameters.
+    B,
     /// A fixed number.
     Fixed(usize),
 }
@@ -75,6 +79,9 @@ pub struct Method {
     pub args: &'static [Arg],
     pub output: Output,
     pub value: Value,
+    /// Whether the `ConstrainedStatics` trait has the method (the regressors' sizes are not
+    /// among the trait's parameters, so they are inherent only).
+    pub in_trait: bool,
 }
 
 impl Method {
@@ -90,16 +97,17 @@ impl Method {
 }
 
 use Arg::{Frame, Lambda, Wrenches, Q};
-use Dim::{Fixed, K, N};
+use Dim::{Fixed, B, K, N, P};
 
 /// Every generated method, in the order the impls list them.
-pub const METHODS: [Method; 19] = [
+pub const METHODS: [Method; 23] = [
     Method {
         name: "potential",
         doc: "Potential energy `V(q)` (the links' weight and the springs), joules.",
         args: &[Q],
         output: Output::Scalar,
         value: Value::Expressions(|s| vec![s.potential]),
+        in_trait: true,
     },
     Method {
         name: "gravity_torque",
@@ -107,6 +115,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Vector(N),
         value: Value::Expressions(|s| s.gravity_torque.clone()),
+        in_trait: true,
     },
     Method {
         name: "gravity_stiffness",
@@ -114,6 +123,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Matrix(N, N),
         value: Value::Expressions(|s| s.gravity_stiffness.concat()),
+        in_trait: true,
     },
     Method {
         name: "weight_potential",
@@ -121,6 +131,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Scalar,
         value: Value::Expressions(|s| vec![s.weight_potential]),
+        in_trait: true,
     },
     Method {
         name: "weight_torque",
@@ -128,6 +139,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Vector(N),
         value: Value::Expressions(|s| s.weight_torque.clone()),
+        in_trait: true,
     },
     Method {
         name: "spring_potential",
@@ -135,6 +147,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Scalar,
         value: Value::Expressions(|s| vec![s.spring_potential]),
+        in_trait: true,
     },
     Method {
         name: "spring_torque",
@@ -142,6 +155,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Vector(N),
         value: Value::Expressions(|s| s.spring_torque.clone()),
+        in_trait: true,
     },
     Method {
         name: "spring_stiffness",
@@ -149,6 +163,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Matrix(N, N),
         value: Value::Expressions(|s| s.spring_stiffness.concat()),
+        in_trait: true,
     },
     Method {
         name: "frame_position",
@@ -156,6 +171,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Frame, Q],
         output: Output::Vector3,
         value: Value::Frame(FramePart::Position),
+        in_trait: true,
     },
     Method {
         name: "frame_rotation",
@@ -163,6 +179,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Frame, Q],
         output: Output::Matrix3,
         value: Value::Frame(FramePart::Rotation),
+        in_trait: true,
     },
     Method {
         name: "frame_jacobian",
@@ -170,6 +187,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Frame, Q],
         output: Output::Matrix(Fixed(6), N),
         value: Value::Frame(FramePart::Jacobian),
+        in_trait: true,
     },
     Method {
         name: "constraints",
@@ -177,6 +195,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Vector(K),
         value: Value::Expressions(|s| s.constraints.clone()),
+        in_trait: true,
     },
     Method {
         name: "contact_normals",
@@ -188,6 +207,7 @@ pub const METHODS: [Method; 19] = [
                 .flat_map(|r| s.contact_normals.iter().map(move |n| n[r]))
                 .collect()
         }),
+        in_trait: true,
     },
     Method {
         name: "constraint_jacobian",
@@ -195,6 +215,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q],
         output: Output::Matrix(K, N),
         value: Value::Expressions(|s| s.constraint_jacobian.concat()),
+        in_trait: true,
     },
     Method {
         name: "constraint_curvature",
@@ -202,6 +223,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q, Lambda],
         output: Output::Matrix(N, N),
         value: Value::Expressions(|s| s.constraint_curvature.concat()),
+        in_trait: true,
     },
     Method {
         name: "wrench_torque",
@@ -209,6 +231,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q, Wrenches],
         output: Output::Vector(N),
         value: Value::Expressions(|s| s.wrench_torque.clone()),
+        in_trait: true,
     },
     Method {
         name: "wrench_stiffness",
@@ -216,6 +239,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q, Wrenches],
         output: Output::Matrix(N, N),
         value: Value::Expressions(|s| s.wrench_stiffness.concat()),
+        in_trait: true,
     },
     Method {
         name: "evaluate",
@@ -225,6 +249,7 @@ pub const METHODS: [Method; 19] = [
         args: &[Q, Wrenches, Lambda],
         output: Output::Evaluation,
         value: Value::Evaluation,
+        in_trait: true,
     },
     Method {
         name: "actuator_torque",
@@ -232,6 +257,45 @@ pub const METHODS: [Method; 19] = [
         args: &[Q, Wrenches, Lambda],
         output: Output::Vector(N),
         value: Value::Expressions(|s| s.actuator_torque.clone()),
+        in_trait: true,
+    },
+    Method {
+        name: "inertial_parameters",
+        doc: "The inertial parameters `π` of the robot's links, `(m, m·cx, m·cy, m·cz)` per link in its\nown frame, in the order of `INERTIAL_PARAMETERS` (with `gravity_regressor`, `g_weight = Y(q) π`).",
+        args: &[],
+        output: Output::Vector(P),
+        value: Value::Expressions(|s| s.inertial.clone()),
+        in_trait: false,
+    },
+    Method {
+        name: "potential_regressor",
+        doc: "The potential regressor `y(q)`: `V_weight = y(q) · π` for every `π`.",
+        args: &[Q],
+        output: Output::Matrix(Fixed(1), P),
+        value: Value::Expressions(|s| s.regressor.potential.clone()),
+        in_trait: false,
+    },
+    Method {
+        name: "gravity_regressor",
+        doc: "The gravity regressor `Y(q) = ∂y/∂q`: `g_weight(q) = Y(q) π` for every `π`.",
+        args: &[Q],
+        output: Output::Matrix(N, P),
+        value: Value::Expressions(|s| s.regressor.gravity.concat()),
+        in_trait: false,
+    },
+    Method {
+        name: "base_regressor",
+        doc: "The base regressor `Y_b(q)`, the columns `BASE_PARAMETERS` of `Y(q)`: `Y(q) π = Y_b(q) (M π)`\nwith `M = base_parameter_map()`.",
+        args: &[Q],
+        output: Output::Matrix(N, B),
+        value: Value::Expressions(|s| {
+            let r = &s.regressor;
+            r.gravity
+                .iter()
+                .flat_map(|row| r.base.iter().map(|&c| row[c]))
+                .collect()
+        }),
+        in_trait: false,
     },
 ];
 
@@ -244,6 +308,9 @@ pub struct Types {
     pub n: TokenStream,
     pub k: TokenStream,
     pub w: TokenStream,
+    /// The numbers of inertial and of base parameters.
+    pub p: TokenStream,
+    pub b: TokenStream,
 }
 
 impl Types {
@@ -251,6 +318,8 @@ impl Types {
         match d {
             Dim::N => self.n.clone(),
             Dim::K => self.k.clone(),
+            Dim::P => self.p.clone(),
+            Dim::B => self.b.clone(),
             Dim::Fixed(v) => {
                 let v = Literal::usize_unsuffixed(v);
                 quote!(#v)

@@ -58,12 +58,16 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         usize_lit(v.constraints),
         usize_lit(v.wrench_sites),
     );
+    let r = &code.sym.regressor;
+    let (pl, bl) = (usize_lit(r.names.len()), usize_lit(r.base.len()));
     let types = Types {
         private: quote!(__cs),
         scalar: quote!(#t),
         n: quote!(#nl),
         k: quote!(#kl),
         w: quote!(#wl),
+        p: quote!(#pl),
+        b: quote!(#bl),
     };
     // An `f64` struct has generic methods; a generic struct a generic impl.
     let (impl_generics, self_ty, method_generics, path) = if code.generic_struct {
@@ -86,12 +90,18 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         .iter()
         .zip(&bodies.methods)
         .map(|(m, body)| inherent(m, &types, &method_generics, body));
-    let forwards = METHODS.iter().map(|m| forward(m, &types, &path));
+    let forwards = METHODS
+        .iter()
+        .filter(|m| m.in_trait)
+        .map(|m| forward(m, &types, &path));
     let constants = constants(code, name, formulas);
     let frame_aliases = super::frames::aliases(&nl);
     let frame_methods = bodies.frame_methods;
+    let base_map = base_parameter_map(code, name);
     quote! {
         #frame_aliases
+
+        #base_map
 
         #[automatically_derived]
         #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
@@ -119,6 +129,47 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
     }
 }
 
+/// `base_parameter_map()`, in `f64` (on `Name<f64>` for a generic struct): the runtime's
+/// least squares over the configurations the derive sampled.
+fn base_parameter_map(code: &Codegen, name: &Ident) -> TokenStream {
+    let r = &code.sym.regressor;
+    let v = &code.sym.vars;
+    let (nl, pl, bl) = (
+        usize_lit(v.coords),
+        usize_lit(r.names.len()),
+        usize_lit(r.base.len()),
+    );
+    let sl = usize_lit(r.samples.len());
+    let samples = r.samples.iter().map(|q| {
+        let q = q.iter().map(|&x| super::constant::plain(x));
+        quote!([#(#q),*])
+    });
+    let base = r.base.iter().map(|&c| usize_lit(c));
+    let (self_ty, call) = if code.generic_struct {
+        (quote!(#name<f64>), quote!(self.gravity_regressor(&q)))
+    } else {
+        (quote!(#name), quote!(self.gravity_regressor::<f64>(&q)))
+    };
+    quote! {
+        #[automatically_derived]
+        impl #self_ty {
+            /// The map `M` from the inertial parameters to the base parameters, `π_b = M π`, so
+            /// that `gravity_regressor(q) π = base_regressor(q) (M π)` for every `q` and `π`
+            /// (`BASE_PARAMETERS` names the rows). It depends on the robot's lengths, so it is
+            /// computed for `self`, by least squares over the configurations the derive
+            /// sampled (allocation-free; call it once, not in a control loop).
+            pub fn base_parameter_map(&self) -> __cs::nalgebra::SMatrix<f64, #bl, #pl> {
+                const SAMPLES: [[f64; #nl]; #sl] = [#(#samples),*];
+                const BASE: [usize; #bl] = [#(#base),*];
+                __cs::regressor::base_parameter_map::<#nl, #pl, #bl>(#sl, &BASE, |s| {
+                    let q = __cs::nalgebra::SVector::<f64, #nl>::from(SAMPLES[s]);
+                    #call
+                })
+            }
+        }
+    }
+}
+
 /// The inherent constants, `formulas` and `frame`.
 fn constants(
     code: &Codegen,
@@ -141,6 +192,10 @@ fn constants(
     let wrench_frames: Vec<&String> = model.wrenches.iter().map(|&f| &frame_names[f]).collect();
     let spring_names: Vec<&String> = model.springs.iter().map(|s| &s.name).collect();
     let sl = usize_lit(spring_names.len());
+    let r = &code.sym.regressor;
+    let inertial = &r.names;
+    let base_names = r.base.iter().map(|&c| &r.names[c]);
+    let (pl, bl) = (usize_lit(r.names.len()), usize_lit(r.base.len()));
     let frame_arms = frame_names.iter().enumerate().map(|(i, f)| {
         let i = Literal::u16_unsuffixed(i as u16);
         quote!(#f => ::core::option::Option::Some(__cs::FrameId::__new(#i)),)
@@ -171,6 +226,13 @@ fn constants(
         pub const WRENCH_FRAMES: [&'static str; #wl] = [#(#wrench_frames),*];
         /// Spring names, in declaration order (their energies make `spring_potential`).
         pub const SPRING_NAMES: [&'static str; #sl] = [#(#spring_names),*];
+        /// The inertial parameters `π`, `link.m`, `link.mx`, `link.my`, `link.mz` (mass and
+        /// first moments in the link frame), in the order of the regressor's columns.
+        pub const INERTIAL_PARAMETERS: [&'static str; #pl] = [#(#inertial),*];
+        /// The base parameters, named by their leading inertial parameter (the other
+        /// parameters grouped into each are in `base_parameter_map()`), in the order of
+        /// `base_regressor`'s columns.
+        pub const BASE_PARAMETERS: [&'static str; #bl] = [#(#base_names),*];
 
         /// The robot's formulas — `V`, `g(q)`, `φ`, `J_φ` and the frame origins — as plain
         /// text, with common subexpressions named (what the generated code computes).

@@ -1,8 +1,9 @@
-//! An interpreter for the DAG, used by tests to check simplification, differentiation and
-//! emission against plain numbers.
+//! An interpreter for the DAG: it samples the regressor for the base parameters, and tests
+//! check simplification, differentiation and emission against it.
 
 use super::graph::{Graph, Id, Node};
 
+#[cfg(test)]
 /// Value of `id` with variable `v` set to `values[v]`.
 pub fn eval(g: &Graph, id: Id, values: &[f64]) -> f64 {
     eval_many(g, &[id], values)[0]

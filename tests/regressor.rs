@@ -1,0 +1,169 @@
+//! The gravity regressor `g_weight(q) = Y(q) π`, the potential regressor `V_weight = y(q)·π`
+//! and the base parameters, on attribute and URDF robots: against the generated weight torque
+//! and potential (which the reference checks elsewhere), against central differences, and the
+//! base map `Y(q) π = Y_b(q) (M π)` for random `π`.
+
+mod common;
+
+use common::{assert_close, fd_columns};
+use constrained_statics::nalgebra::{SMatrix, SVector, Vector2};
+use constrained_statics::ConstrainedStatics;
+use statics_reference::SplitMix64;
+
+#[derive(ConstrainedStatics)]
+#[statics(gravity = [0.0, -g, 0.0])]
+#[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]), link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+#[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+#[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+#[statics(frame(ee, link = fore, xyz = [l2, 0.0, 0.0]))]
+struct Planar2R {
+    l1: f64,
+    l2: f64,
+    m1: f64,
+    m2: f64,
+    g: f64,
+}
+
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "tests/robots/panda.urdf")]
+struct Panda;
+
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "tests/robots/mixed_joints.urdf")]
+struct MixedJoints;
+
+/// Every regressor identity at random configurations, and the base map for random `π`.
+fn check<const N: usize, const P: usize, const B: usize>(
+    name: &str,
+    rng: &mut SplitMix64,
+    weight: impl Fn(&SVector<f64, N>) -> (f64, SVector<f64, N>),
+    y: impl Fn(&SVector<f64, N>) -> SMatrix<f64, 1, P>,
+    gravity: impl Fn(&SVector<f64, N>) -> SMatrix<f64, N, P>,
+    base: impl Fn(&SVector<f64, N>) -> SMatrix<f64, N, B>,
+    pi: &SVector<f64, P>,
+    map: &SMatrix<f64, B, P>,
+) {
+    for _ in 0..100 {
+        let q = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-2.5, 2.5));
+        let (v, g) = weight(&q);
+        assert_close(
+            &format!("{name}: y·π = V_weight"),
+            (y(&q) * pi).as_slice(),
+            &[v],
+            1e-12,
+        );
+        let yq = gravity(&q);
+        assert_close(
+            &format!("{name}: Y π = g_weight"),
+            (yq * pi).as_slice(),
+            g.as_slice(),
+            1e-12,
+        );
+        let fd = fd_columns(&q, |q| y(q).transpose());
+        assert_close(
+            &format!("{name}: Y = ∂y/∂q"),
+            yq.transpose().as_slice(),
+            fd.as_slice(),
+            1e-6,
+        );
+        let other = SVector::<f64, P>::from_fn(|_, _| rng.uniform(-3.0, 3.0));
+        assert_close(
+            &format!("{name}: Y π = Y_b (M π)"),
+            (yq * other).as_slice(),
+            (base(&q) * (map * other)).as_slice(),
+            1e-10,
+        );
+    }
+}
+
+#[test]
+fn planar_2r_has_four_base_parameters_with_the_textbook_grouping() {
+    let arm = Planar2R {
+        l1: 1.0,
+        l2: 0.7,
+        m1: 2.0,
+        m2: 1.0,
+        g: 9.81,
+    };
+    assert_eq!(Planar2R::INERTIAL_PARAMETERS.len(), 12);
+    assert_eq!(
+        Planar2R::BASE_PARAMETERS,
+        ["upper.mx", "upper.my", "fore.mx", "fore.my"]
+    );
+    let pi: SVector<f64, 12> = arm.inertial_parameters();
+    let map = arm.base_parameter_map();
+    // upper.mx grouped with the forearm's mass at the elbow: m1 l1/2 + m2 l1.
+    let fore_m = Planar2R::INERTIAL_PARAMETERS
+        .iter()
+        .position(|n| *n == "fore.m")
+        .unwrap();
+    assert!(
+        (map[(0, fore_m)] - arm.l1).abs() < 1e-12,
+        "{}",
+        map[(0, fore_m)]
+    );
+    assert!(((map * pi)[0] - (2.0 * 0.5 + 1.0 * 1.0)).abs() < 1e-12);
+    // The map follows the struct's lengths.
+    let longer = Planar2R { l1: 1.4, ..arm };
+    assert!((longer.base_parameter_map()[(0, fore_m)] - 1.4).abs() < 1e-12);
+    let mut rng = SplitMix64::new(3);
+    check(
+        "planar 2R",
+        &mut rng,
+        |q| (arm.weight_potential(q), arm.weight_torque(q)),
+        |q| arm.potential_regressor(q),
+        |q| arm.gravity_regressor(q),
+        |q| arm.base_regressor(q),
+        &pi,
+        &map,
+    );
+    let _: Vector2<f64> = arm.base_regressor(&Vector2::new(0.1, 0.2)) * (map * pi);
+}
+
+#[test]
+fn panda_regressor_and_base_parameters() {
+    let pi: SVector<f64, { Panda::INERTIAL_PARAMETERS.len() }> = Panda.inertial_parameters();
+    let map = Panda.base_parameter_map();
+    let mut rng = SplitMix64::new(5);
+    check(
+        "Panda",
+        &mut rng,
+        |q| (Panda.weight_potential(q), Panda.weight_torque(q)),
+        |q| Panda.potential_regressor(q),
+        |q| Panda.gravity_regressor(q),
+        |q| Panda.base_regressor(q),
+        &pi,
+        &map,
+    );
+    if std::env::var_os("STATICS_FIGURES").is_some() {
+        eprintln!(
+            "Panda: {} inertial parameters, {} base parameters: {:?}",
+            Panda::INERTIAL_PARAMETERS.len(),
+            Panda::BASE_PARAMETERS.len(),
+            Panda::BASE_PARAMETERS
+        );
+    }
+}
+
+#[test]
+fn mixed_joints_regressor_and_base_parameters() {
+    let pi: SVector<f64, { MixedJoints::INERTIAL_PARAMETERS.len() }> =
+        MixedJoints.inertial_parameters();
+    let map = MixedJoints.base_parameter_map();
+    let mut rng = SplitMix64::new(7);
+    check(
+        "mixed joints",
+        &mut rng,
+        |q| {
+            (
+                MixedJoints.weight_potential(q),
+                MixedJoints.weight_torque(q),
+            )
+        },
+        |q| MixedJoints.potential_regressor(q),
+        |q| MixedJoints.gravity_regressor(q),
+        |q| MixedJoints.base_regressor(q),
+        &pi,
+        &map,
+    );
+}
