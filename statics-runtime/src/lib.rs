@@ -7,7 +7,8 @@
 //! Coordinates `q ∈ Rⁿ` are the joint coordinates in the robot's `JOINT_NAMES` order (radians for
 //! revolute joints, metres for prismatic ones). The potential `V(q)` is the links' weight and the
 //! springs, the gravity torque is `g(q) = ∂V/∂q`, holonomic constraints are `φ(q) = 0` with
-//! Jacobian `J_φ = ∂φ/∂q` and multipliers `λ`. The actuator torques that hold the robot in equilibrium are
+//! Jacobian `J_φ = ∂φ/∂q` and multipliers `λ`. The actuator torques that hold the robot in
+//! equilibrium are
 //!
 //! ```text
 //! τ_a = g(q) + Σᵢ Jᵢ(q)ᵀ wᵢ + J_φ(q)ᵀ λ
@@ -31,7 +32,10 @@ pub use nalgebra;
 pub mod balance;
 mod evaluation;
 mod frame;
+pub mod identify;
 mod limits;
+mod lsq;
+pub mod map;
 pub mod math;
 mod notation;
 pub mod regressor;

@@ -41,7 +41,7 @@ pub fn base_parameter_map<const N: usize, const P: usize, const B: usize>(
                     continue;
                 }
                 let (x, w) = (r[(j, j)], a[j]);
-                let h = hypot(x, w);
+                let h = crate::lsq::hypot(x, w);
                 let (cs, sn) = (x / h, w / h);
                 for k in j..B {
                     let (u, v) = (r[(j, k)], a[k]);
@@ -79,12 +79,4 @@ pub fn base_parameter_map<const N: usize, const P: usize, const B: usize>(
         }
     }
     k
-}
-
-/// `√(x² + y²)` without overflow (`x`, `y` not both zero).
-fn hypot(x: f64, y: f64) -> f64 {
-    let (a, b) = (x.abs(), y.abs());
-    let (big, small) = if a > b { (a, b) } else { (b, a) };
-    let t = small / big;
-    big * crate::math::sqrt(1.0 + t * t)
 }
