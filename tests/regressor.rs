@@ -167,3 +167,112 @@ fn mixed_joints_regressor_and_base_parameters() {
         &map,
     );
 }
+
+/// A normal variate from two uniforms (Box–Muller).
+fn normal(rng: &mut SplitMix64) -> f64 {
+    let (u, v) = (rng.uniform(1e-12, 1.0), rng.uniform(0.0, 1.0));
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+}
+
+/// The Panda's base parameters identified from simulated static measurements: torques from
+/// the generated weight torque with 0.05 N·m of noise at 24 poses chosen from 100 candidates;
+/// every parameter within four of its reported standard deviations of `M π`, and to rounding
+/// without noise.
+#[test]
+fn panda_base_parameters_are_identified_from_static_torques() {
+    use constrained_statics::identify::{
+        identify, select_poses_with_options, IdentifyOptions, SelectionOptions,
+    };
+    const N: usize = 8;
+    let mut rng = SplitMix64::new(11);
+    let limits = Panda::JOINT_LIMITS;
+    let candidates: Vec<SVector<f64, N>> = (0..100)
+        .map(|_| SVector::from_fn(|i, _| rng.uniform(limits[i].lower, limits[i].upper)))
+        .collect();
+    let regressor = |q: &SVector<f64, N>| Panda.base_regressor(q);
+    let mut chosen = [0usize; 24];
+    // Two exchange sweeps: most of the improvement, in a debug build's test time.
+    let selection_options = SelectionOptions {
+        max_sweeps: 2,
+        ..SelectionOptions::default()
+    };
+    let selection =
+        select_poses_with_options(&candidates, regressor, 24, &mut chosen, &selection_options)
+            .expect("selection");
+    assert!(selection.condition_number < selection.naive_condition_number);
+    let pi: SVector<f64, 52> = Panda.inertial_parameters();
+    let truth = Panda.base_parameter_map() * pi;
+    for noise in [0.0, 0.05] {
+        let samples: Vec<(SVector<f64, N>, SVector<f64, N>)> = chosen
+            .iter()
+            .map(|&c| {
+                let q = candidates[c];
+                let tau =
+                    Panda.weight_torque(&q) + SVector::from_fn(|_, _| noise * normal(&mut rng));
+                (q, tau)
+            })
+            .collect();
+        let mut options = IdentifyOptions::default();
+        options.weights[0] = 0.0; // joint 1 is vertical: its torque carries no information
+        let fit = identify(&samples, regressor, &options).expect("identified");
+        for b in 0..truth.len() {
+            let error = (fit.parameters[b] - truth[b]).abs();
+            if noise == 0.0 {
+                assert!(error < 1e-10, "{}: {error}", Panda::BASE_PARAMETERS[b]);
+            } else {
+                assert!(
+                    error < 4.0 * fit.std_devs[b],
+                    "{}",
+                    Panda::BASE_PARAMETERS[b]
+                );
+            }
+        }
+        if std::env::var_os("STATICS_FIGURES").is_some() {
+            let worst = (0..truth.len())
+                .map(|b| (fit.parameters[b] - truth[b]).abs())
+                .fold(0.0, f64::max);
+            eprintln!(
+                "Panda identification, noise {noise} N·m: κ = {:.1} (naive {:.1}), worst error {worst:.2e} kg·m, largest σ {:.2e}",
+                fit.condition_number,
+                selection.naive_condition_number,
+                fit.std_devs.max()
+            );
+        }
+    }
+}
+
+/// A 1.5 kg payload at the Panda's tool centre point, 3 cm off its axis, from 12 poses.
+#[test]
+fn panda_payload_is_identified() {
+    use constrained_statics::identify::{identify_payload, PayloadOptions};
+    use constrained_statics::nalgebra::Vector3;
+    use constrained_statics::Wrench;
+    let tcp = Panda::frame("panda_hand_tcp").unwrap();
+    let gravity = Vector3::new(0.0, 0.0, -9.81);
+    let (mass, com) = (1.5, Vector3::new(0.03, 0.0, 0.02));
+    let mut rng = SplitMix64::new(13);
+    let limits = Panda::JOINT_LIMITS;
+    let samples: Vec<(SVector<f64, 8>, SVector<f64, 8>)> = (0..12)
+        .map(|_| {
+            let q = SVector::from_fn(|i, _| rng.uniform(limits[i].lower, limits[i].upper));
+            // The payload's weight, applied to the robot at its centre of mass: a force at
+            // the frame origin and the moment of its offset.
+            let r = Panda.frame_rotation(tcp, &q) * com;
+            let weight = mass * gravity;
+            let load = Wrench::applied_to_robot(weight, r.cross(&weight));
+            (
+                q,
+                Panda.gravity_torque(&q) + Panda.frame_wrench_torque(tcp, &q, &load),
+            )
+        })
+        .collect();
+    let estimate = identify_payload(&Panda, tcp, &gravity, &samples, &PayloadOptions::default())
+        .expect("identified");
+    assert!(
+        (estimate.mass - mass).abs() < 1e-10,
+        "mass {}",
+        estimate.mass
+    );
+    let c = estimate.com.expect("a payload");
+    assert!((c - com).amax() < 1e-10, "com {c}");
+}
