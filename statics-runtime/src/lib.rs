@@ -30,6 +30,7 @@
 pub use nalgebra;
 
 pub mod balance;
+pub mod capacity;
 mod evaluation;
 mod frame;
 pub mod identify;
