@@ -10,7 +10,8 @@
 //! 6. [Formulas](#6-formulas)
 //! 7. [URDF](#7-urdf)
 //! 8. [Springs, stability and counterbalancing](#8-springs-stability-and-counterbalancing)
-//! 9. [Build settings and `no_std`](#9-build-settings-and-no_std)
+//! 9. [Payloads and capacity](#9-payloads-and-capacity)
+//! 10. [Build settings and `no_std`](#10-build-settings-and-no_std)
 //!
 //! # 1. A pendulum
 //!
@@ -464,7 +465,76 @@
 //! assert!((arm.weight_torque(&q)[0] + arm.spring_torque(&q)[0]).abs() < 1e-12);
 //! ```
 //!
-//! # 9. Build settings and `no_std`
+//! # 9. Payloads and capacity
+//!
+//! **The gravity regressor.** The weight torque is linear in the links' inertial parameters
+//! `π = (m, m·cx, m·cy, m·cz)` (per link, in its own frame): `g_weight(q) = Y(q) π` and
+//! `V_weight = y(q)·π`, generated as `gravity_regressor` and `potential_regressor`, with
+//! `inertial_parameters()` the robot's own `π`. Only combinations of `π` affect the torque;
+//! the derive finds them at compile time (`BASE_PARAMETERS`, the base regressor
+//! `base_regressor` and the map `base_parameter_map()` with `Y π = Y_b (M π)`). The lesson's 2R
+//! arm has four, the textbook ones (`m1 l1/2 + m2 l1` first):
+//!
+//! ```
+//! use constrained_statics::nalgebra::{SVector, Vector2};
+//! use constrained_statics::ConstrainedStatics;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, -9.81, 0.0])]
+//! #[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+//!           link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+//! #[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+//! #[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+//! struct Arm { l1: f64, l2: f64, m1: f64, m2: f64 }
+//!
+//! let arm = Arm { l1: 1.0, l2: 0.7, m1: 2.0, m2: 1.0 };
+//! assert_eq!(Arm::BASE_PARAMETERS, ["upper.mx", "upper.my", "fore.mx", "fore.my"]);
+//! let pi: SVector<f64, 12> = arm.inertial_parameters();
+//! let base = arm.base_parameter_map() * pi;
+//! assert!((base[0] - (2.0 * 0.5 + 1.0 * 1.0)).abs() < 1e-12); // m1 l1/2 + m2 l1
+//! let q = Vector2::new(0.4_f64, -1.1);
+//! assert!((arm.base_regressor(&q) * base - arm.weight_torque(&q)).norm() < 1e-12);
+//! ```
+//!
+//! **Identification.** [`identify`](crate::identify::identify()) fits the base parameters to
+//! torques measured at static poses (weighted least squares, with standard deviations and the
+//! condition number, or an error naming a parameter the poses do not excite);
+//! [`select_poses`](crate::identify::select_poses) picks well-conditioned poses from
+//! candidates; [`identify_payload`](crate::identify::identify_payload) finds an unknown
+//! payload's mass and centre of mass at a frame (`tests/regressor.rs` does both on the Panda).
+//!
+//! **Capacity.** [`capacity`](crate::capacity) compares the torques with the joints' effort
+//! limits (`JOINT_LIMITS`): [`effort_margin`](crate::capacity::effort_margin), the heaviest
+//! payload or largest force at a frame (closed-form intervals, with the joint that limits
+//! them), and 2-D or 3-D slices of the polytope of wrenches the robot can exert.
+//! [`map::evaluate`](crate::map::evaluate) evaluates any of them over many configurations, on
+//! every core with the `rayon` feature (`examples/panda_capacity.rs` draws the Panda's payload
+//! across its workspace):
+//!
+//! ```
+//! use constrained_statics::capacity::{payload_capacity, CapacityOptions};
+//! use constrained_statics::nalgebra::{SVector, Vector3};
+//! use constrained_statics::{map, ConstrainedStatics};
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(urdf = "tests/robots/panda.urdf")]
+//! struct Panda;
+//!
+//! let tcp = Panda::frame("panda_hand_tcp").unwrap();
+//! let gravity = Vector3::new(0.0, 0.0, -9.81);
+//! let poses: Vec<SVector<f64, 8>> = (0..100)
+//!     .map(|i| SVector::from([0.0, -0.5 + 0.01 * i as f64, 0.0, -2.0, 0.0, 1.6, 0.8, 0.0]))
+//!     .collect();
+//! let mut payload = vec![0.0; poses.len()];
+//! map::evaluate(&poses, &mut payload, |q| {
+//!     payload_capacity(&Panda, tcp, q, &gravity, &Vector3::zeros(), &CapacityOptions::default())
+//!         .map_or(0.0, |c| c.max)
+//! })
+//! .unwrap();
+//! assert!(payload.iter().all(|&m| m > 3.0)); // more than the rated 3 kg, statically
+//! ```
+//!
+//! # 10. Build settings and `no_std`
 //!
 //! The derive does its algebra while your crate compiles; build it optimised even in debug
 //! builds (profiles of dependencies are ignored, so this goes in your own `Cargo.toml`):
