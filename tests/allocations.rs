@@ -167,6 +167,12 @@ macro_rules! every_generated_function {
         black_box((robot.spring_potential(q), robot.spring_torque(q)));
         black_box(robot.spring_stiffness(q));
         black_box(<$ty>::SPRING_NAMES);
+        black_box((<$ty>::INERTIAL_PARAMETERS, <$ty>::BASE_PARAMETERS));
+        black_box(robot.inertial_parameters::<f64>());
+        black_box(robot.potential_regressor(q));
+        black_box(robot.gravity_regressor(q));
+        black_box(robot.base_regressor(q));
+        black_box(robot.base_parameter_map());
         for name in <$ty>::FRAME_NAMES {
             let f = <$ty>::frame(black_box(name)).expect("every listed frame resolves");
             black_box(robot.frame_position(f, q));

@@ -276,3 +276,19 @@ fn panda_payload_is_identified() {
     let c = estimate.com.expect("a payload");
     assert!((c - com).amax() < 1e-10, "com {c}");
 }
+
+/// The regressors are generic over the scalar like every generated function: in `f32` they
+/// agree with `f64` to single precision.
+#[test]
+fn regressors_in_f32() {
+    let mut rng = SplitMix64::new(17);
+    for _ in 0..50 {
+        let q = SVector::<f64, 8>::from_fn(|_, _| rng.uniform(-2.5, 2.5));
+        let y64 = Panda.gravity_regressor(&q);
+        let y32 = Panda.gravity_regressor(&q.cast::<f32>());
+        let scale = y64.amax().max(1.0);
+        assert!((y32.cast::<f64>() - y64).amax() < 1e-5 * scale);
+        let b32 = Panda.base_regressor(&q.cast::<f32>()).cast::<f64>();
+        assert!((b32 - Panda.base_regressor(&q)).amax() < 1e-5 * scale);
+    }
+}
