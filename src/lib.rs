@@ -39,6 +39,8 @@
 //! | rotations | `rpy = [r, p, y]` means `R = Rz(y)·Ry(p)·Rx(r)` (URDF) |
 //! | potential | `V(q) = V_weight(q) + V_springs(q)`; `g = ∂V/∂q` (`gravity_torque`) and `∇²V` (`gravity_stiffness`) include the springs; `weight_*` and `spring_*` give each part |
 //! | spring torque | `spring_torque = ∂V_springs/∂q`: what the actuators supply to hold the springs stretched (the springs push the other way) |
+//! | inertial parameters `π` | per link `(m, m·cx, m·cy, m·cz)`, the first moments in the link's own frame (after fixed-joint merging), in `INERTIAL_PARAMETERS` order; `g_weight(q) = Y(q) π` (`gravity_regressor`), `V_weight = y(q)·π` |
+//! | base parameters | `π_b = M π` (`base_parameter_map()`), `Y π = Y_b π_b` (`base_regressor`). The derive picks the columns of `Y` in order, keeping each that is independent of the kept ones on `Y` sampled at 8 seeded configurations with generic parameter values (Gram–Schmidt, relative tolerance 1e-8): deterministic, the same on every machine. `M` depends on the lengths, so it is computed for the struct at run time |
 //! | units | SI: metres, radians, kilograms, newtons, newton-metres |
 //!
 //! ## Attribute grammar
