@@ -16,7 +16,8 @@ use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
 /// Inputs per criterion iteration: each iteration evaluates the function on all of them, so a
-/// per-call figure is the iteration's median divided by this.
+/// per-call figure is the iteration's median divided by this (a [`Session`] made with
+/// [`Session::with_batch`] divides by its own batch instead).
 pub const BATCH: usize = 256;
 
 mod criterion_paths {
@@ -59,16 +60,30 @@ pub struct Session {
     start: SystemTime,
     dir: PathBuf,
     rounds: usize,
+    batch: usize,
 }
 
 impl Session {
-    /// A session starting now, with `rounds` rounds.
+    /// A session starting now, with `rounds` rounds, whose iterations each cover [`BATCH`]
+    /// inputs.
     pub fn new(rounds: usize) -> Session {
+        Session::with_batch(rounds, BATCH)
+    }
+
+    /// A session starting now, with `rounds` rounds, whose iterations each cover `batch`
+    /// inputs (the per-call figures divide by it).
+    pub fn with_batch(rounds: usize, batch: usize) -> Session {
         Session {
             start: SystemTime::now(),
             dir: target_dir().join("criterion"),
             rounds,
+            batch: batch.max(1),
         }
+    }
+
+    /// Inputs per criterion iteration.
+    pub fn batch(&self) -> usize {
+        self.batch
     }
 
     /// Criterion's output directory for this session (pass it to `output_directory`).
@@ -104,7 +119,7 @@ impl Session {
     pub fn per_call_ns(&self, group: &str, side: &str) -> Vec<f64> {
         (0..self.rounds)
             .filter_map(|r| self.iteration_median_ns(group, side, r))
-            .map(|t| t / BATCH as f64)
+            .map(|t| t / self.batch as f64)
             .collect()
     }
 
