@@ -189,13 +189,23 @@
 //! fixed-size matrices only (no heap, `no_std`), returning a [`SolveError`](crate::SolveError)
 //! with figures instead of `NaN`s.
 //!
+//! **Conventions.** Every solver uses the relation `τ_a = g(q) + Σᵢ Jᵢᵀwᵢ + J_φᵀλ`: `τ_a` the
+//! joint torques, `g = ∂V/∂q` (weight and springs), each wrench `wᵢ` **exerted by the robot**
+//! (a load on the robot is [`Wrench::applied_to_robot`](crate::Wrench::applied_to_robot)), and
+//! `λ` the force the robot exerts on each constraint (a contact pushes when `λᵢ ≥ 0`).
+//! Results are fixed-size, so a quantity whose length is a rank is padded; a method of the same
+//! name (or an iterator) gives its meaningful part: `sol.singular_values()`,
+//! `sol.internal_forces()`, `squeeze.eta()`, `motions.iter()`, `report.eigenvalues()`.
+//!
 //! | question | function |
 //! |---|---|
-//! | which `λ` give these torques? all of them? | [`multipliers()`](crate::solve::multipliers()): `λ₀` and a basis `N` of the internal forces, `λ = λ₀ + N η` |
+//! | which `λ` give these torques? all of them? | [`multipliers()`](crate::solve::multipliers()): `λ₀` and the internal forces (`sol.internal_forces()`), `λ = λ₀ + N η` (`sol.lambda_with(&η)`, `η` of length `nullity`) |
+//! | no `λ` gives them: the best `λ`, and how far off? (one call) | [`multipliers_least_squares`](crate::solve::multipliers_least_squares), then `sol.fit()`: [`Fit::Exact`](crate::solve::Fit) or `Fit::LeastSquares { residual_norm, .. }` |
 //! | which `η` keeps every contact pushing? | [`feasible_internal_force`](crate::solve::feasible_internal_force) |
-//! | where does it settle under `τ_a`? | [`equilibrium()`](crate::solve::equilibrium()) (Newton on `(q, λ)`) |
-//! | nearest `q` with `φ(q) = 0`? | [`project()`](crate::solve::project()) |
-//! | torques of the driven joints of a mechanism? | [`driven_torques`](crate::solve::driven_torques) |
+//! | which motions do the constraints allow? | [`admissible_motions`](crate::solve::admissible_motions): a basis of `ker J_φ`, the dual of the internal forces |
+//! | where does it settle under `τ_a`? | [`equilibrium()`](crate::solve::equilibrium()) (Newton on `(q, λ)`, with minimum-norm and Levenberg–Marquardt fallback steps for redundant constraints and singular starts) |
+//! | nearest `q` with `φ(q) = 0`? with some joints held? | [`project()`](crate::solve::project()), [`project_holding`](crate::solve::project_holding) |
+//! | torques of the driven joints of a mechanism? of the other joints when some carry no torque? | [`driven_torques`](crate::solve::driven_torques): mark the torque-free joints undriven with passive torque 0 |
 //! | is an equilibrium stable? | [`stability()`](crate::solve::stability()) (and every [`equilibrium()`](crate::solve::equilibrium()) report) |
 //! | which springs balance the weight? | [`balance_linear`](crate::balance::balance_linear), [`balance_nonlinear`](crate::balance::balance_nonlinear) |
 //!
@@ -237,6 +247,10 @@
 //! let squeeze = feasible_internal_force(&sol, 100.0).unwrap(); // |η| ≤ 100 N
 //! assert!((squeeze.lambda - Vector3::new(3.333333, 37.113249, 3.333333)).amax() < 1e-6);
 //! assert!((squeeze.margin - 3.333333).abs() < 1e-6);
+//! // The padded results at their size: 2 singular values, 1 internal force, 1 coordinate η.
+//! assert_eq!((sol.singular_values().len(), sol.internal_forces().len()), (2, 1));
+//! assert_eq!(sol.lambda_with(squeeze.eta()).unwrap(), squeeze.lambda);
+//! assert!(sol.lambda_with(&[1.0, 2.0]).is_err()); // not `nullity` coordinates
 //! ```
 //!
 //! **Equilibrium.** The pendulum with `τ_a = 2 N·m` settles where `l cos q = x0`, at
@@ -261,12 +275,27 @@
 //! assert!((root.q[0] - (0.3f64 / 0.8).acos()).abs() < 1e-9);
 //! assert!((root.lambda[0] - 3.255711).abs() < 1e-6); // N, the tip's push on the rail along +x
 //! assert!(root.residual_norm < 1e-10);
+//! assert_eq!(root.fallback_steps, 0); // every step was a Newton step
 //! ```
 //!
+//! Plain Newton stops where its step does not exist: at a start where the stiffness vanishes
+//! along the constraint (a bead on a wire with `λ₀ = 0`), or with redundant constraints (the same
+//! wall declared twice). With [`EquilibriumOptions::fallback`](crate::solve::EquilibriumOptions)
+//! on (the default) the solver takes a Levenberg–Marquardt step there, and the minimum-norm step
+//! for redundant rows (the minimum-norm `λ` when started from `λ₀ = 0`), and counts the damped
+//! steps in `fallback_steps`; `fallback: false` restores plain Newton and its
+//! [`SolveError::Singular`](crate::SolveError::Singular).
+//!
 //! **Projection and driven torques.** A four-bar driven at its crank, with a 5 kg payload on
-//! the coupler: [`project`](crate::solve::project()) closes the loop from a rough guess, and
-//! [`driven_torques`](crate::solve::driven_torques) gives the crank torque with the other two
-//! joints passive (`examples/four_bar.rs`):
+//! the coupler: [`project`](crate::solve::project()) closes the loop from a rough guess (or,
+//! with [`project_holding`](crate::solve::project_holding), with the crank held at its angle),
+//! and [`driven_torques`](crate::solve::driven_torques) gives the crank torque with the other
+//! two joints passive: `driven = [true, false, false]` and passive torques zero say "the coupler
+//! and rocker joints carry no torque" (`examples/four_bar.rs`). The same call answers that
+//! question on any robot: a 2R arm with its tip on a wall and a free shoulder is
+//! `driven = [false, true]`, and the wall holds the shoulder. The four-bar is a mechanism, one
+//! admissible motion `z`; without a torque nothing holds it, and by virtual work the crank
+//! torque is `τ₁ z₁ = zᵀ(g + Σ Jᵀw)`:
 //!
 //! ```
 //! # use constrained_statics::ConstrainedStatics;
@@ -284,19 +313,42 @@
 //! # #[statics(closure(loop, frames = [coupler_end, rocker_end], axes = [x, y]))]
 //! # struct FourBar { a: f64, b: f64, c: f64, d: f64, m1: f64, m2: f64, m3: f64, u: f64, v: f64 }
 //! use constrained_statics::nalgebra::Vector3;
-//! use constrained_statics::solve::{driven_torques, project, ProjectionOptions};
+//! use constrained_statics::solve::{
+//!     admissible_motions, driven_torques, multipliers_least_squares, project, project_holding,
+//!     Fit, MultiplierOptions, ProjectionOptions,
+//! };
 //! use constrained_statics::Wrench;
 //!
 //! let fb = FourBar { a: 0.3, b: 1.0, c: 0.8, d: 1.1, m1: 1.0, m2: 2.0, m3: 1.5, u: 0.6, v: 0.2 };
 //! let guess = Vector3::new(60f64, -20.0, 95.0).map(f64::to_radians);
 //! let closed = project(&fb, &guess, &ProjectionOptions::default()).unwrap();
 //! assert!(fb.constraints(&closed.q).norm() < 1e-12);
+//! // The crank held exactly at 60°: the coupler and rocker close the loop alone.
+//! let held = [true, false, false];
+//! let at_60 = project_holding(&fb, &guess, held, &ProjectionOptions::default()).unwrap();
+//! assert_eq!(at_60.q[0], guess[0]);
+//! assert!(fb.constraints(&at_60.q).norm() < 1e-12);
 //!
 //! let payload = Wrench::applied_to_robot(Vector3::new(0.0, -5.0 * 9.81, 0.0), Vector3::zeros());
-//! let passive = Vector3::zeros(); // τ₂ = τ₃ = 0
+//! let passive = Vector3::zeros(); // τ₂ = τ₃ = 0: those joints carry no torque
 //! let s = driven_torques(&fb, &closed.q, &[payload], [true, false, false], &passive).unwrap();
 //! assert!((s.torques[0] - 6.197682).abs() < 1e-6); // N·m at the crank
 //! assert!((s.lambda - Vector3::new(4.436835, -29.967458, 0.0).xy()).amax() < 1e-6); // N
+//!
+//! // One admissible motion (a mechanism): J_φ z = 0.
+//! let options = MultiplierOptions::default();
+//! let motions = admissible_motions(&fb, &closed.q, &options).unwrap();
+//! assert_eq!((motions.count, motions.rank), (1, 2));
+//! let z = motions.iter().next().unwrap();
+//! assert!((fb.constraint_jacobian(&closed.q) * z).norm() < 1e-12);
+//! // No torque at all: no λ holds it. One call gives the least-squares λ and says so; the
+//! // residual is the part of the load along z.
+//! let none = Vector3::zeros();
+//! let fit = multipliers_least_squares(&fb, &closed.q, &none, &[payload], &options).unwrap();
+//! assert!(matches!(fit.fit(), Fit::LeastSquares { .. }));
+//! assert!((fit.residual - z * z.dot(&fit.rhs)).norm() < 1e-9);
+//! // Virtual work: the crank torque balances the load along z (rhs = −g − Σ Jᵀw here).
+//! assert!((s.torques[0] * z[0] + z.dot(&fit.rhs)).abs() < 1e-9);
 //! ```
 //!
 //! # 5. Generic scalars

@@ -196,8 +196,13 @@ fn the_same_wall_twice_is_rank_deficient() {
         }
         other => panic!("expected RankDeficient, got {other:?}"),
     }
-    // Newton's KKT system needs J_φ of full row rank: singular, with σ₁ ≈ 0 below tolerance.
-    match equilibrium(&arm, &tau, &w, &q, &SVector::zeros(), &Default::default()).unwrap_err() {
+    // Plain Newton's KKT system needs J_φ of full row rank: singular, with σ₁ ≈ 0 below
+    // tolerance.
+    let plain = EquilibriumOptions {
+        fallback: false,
+        ..Default::default()
+    };
+    match equilibrium(&arm, &tau, &w, &q, &SVector::zeros(), &plain).unwrap_err() {
         SolveError::Singular {
             smallest_singular_value,
             tolerance,
@@ -205,6 +210,10 @@ fn the_same_wall_twice_is_rank_deficient() {
         } => assert!(smallest_singular_value <= tolerance && tolerance < 1e-12),
         other => panic!("expected Singular, got {other:?}"),
     }
+    // The default fallback takes the minimum-norm step instead: λ = (25, 25) at once.
+    let eq = equilibrium(&arm, &tau, &w, &q, &SVector::zeros(), &Default::default()).unwrap();
+    assert!((eq.lambda - SVector::from([25.0, 25.0])).amax() < 1e-10);
+    assert_eq!(eq.fallback_steps, 0);
     // The multipliers exist, not uniquely: the minimum-norm split is 25 N each, and the internal
     // force is (1, −1)/√2.
     let sol = multipliers(&arm, &q, &tau, &w).unwrap();
@@ -290,15 +299,11 @@ fn newton_with_a_flat_tangent_stiffness_is_singular() {
     let h = arm.gravity_stiffness(&start);
     let u = Vector2::new(1.0, -1.0) / 2f64.sqrt();
     assert!((u.transpose() * h * u)[0].abs() < 1e-15);
-    let err = equilibrium(
-        &arm,
-        &tau,
-        &w,
-        &start,
-        &SVector::zeros(),
-        &Default::default(),
-    )
-    .unwrap_err();
+    let plain = EquilibriumOptions {
+        fallback: false,
+        ..Default::default()
+    };
+    let err = equilibrium(&arm, &tau, &w, &start, &SVector::zeros(), &plain).unwrap_err();
     figures_are_numbers(&err);
     match err {
         SolveError::Singular {
@@ -311,6 +316,19 @@ fn newton_with_a_flat_tangent_stiffness_is_singular() {
         }
         other => panic!("expected Singular, got {other:?}"),
     }
+    // With the default Levenberg–Marquardt fallback the first step is damped, and Newton then
+    // lands on the configuration the torques were computed at.
+    let eq = equilibrium(
+        &arm,
+        &tau,
+        &w,
+        &start,
+        &SVector::zeros(),
+        &Default::default(),
+    )
+    .unwrap();
+    assert!(eq.fallback_steps >= 1);
+    assert!((eq.q - q).amax() < 1e-10 && (eq.lambda[0] - 50.0).abs() < 1e-8);
 }
 
 #[test]

@@ -320,7 +320,9 @@ fn redundant_contacts_minimum_norm_forces_rank_and_nullspace() {
     let eta = n.dot(&(SVector::from(PRESS) - sol.lambda));
     close(
         "λ_press = λ₀ + N η",
-        sol.lambda_with(&SVector::from([eta, 0.0, 0.0])).as_slice(),
+        sol.lambda_with(&[eta])
+            .expect("one internal force")
+            .as_slice(),
         &PRESS,
         1e-11,
     );
@@ -350,7 +352,7 @@ fn redundant_contacts_unilateral_check_and_the_squeezing_internal_force() {
     close("margin", &[squeeze.margin], &[t], 1e-10);
     assert_eq!(
         squeeze.lambda,
-        sol.lambda_with(&squeeze.eta),
+        sol.lambda_with(squeeze.eta()).expect("nullity coordinates"),
         "λ = λ₀ + N η"
     );
     assert!(squeeze.eta[0].abs() <= redundant_contacts::ETA_BOUND);

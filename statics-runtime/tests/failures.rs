@@ -60,12 +60,20 @@ fn stacked_duplicate_constraints_are_rank_deficient() {
         }
         other => panic!("expected RankDeficient, got {other:?}"),
     }
-    // Newton cannot pick λ either: the KKT system is singular.
+    // Plain Newton cannot pick λ either: the KKT system is singular.
     let tau = arm.actuator_torque(&q, &w, &SVector::from([10.0, 10.0]));
+    let plain = EquilibriumOptions {
+        fallback: false,
+        ..opts()
+    };
     assert!(matches!(
-        equilibrium(&arm, &tau, &w, &q, &SVector::zeros(), &opts()),
+        equilibrium(&arm, &tau, &w, &q, &SVector::zeros(), &plain),
         Err(SolveError::Singular { .. })
     ));
+    // With the fallback (the default) the minimum-norm step picks the minimum-norm λ.
+    let eq = equilibrium(&arm, &tau, &w, &q, &SVector::zeros(), &opts()).unwrap();
+    assert_eq!((eq.iterations, eq.fallback_steps), (1, 0));
+    assert!((eq.lambda - SVector::from([10.0, 10.0])).amax() < 1e-10);
     // Multipliers still exist, with one internal force λ = (t, −t).
     let sol = multipliers(&arm, &q, &tau, &w).unwrap();
     assert_eq!((sol.rank, sol.nullity), (1, 1));

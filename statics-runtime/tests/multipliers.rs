@@ -83,14 +83,12 @@ fn corner_contact_has_one_internal_force_matching_nalgebra() {
     assert!(sol.lambda.dot(&n0).abs() < 1e-12);
     assert!((sol.lambda - lambda_true).dot(&n0).abs() > 1e-3);
     for eta in [-7.0, 0.5, 40.0] {
-        let l = sol.lambda_with(&SVector::from([eta, 99.0, 99.0]));
+        let l = sol.lambda_with(&[eta]).unwrap();
         assert!((arm.actuator_torque(&q, &w, &l) - tau).amax() < 1e-12);
     }
-    let back = sol.lambda_with(&SVector::from([
-        (lambda_true - sol.lambda).dot(&n0),
-        0.0,
-        0.0,
-    ]));
+    let back = sol
+        .lambda_with(&[(lambda_true - sol.lambda).dot(&n0)])
+        .unwrap();
     assert!((back - lambda_true).amax() < 1e-12);
 }
 

@@ -1,4 +1,24 @@
-//! Torques of the driven joints of a partly actuated mechanism (a four-bar driven at one joint).
+//! Torques of the driven joints of a partly actuated mechanism (a four-bar driven at one joint),
+//! or, on any robot, the torques of the other joints when some joints **carry no torque**.
+//!
+//! # Two readings of the same question
+//!
+//! - **A mechanism** (closed chain, `k` loop rows): only some joints have motors. Mark them
+//!   `driven`; the passive joints (pin joints of the loop) have `passive_torques` zero. The
+//!   result is the motor torques that hold the mechanism, and the loop forces `λ`.
+//! - **"These joints carry no torque"** (any robot, serial or closed): a free joint, a motor
+//!   switched off or back-driven, a joint whose torque is known (a spring-loaded passive joint
+//!   with `passive_torques[i]` its torque). Mark every *other* joint `driven`, give the
+//!   torque-free joints `passive_torques[i] = 0`: the result is the torques of the driven joints
+//!   and the constraint forces `λ` that make the free joints balance. The constraints must be
+//!   able to hold the free joints: a serial arm with no contact cannot hold a free joint against
+//!   gravity ([`SolveError::Unbalanceable`]; where it then settles is a question for
+//!   [`equilibrium()`](super::equilibrium())), and a contact that meets more free joints than
+//!   it has rows leaves `λ` undetermined ([`SolveError::RankDeficient`]).
+//!
+//! The convention is that of the crate: `τ = g + ΣJᵀw + J_φᵀλ` with the wrenches exerted by the
+//! robot and `λ` the force the robot exerts on each constraint; the torques returned are those
+//! the joints apply (a driven torque is what its motor supplies).
 //!
 //! With driven joints `D` and passive joints `P` (whose torques are given, usually zero), the
 //! unknowns are `x = [τ_D; λ]` (`n_d + k` of them) and the equations `τ = g + ΣJᵀw + J_φᵀλ`
@@ -46,6 +66,10 @@ pub struct DrivenSolution<const N: usize, const K: usize> {
 /// the default [`MultiplierOptions`] (see the [module docs](self)).
 ///
 /// `driven[i]` marks joint `i` as driven; `passive_torques[i]` is used for undriven joints only.
+/// For "joint `i` carries no torque" set `driven[i] = false` and `passive_torques[i] = 0`: a
+/// four-bar driven at its crank is `[true, false, false]` with zero passive torques, and a 2R
+/// arm whose shoulder is free, its tip against a wall, is `[false, true]`: the wall holds the
+/// shoulder and the elbow torque is returned with the contact force.
 ///
 /// # Errors
 /// [`SolveError::RankDeficient`] when `τ_D, λ` are not unique; [`SolveError::Unbalanceable`]

@@ -14,13 +14,35 @@
 //!
 //! Newton finds stable and unstable equilibria alike; the report carries the verdict
 //! ([`EquilibriumReport::stability`], from [`stability()`] at the converged `(q, λ)`).
+//!
+//! # Redundant constraints and singular iterates
+//!
+//! With [`EquilibriumOptions::fallback`] on (the default) two cases that stop plain Newton with
+//! [`SolveError::Singular`] are handled:
+//!
+//! - **Redundant constraints** (`rank J_φ < k`: the same wall declared twice, more contact rows
+//!   than joints) make the Newton step non-unique. The minimum-norm step of
+//!   [`kkt_step_min_norm`] is taken: `δλ` has no internal-force component, so the internal-force
+//!   part of `λ` stays that of `λ₀` (the returned `λ` is the minimum-norm one for `λ₀ = 0` when
+//!   the internal forces do not turn with `q`, as for identical rows).
+//! - **A singular tangent stiffness** (the reduced Hessian `U₂ᵀHU₂` is singular: the bead on a
+//!   wire started with `λ₀ = 0`, where `H = ∇²V + λ∇²φ = 0`) leaves no Newton step. A
+//!   Levenberg–Marquardt step ([`damped_kkt_step`]) is taken instead, with damping
+//!   `μ = ν · max diag(AᵀA)`; `ν` starts at `10⁻³`, is divided by 10 after a damped step
+//!   accepted in full and multiplied by 10 after a shortened one (within `[10⁻¹², 10⁶]`). The
+//!   damped step is also tried when the Newton step's line search fails. Newton resumes as soon
+//!   as its step exists again, so the convergence near a regular root stays quadratic.
+//!
+//! The damped step uses the same line search. The report counts the damped steps
+//! ([`EquilibriumReport::fallback_steps`]). With `fallback: false` the iteration is plain Newton
+//! ([`kkt_step`]) and stops with [`SolveError::Singular`] at the first singular iterate.
 
 use super::error::SolveError;
-use super::kkt::kkt_step;
+use super::kkt::{damped_kkt_step, kkt_step, kkt_step_min_norm};
 use super::num::{check_eval, check_input, check_wrenches, finite, norm_inf, sqrt};
 use super::stability::{stability, StabilityOptions, StabilityReport};
 use crate::{ConstrainedStatics, Wrench};
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 
 /// Options of [`equilibrium()`] (and its defaults).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,6 +59,11 @@ pub struct EquilibriumOptions {
     pub divergence_bound: f64,
     /// Rank tolerance for `J_φ`; `None` uses `max(n, k) · ε · σ_max`.
     pub rank_tolerance: Option<f64>,
+    /// Minimum-norm steps for redundant constraints and Levenberg–Marquardt steps where the
+    /// Newton step does not exist or its line search fails (default `true`; see the
+    /// [module docs](self#redundant-constraints-and-singular-iterates)). `false` is plain
+    /// Newton, which stops with [`SolveError::Singular`] at a singular iterate.
+    pub fallback: bool,
 }
 
 impl Default for EquilibriumOptions {
@@ -48,6 +75,7 @@ impl Default for EquilibriumOptions {
             max_backtracks: 40,
             divergence_bound: 1e8,
             rank_tolerance: None,
+            fallback: true,
         }
     }
 }
@@ -94,6 +122,9 @@ pub struct EquilibriumReport<const N: usize, const K: usize> {
     pub torque_residual: SVector<f64, N>,
     /// Final constraint values `φ(q)`.
     pub constraint_residual: SVector<f64, K>,
+    /// Levenberg–Marquardt steps taken among the `iterations` (0 when every step was a Newton
+    /// step; see [`EquilibriumOptions::fallback`]).
+    pub fallback_steps: usize,
     /// The stability of this equilibrium: [`stability()`] at the converged `(q, λ)` with the
     /// given wrenches and [`StabilityOptions::default()`] (its own default rank tolerance, not
     /// [`EquilibriumOptions::rank_tolerance`]; call [`stability()`] for other options). Every
@@ -128,10 +159,18 @@ where
 /// Solves `τ_a = g(q) + Σ Jᵀw + J_φᵀλ`, `φ(q) = 0` for `(q, λ)` from `(q0, lambda0)` by damped
 /// Newton (see the [module docs](self)).
 ///
+/// Convention: `τ_a` are the actuator torques held constant, the wrenches are exerted **by** the
+/// robot (fixed in world axes), and `λ` is the force the robot exerts on each constraint.
+/// Redundant constraints and singular iterates are handled by the fallback steps (see the
+/// [module docs](self#redundant-constraints-and-singular-iterates)).
+///
 /// # Errors
 /// [`SolveError::NonFiniteInput`] for non-finite arguments;
 /// [`SolveError::NonFiniteEvaluation`] when the robot's functions are non-finite at `q0`;
-/// [`SolveError::Singular`] when the KKT system is singular at an iterate;
+/// [`SolveError::Singular`] when the KKT system is singular at an iterate: with
+/// `fallback: false` at once, with the fallback only when the Newton step does not exist there
+/// and the damped step finds no decrease either (the error is that of [`kkt_step`] there: a
+/// rank-deficient `J_φ` is reported first);
 /// [`SolveError::LineSearchFailed`] at a local minimum of `‖F‖` that is not a root;
 /// [`SolveError::Diverged`] when an iterate leaves `divergence_bound`;
 /// [`SolveError::NotConverged`] when the iteration budget runs out;
@@ -158,18 +197,22 @@ where
             what: "actuator_torque or constraints",
         });
     };
-    let report = |q, lambda, iterations, norm, r, phi| EquilibriumReport {
+    let report = |q, lambda, iterations, norm, r, phi, fallback_steps| EquilibriumReport {
         q,
         lambda,
         iterations,
         residual_norm: norm,
         torque_residual: r,
         constraint_residual: phi,
+        fallback_steps,
         stability: stability(robot, &q, wrenches, &lambda, &StabilityOptions::default()),
     };
+    // ν of the damping μ = ν · max diag(AᵀA) (module docs).
+    let mut nu = 1e-3_f64;
+    let mut fallback_steps = 0;
     for it in 0..options.max_iterations {
         if norm <= options.tolerance {
-            return Ok(report(q, lambda, it, norm, r, phi));
+            return Ok(report(q, lambda, it, norm, r, phi, fallback_steps));
         }
         let h = robot.gravity_stiffness(&q)
             + robot.wrench_stiffness(&q, wrenches)
@@ -177,33 +220,69 @@ where
         check_eval(&h, "stiffness (gravity, wrench or constraint curvature)")?;
         let jphi = robot.constraint_jacobian(&q);
         check_eval(&jphi, "constraint_jacobian")?;
-        let (mut dq, mut dl) = kkt_step(&h, &jphi, &r, &phi, options.rank_tolerance)?;
-        if !(finite(&dq) && finite(&dl)) {
-            return Err(SolveError::Diverged {
-                iterations: it,
-                norm: f64::INFINITY,
-                bound: options.divergence_bound,
-            });
-        }
-        let big = norm_inf(&dq);
-        if big > options.max_step {
-            let s = options.max_step / big;
-            dq *= s;
-            dl *= s;
-        }
-        let mut alpha = 1.0;
+        let diverged = || SolveError::Diverged {
+            iterations: it,
+            norm: f64::INFINITY,
+            bound: options.divergence_bound,
+        };
+        // Scales the step to ‖δq‖∞ ≤ max_step and backtracks on ‖F‖ (module docs).
+        let search = |mut dq: SVector<f64, N>, mut dl: SVector<f64, K>| {
+            let big = norm_inf(&dq);
+            if big > options.max_step {
+                let s = options.max_step / big;
+                dq *= s;
+                dl *= s;
+            }
+            let mut alpha = 1.0;
+            for _ in 0..=options.max_backtracks {
+                let (qt, lt) = (q + dq * alpha, lambda + dl * alpha);
+                if let Some(res) = residual(robot, tau_a, wrenches, &qt, &lt) {
+                    if res.2 <= (1.0 - 1e-4 * alpha) * norm {
+                        return Some((qt, lt, res, alpha));
+                    }
+                }
+                alpha *= 0.5;
+            }
+            None
+        };
+        let newton = if options.fallback {
+            match kkt_step_min_norm(&h, &jphi, &r, &phi, options.rank_tolerance) {
+                Ok(step) => Some(step),
+                Err(SolveError::Singular { .. }) => None,
+                Err(e) => return Err(e),
+            }
+        } else {
+            Some(kkt_step(&h, &jphi, &r, &phi, options.rank_tolerance)?)
+        };
         let mut accepted = None;
-        for _ in 0..=options.max_backtracks {
-            let (qt, lt) = (q + dq * alpha, lambda + dl * alpha);
-            if let Some(res) = residual(robot, tau_a, wrenches, &qt, &lt) {
-                if res.2 <= (1.0 - 1e-4 * alpha) * norm {
-                    accepted = Some((qt, lt, res));
-                    break;
+        if let Some((dq, dl)) = newton {
+            if !(finite(&dq) && finite(&dl)) {
+                return Err(diverged());
+            }
+            accepted = search(dq, dl);
+        }
+        if accepted.is_none() && options.fallback {
+            let mu = nu * damping_scale(&h, &jphi).max(f64::MIN_POSITIVE);
+            if let Ok((dq, dl)) = damped_kkt_step(&h, &jphi, &r, &phi, mu) {
+                if !(finite(&dq) && finite(&dl)) {
+                    return Err(diverged());
+                }
+                accepted = search(dq, dl);
+                if let Some((.., alpha)) = accepted {
+                    fallback_steps += 1;
+                    nu = if alpha == 1.0 {
+                        (nu * 0.1).max(1e-12)
+                    } else {
+                        (nu * 10.0).min(1e6)
+                    };
                 }
             }
-            alpha *= 0.5;
         }
-        let Some((qt, lt, res)) = accepted else {
+        let Some((qt, lt, res, _)) = accepted else {
+            if options.fallback && newton.is_none() {
+                // Explain with the plain Newton step's reason (it is singular here).
+                kkt_step(&h, &jphi, &r, &phi, options.rank_tolerance)?;
+            }
             return Err(SolveError::LineSearchFailed {
                 iterations: it,
                 residual: norm,
@@ -221,11 +300,30 @@ where
         (r, phi, norm) = res;
     }
     if norm <= options.tolerance {
-        Ok(report(q, lambda, options.max_iterations, norm, r, phi))
+        Ok(report(
+            q,
+            lambda,
+            options.max_iterations,
+            norm,
+            r,
+            phi,
+            fallback_steps,
+        ))
     } else {
         Err(SolveError::NotConverged {
             iterations: options.max_iterations,
             residual: norm,
         })
     }
+}
+
+/// `max diag(AᵀA)` of the KKT matrix `A = [−H, −J_φᵀ; J_φ, 0]`: the largest squared column
+/// norm, `‖Hⱼ‖² + ‖J_φ,ⱼ‖²` for a joint column, `‖J_φ row i‖²` for a multiplier column.
+fn damping_scale<const N: usize, const K: usize>(
+    h: &SMatrix<f64, N, N>,
+    jphi: &SMatrix<f64, K, N>,
+) -> f64 {
+    let joints = (0..N).map(|j| h.column(j).norm_squared() + jphi.column(j).norm_squared());
+    let rows = (0..K).map(|i| jphi.row(i).norm_squared());
+    joints.chain(rows).fold(0.0, f64::max)
 }

@@ -43,7 +43,9 @@ pub enum SolveError {
         tolerance: f64,
     },
     /// No multipliers balance the torques: the residual `τ_a − g − Σ Jᵀw − J_φᵀλ` of the best
-    /// (least-squares) `λ` exceeds the tolerance.
+    /// (least-squares) `λ` exceeds the tolerance. To get that least-squares `λ` from the same
+    /// call, use [`multipliers_least_squares`](super::multipliers_least_squares) and branch on
+    /// [`MultiplierSolution::fit`](super::MultiplierSolution::fit).
     Unbalanceable {
         /// `‖τ_a − g − Σ Jᵀw − J_φᵀλ‖` at the least-squares `λ`.
         residual_norm: f64,
@@ -93,6 +95,16 @@ pub enum SolveError {
     InvalidOption {
         /// Which option.
         what: &'static str,
+    },
+    /// A slice argument has the wrong number of entries (e.g. internal-force coordinates `η`
+    /// of a length other than the nullity).
+    WrongLength {
+        /// Which argument.
+        what: &'static str,
+        /// The number of entries it must have.
+        expected: usize,
+        /// The number it has.
+        found: usize,
     },
 }
 
@@ -161,6 +173,11 @@ impl fmt::Display for SolveError {
                 "no internal force with |eta| <= {bound:e} keeps the unilateral multipliers >= 0 (best margin {best_margin:e})"
             ),
             SolveError::InvalidOption { what } => write!(f, "invalid option: {what}"),
+            SolveError::WrongLength {
+                what,
+                expected,
+                found,
+            } => write!(f, "{what} has {found} entries, expected {expected}"),
         }
     }
 }

@@ -14,7 +14,27 @@
 //!
 //! A residual above the balance tolerance means no `λ` reproduces `τ_a` (it is not statically
 //! admissible): [`multipliers()`] reports [`SolveError::Unbalanceable`], while
-//! [`multipliers_least_squares`] returns the least-squares fit with its residual.
+//! [`multipliers_least_squares`] returns the least-squares fit with its residual. So **one call**
+//! of [`multipliers_least_squares`] gives the least-squares `λ₀` and says whether it balances:
+//! [`MultiplierSolution::fit`] is [`Fit::Exact`] or [`Fit::LeastSquares`] (with the residual and
+//! the tolerance it exceeds), and [`MultiplierSolution::balanced`] turns the second case into the
+//! error [`multipliers()`] returns.
+//!
+//! # Right-sized views of the padded fields
+//!
+//! Const generics cannot size an array by the rank, so the fields are padded: `singular_values`
+//! has `k` entries of which those from `min(n, k)` on are zero, and `nullspace` is `k × k` with
+//! only its first `nullity` columns meaningful. The methods give the meaningful parts, without
+//! allocating: [`MultiplierSolution::singular_values()`] (a slice of `min(n, k)` entries),
+//! [`MultiplierSolution::internal_forces`] (an iterator over the `nullity` basis vectors), and
+//! [`MultiplierSolution::lambda_with`] takes exactly `nullity` coordinates `η`. The dual basis,
+//! of the admissible motions `ker J_φ`, comes from [`admissible_motions`](super::admissible_motions).
+//!
+//! # Convention
+//!
+//! `λ` is the force (or moment) the robot **exerts on** each constraint, in the relation
+//! `τ_a = g(q) + Σᵢ Jᵢᵀwᵢ + J_φᵀλ` with the wrenches `wᵢ` exerted by the robot too; for a contact
+//! row `λᵢ ≥ 0` means the robot pushes on the surface.
 
 use super::error::SolveError;
 use super::num::{check_eval, check_input, check_wrenches};
@@ -70,7 +90,8 @@ pub struct MultiplierSolution<const N: usize, const K: usize> {
     pub rank: usize,
     /// The singular-value tolerance that defined `rank`.
     pub rank_tolerance: f64,
-    /// Singular values of `J_φᵀ`, decreasing (entries from `min(n, k)` on are zero).
+    /// Singular values of `J_φᵀ`, decreasing (entries from `min(n, k)` on are zero padding;
+    /// [`singular_values()`](Self::singular_values()) gives the `min(n, k)` real ones).
     pub singular_values: SVector<f64, K>,
     /// Right-hand side `b = τ_a − g − Σ Jᵀw`.
     pub rhs: SVector<f64, N>,
@@ -81,12 +102,30 @@ pub struct MultiplierSolution<const N: usize, const K: usize> {
     /// Absolute balance tolerance the residual norm was compared with.
     pub balance_tolerance: f64,
     /// Orthonormal basis of the nullspace of `J_φᵀ` in its first `nullity` columns (the rest
-    /// are zero): internal forces, `J_φᵀ N = 0`.
+    /// are zero): internal forces, `J_φᵀ N = 0`. [`internal_forces`](Self::internal_forces)
+    /// iterates over the valid columns only.
     pub nullspace: SMatrix<f64, K, K>,
     /// Number of valid columns of `nullspace`, `k − p`. Zero when `J_φᵀ` has full column rank.
     pub nullity: usize,
     /// `R::UNILATERAL`: rows whose multiplier must be `≥ 0`.
     pub unilateral: [bool; K],
+}
+
+/// Whether a [`MultiplierSolution`] balances its torques: what [`MultiplierSolution::fit`]
+/// returns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Fit {
+    /// The residual is within the balance tolerance: `λ₀` (and every `λ₀ + N η`) reproduces
+    /// `τ_a`, which is statically admissible.
+    Exact,
+    /// No `λ` reproduces `τ_a`: `λ₀` is the minimum-norm least-squares fit, and its residual
+    /// exceeds the tolerance.
+    LeastSquares {
+        /// `‖τ_a − g − Σ Jᵀw − J_φᵀλ₀‖`.
+        residual_norm: f64,
+        /// The absolute balance tolerance it exceeds.
+        tolerance: f64,
+    },
 }
 
 impl<const N: usize, const K: usize> MultiplierSolution<N, K> {
@@ -95,11 +134,80 @@ impl<const N: usize, const K: usize> MultiplierSolution<N, K> {
         self.residual_norm <= self.balance_tolerance
     }
 
-    /// `λ₀ + N η`, using the first `nullity` entries of `eta` (the others are ignored).
-    pub fn lambda_with(&self, eta: &SVector<f64, K>) -> SVector<f64, K> {
+    /// [`Fit::Exact`] when `λ₀` balances the torques, else [`Fit::LeastSquares`] with the
+    /// residual norm and the tolerance it exceeds.
+    pub fn fit(&self) -> Fit {
+        if self.is_balanced() {
+            Fit::Exact
+        } else {
+            Fit::LeastSquares {
+                residual_norm: self.residual_norm,
+                tolerance: self.balance_tolerance,
+            }
+        }
+    }
+
+    /// `Ok(self)` when balanced, else the [`SolveError::Unbalanceable`] that [`multipliers()`]
+    /// returns: `multipliers_least_squares(..)?.balanced()?` is `multipliers(..)?`.
+    ///
+    /// # Errors
+    /// [`SolveError::Unbalanceable`] with the residual norm and the tolerance.
+    pub fn balanced(self) -> Result<Self, SolveError> {
+        match self.fit() {
+            Fit::Exact => Ok(self),
+            Fit::LeastSquares {
+                residual_norm,
+                tolerance,
+            } => Err(SolveError::Unbalanceable {
+                residual_norm,
+                tolerance,
+            }),
+        }
+    }
+
+    /// The `min(n, k)` singular values of `J_φᵀ`, decreasing (the field `singular_values` is
+    /// padded with zeros to `k` entries).
+    pub fn singular_values(&self) -> &[f64] {
+        &self.singular_values.as_slice()[..N.min(K)]
+    }
+
+    /// The `nullity` orthonormal internal forces (the valid columns of `nullspace`): multipliers
+    /// with `J_φᵀ n = 0`, which change no joint torque. Empty when `J_φᵀ` has full column rank.
+    pub fn internal_forces(&self) -> impl ExactSizeIterator<Item = SVector<f64, K>> + '_ {
+        (0..self.nullity.min(K)).map(move |j| self.nullspace.column(j).into_owned())
+    }
+
+    /// `λ₀ + Σⱼ ηⱼ nⱼ` for the internal-force coordinates `eta`, which must have exactly
+    /// `nullity` entries (`&[]` when there is no internal force, giving `λ₀`). Every such `λ`
+    /// gives the same joint torques as `λ₀`.
+    ///
+    /// # Errors
+    /// [`SolveError::WrongLength`] when `eta.len() != nullity`;
+    /// [`SolveError::NonFiniteInput`] for a non-finite entry.
+    pub fn lambda_with(&self, eta: &[f64]) -> Result<SVector<f64, K>, SolveError> {
+        if eta.len() != self.nullity {
+            return Err(SolveError::WrongLength {
+                what: "eta (internal-force coordinates)",
+                expected: self.nullity,
+                found: eta.len(),
+            });
+        }
+        if !eta.iter().all(|x| x.is_finite()) {
+            return Err(SolveError::NonFiniteInput { what: "eta" });
+        }
         let mut lambda = self.lambda;
-        for j in 0..self.nullity {
-            lambda += self.nullspace.column(j) * eta[j];
+        for (n, &e) in self.internal_forces().zip(eta) {
+            lambda += n * e;
+        }
+        Ok(lambda)
+    }
+
+    /// `λ₀ + N η` from a padded `η` (its first `nullity` entries; the rest are ignored), as
+    /// [`InternalForce::eta`](super::InternalForce::eta) stores it.
+    pub(crate) fn lambda_with_padded(&self, eta: &SVector<f64, K>) -> SVector<f64, K> {
+        let mut lambda = self.lambda;
+        for (j, n) in self.internal_forces().enumerate() {
+            lambda += n * eta[j];
         }
         lambda
     }
@@ -107,7 +215,12 @@ impl<const N: usize, const K: usize> MultiplierSolution<N, K> {
 
 /// Multipliers balancing `τ_a` at `q` with the default [`MultiplierOptions`].
 ///
-/// Solves `J_φᵀ λ = τ_a − g − Σ Jᵀw` by SVD (see the [module docs](self)).
+/// Solves `J_φᵀ λ = τ_a − g − Σ Jᵀw` by SVD (see the [module docs](self)); `λ` is the force the
+/// robot exerts on each constraint, the wrenches are exerted by the robot.
+///
+/// For the least-squares `λ` of torques that no `λ` balances, in the same call, use
+/// [`multipliers_least_squares`] (it never fails on an unbalanced torque) and branch on
+/// [`MultiplierSolution::fit`].
 ///
 /// # Errors
 /// [`SolveError::NonFiniteInput`] / [`SolveError::NonFiniteEvaluation`] for non-finite data,
@@ -159,19 +272,13 @@ pub fn multipliers_with_options<R, const N: usize, const K: usize, const W: usiz
 where
     R: ConstrainedStatics<N, K, W>,
 {
-    let sol = multipliers_least_squares(robot, q, tau_a, wrenches, options)?;
-    if sol.is_balanced() {
-        Ok(sol)
-    } else {
-        Err(SolveError::Unbalanceable {
-            residual_norm: sol.residual_norm,
-            tolerance: sol.balance_tolerance,
-        })
-    }
+    multipliers_least_squares(robot, q, tau_a, wrenches, options)?.balanced()
 }
 
 /// The least-squares fit `λ₀ = argmin ‖J_φᵀ λ − b‖` (of minimum norm), returned even when the
-/// residual is large; check [`MultiplierSolution::is_balanced`] or `residual_norm`.
+/// residual is large: one call gives the least-squares `λ` and says whether it balances, through
+/// [`MultiplierSolution::fit`] ([`Fit::Exact`] or [`Fit::LeastSquares`]).
+/// [`MultiplierSolution::balanced`] gives the error of [`multipliers()`] instead.
 ///
 /// # Errors
 /// Non-finite data or invalid options only.

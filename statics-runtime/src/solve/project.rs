@@ -10,6 +10,15 @@
 //! tolerance: no descent direction (`P φ ≈ 0`: a local minimum of `‖φ‖`, e.g. an arm stretched
 //! towards a wall it cannot reach), no acceptable step, or a relative decrease of `‖φ‖` below
 //! `min_decrease` in one iteration.
+//!
+//! # Held joints
+//!
+//! [`project_holding`] keeps chosen coordinates **exactly** at their start values (a crank set
+//! to a given angle, a joint whose encoder reading is trusted): the columns of `J_φ` of the held
+//! joints are zeroed, so the minimum-norm step moves only the free joints, `J_F δq_F = −φ`, and
+//! the held entries of every iterate are copied from `q0` bit for bit. The rank reported is that
+//! of `J_F`, the constraints the free joints can act on; when they cannot close the
+//! constraints (too many joints held) the iteration stalls with [`SolveError::Unreachable`].
 
 use super::error::SolveError;
 use super::num::{check_eval, check_input, finite, norm_inf, sqrt};
@@ -53,11 +62,14 @@ pub struct ProjectionReport<const N: usize> {
     pub iterations: usize,
     /// Final `‖φ(q)‖`.
     pub residual_norm: f64,
-    /// Numerical rank of `J_φ` at the last step taken (the number of independent constraints).
+    /// Numerical rank of `J_φ` at the last step taken (the number of independent constraints),
+    /// restricted to the free joints for [`project_holding`].
     pub rank: usize,
 }
 
 /// Moves `q0` onto `φ(q) = 0` by minimum-norm Gauss–Newton steps (see the [module docs](self)).
+///
+/// Every joint may move; [`project_holding`] keeps chosen joints fixed.
 ///
 /// # Errors
 /// [`SolveError::Unreachable`] when the iteration stalls away from `φ = 0`;
@@ -67,6 +79,27 @@ pub struct ProjectionReport<const N: usize> {
 pub fn project<R, const N: usize, const K: usize, const W: usize>(
     robot: &R,
     q0: &SVector<f64, N>,
+    options: &ProjectionOptions,
+) -> Result<ProjectionReport<N>, SolveError>
+where
+    R: ConstrainedStatics<N, K, W>,
+{
+    project_holding(robot, q0, [false; N], options)
+}
+
+/// [`project()`] with the joints `held[i] = true` held exactly at `q0[i]`: only the free joints
+/// move (see the [module docs](self#held-joints)).
+///
+/// A four-bar with its crank held is closed by its coupler and rocker alone, at the crank angle
+/// given; with every joint held the projection succeeds only if `q0` is already admissible.
+///
+/// # Errors
+/// As [`project()`]; [`SolveError::Unreachable`] also when the free joints cannot reduce `‖φ‖`
+/// (the held joints leave no descent direction).
+pub fn project_holding<R, const N: usize, const K: usize, const W: usize>(
+    robot: &R,
+    q0: &SVector<f64, N>,
+    held: [bool; N],
     options: &ProjectionOptions,
 ) -> Result<ProjectionReport<N>, SolveError>
 where
@@ -82,6 +115,17 @@ where
         });
     }
     check_input(q0, "q0")?;
+    // J_φ with the held columns zeroed: the Jacobian with respect to the free joints.
+    let free_jacobian = |q: &SVector<f64, N>| -> Result<_, SolveError> {
+        let mut jphi = robot.constraint_jacobian(q);
+        check_eval(&jphi, "constraint_jacobian")?;
+        for (i, &h) in held.iter().enumerate() {
+            if h {
+                jphi.column_mut(i).fill(0.0);
+            }
+        }
+        Ok(jphi)
+    };
     let mut q = *q0;
     let mut phi = robot.constraints(&q);
     check_eval(&phi, "constraints")?;
@@ -95,8 +139,7 @@ where
     for it in 0..options.max_iterations {
         if norm <= options.tolerance {
             // The rank reported is that of J_φ at the returned configuration.
-            let jphi = robot.constraint_jacobian(&q);
-            check_eval(&jphi, "constraint_jacobian")?;
+            let jphi = free_jacobian(&q)?;
             let a = svd(&jphi.transpose())?;
             let scale = scale.max(a.max_singular_value());
             let rank = a.rank((N.max(K) as f64) * f64::EPSILON * scale);
@@ -107,8 +150,7 @@ where
                 rank,
             });
         }
-        let jphi = robot.constraint_jacobian(&q);
-        check_eval(&jphi, "constraint_jacobian")?;
+        let jphi = free_jacobian(&q)?;
         let a = svd(&jphi.transpose())?;
         scale = scale.max(a.max_singular_value());
         let tol = (N.max(K) as f64) * f64::EPSILON * scale;
@@ -124,6 +166,11 @@ where
             return Err(stalled(norm, it));
         }
         let mut dq = -a.solve_transposed(&phi, rank);
+        for (i, &h) in held.iter().enumerate() {
+            if h {
+                dq[i] = 0.0;
+            }
+        }
         let big = norm_inf(&dq);
         if big > options.max_step {
             dq *= options.max_step / big;
@@ -131,7 +178,12 @@ where
         let mut alpha = 1.0;
         let mut accepted = None;
         for _ in 0..=options.max_backtracks {
-            let qt = q + dq * alpha;
+            let mut qt = q + dq * alpha;
+            for (i, &h) in held.iter().enumerate() {
+                if h {
+                    qt[i] = q0[i];
+                }
+            }
             let pt = robot.constraints(&qt);
             if finite(&pt)
                 && pt.norm_squared() <= norm * norm - 2e-4 * alpha * predicted.min(norm * norm)

@@ -202,7 +202,8 @@ pub struct StabilityReport<const N: usize, const K: usize> {
     /// raises it slowest).
     pub mode: Option<SVector<f64, N>>,
     /// The eigenvalues of the reduced Hessian, ascending, in the first `tangent_dimension`
-    /// entries; the other entries are zero.
+    /// entries; the other entries are zero padding ([`eigenvalues()`](Self::eigenvalues())
+    /// gives the real ones).
     pub eigenvalues: SVector<f64, N>,
     /// `d = n − rank J_φ`, the dimension of the tangent space (`n` without constraints).
     pub tangent_dimension: usize,
@@ -217,6 +218,14 @@ pub struct StabilityReport<const N: usize, const K: usize> {
     /// for stability on the critical cone, and exact with one boundary row (see the
     /// [module docs](self)). `None` when no row is on the boundary.
     pub released: Option<(Verdict, Option<f64>)>,
+}
+
+impl<const N: usize, const K: usize> StabilityReport<N, K> {
+    /// The `tangent_dimension` eigenvalues of the reduced Hessian, ascending (the field
+    /// `eigenvalues` without its zero padding; empty for a rigid structure).
+    pub fn eigenvalues(&self) -> &[f64] {
+        &self.eigenvalues.as_slice()[..self.tangent_dimension.min(N)]
+    }
 }
 
 /// The stability of the equilibrium `(q, λ)` under constant actuator torques and the constant

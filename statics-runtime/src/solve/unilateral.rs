@@ -24,14 +24,25 @@ use nalgebra::SVector;
 /// An internal force that keeps the unilateral rows closed, from [`feasible_internal_force`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InternalForce<const K: usize> {
-    /// Coordinates in the nullspace basis (first `nullity` entries; the rest are zero).
+    /// Coordinates in the nullspace basis (first `nullity` entries; the rest are zero padding:
+    /// [`eta()`](Self::eta()) gives the `nullity` real ones).
     pub eta: SVector<f64, K>,
+    /// Number of internal-force coordinates, the `nullity` of the [`MultiplierSolution`].
+    pub nullity: usize,
     /// The resulting multipliers `λ₀ + N η`.
     pub lambda: SVector<f64, K>,
     /// `min` of the unilateral entries of `lambda` (`+∞` when there are no unilateral rows).
     pub margin: f64,
     /// Simplex pivots used.
     pub pivots: usize,
+}
+
+impl<const K: usize> InternalForce<K> {
+    /// The `nullity` coordinates `η` (without the padding of the field `eta`), as
+    /// [`MultiplierSolution::lambda_with`] takes them.
+    pub fn eta(&self) -> &[f64] {
+        &self.eta.as_slice()[..self.nullity.min(K)]
+    }
 }
 
 /// Flags the unilateral rows of `sol.lambda` that pull (`λᵢ < 0`).
@@ -77,7 +88,7 @@ pub fn feasible_internal_force<const N: usize, const K: usize>(
     check_input(&sol.nullspace, "nullspace")?;
     let m = sol.nullity.min(K);
     let lp = max_margin(&sol.lambda, &sol.nullspace, m, &sol.unilateral, bound)?;
-    let lambda = sol.lambda_with(&lp.eta);
+    let lambda = sol.lambda_with_padded(&lp.eta);
     let margin = (0..K)
         .filter(|&i| sol.unilateral[i])
         .fold(f64::INFINITY, |t, i| t.min(lambda[i]));
@@ -90,6 +101,7 @@ pub fn feasible_internal_force<const N: usize, const K: usize>(
     }
     Ok(InternalForce {
         eta: lp.eta,
+        nullity: m,
         lambda,
         margin,
         pivots: lp.pivots,
