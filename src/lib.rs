@@ -45,18 +45,18 @@
 //!
 //! ## Attribute grammar
 //!
-//! All settings live in `#[statics(...)]` attributes (any number of them, each a comma-separated
-//! list of items):
+//! All settings live in `#[statics(...)]` attributes on the struct (any number of them, each a
+//! comma-separated list of items; on a field one is an error):
 //!
 //! | item | meaning |
 //! |---|---|
 //! | `gravity = [gx, gy, gz]` | gravity acceleration vector (default `[0, 0, -9.81]`) |
-//! | `link(NAME, mass = e, com = [x, y, z])` | a rigid body; massless and with the COM at its origin by default |
-//! | `joint(NAME, revolute \| prismatic \| fixed, parent = LINK, child = LINK, axis = z, xyz = [..], rpy = [..])` | a joint; its name is its coordinate. `axis` is `x`, `y`, `z`, `-x`, `-y`, `-z` or a constant vector (normalised) |
+//! | `link(NAME, mass = e, com = [x, y, z])` | a rigid body; massless and with the COM at its origin by default. **The first link declared is the base, fixed to the world** (`MODEL_REPORT` names it); the joints hang every other link from it, and a tree whose root is another link (as from swapping `parent` and `child`) is a compile error |
+//! | `joint(NAME, revolute \| prismatic \| fixed, parent = LINK, child = LINK, axis = z, xyz = [..], rpy = [..])` | a joint; its name is its coordinate, and `parent` is the link nearer the base. `axis` is `x`, `y`, `z`, `-x`, `-y`, `-z` or a constant vector (normalised) |
 //! | `joint(..., limits = [lower, upper], effort = e, velocity = v)` | the coordinate's [`JointLimits`] in `JOINT_LIMITS` (numbers; each absent one is infinite) |
 //! | `frame(NAME, link = LINK, xyz = [..], rpy = [..])` | a frame rigidly attached to a link (tool tip, contact point) |
 //! | `wrench(FRAME)` | a wrench site: `actuator_torque` takes one [`Wrench`] per site, in declaration order |
-//! | `constraint(NAME = e)` | a holonomic constraint row `φ = e` |
+//! | `constraint(NAME = e)` | a holonomic constraint row `φ = e`. It must name a joint coordinate or a coordinate of a frame that a joint moves: a row of parameters and numbers only, or of frames fixed to the base, constrains nothing (its Jacobian row would be zero) and is a compile error, as is a contact, closure or distance whose frames no joint moves. (Only names count: `q1 - q1` is accepted.) |
 //! | `contact(NAME, frame = F, plane = [nx, ny, nz], offset = d)` | a unilateral contact of frame `F`'s origin with the plane `n̂·x = d` (`n̂` points to the robot's side): `φ` is the penetration depth, `λ ≥ 0` pushes |
 //! | `contact(NAME, frame = F, sphere = [cx, cy, cz], radius = r)`, `cylinder = [ax, ay, az], through = [..], radius = r` | the same on a sphere or an infinite cylinder, from outside, or from inside with `inside` |
 //! | `contact(NAME, frame = F, surface = ψ)` | the same on the surface `ψ(x, y, z) = 0`, `ψ > 0` on the robot's side (`φ = −ψ/‖∇ψ‖`, derived symbolically) |
@@ -70,8 +70,13 @@
 //! | `crate = "path"` | where the facade is when it is renamed in `Cargo.toml` (`crate = "statics"`) |
 //!
 //! Every value is an expression of struct fields and numbers, with `+ - * /`, `sin`, `cos`,
-//! `sqrt` and `powi(e, n)`; constraints may also use joint coordinates and the world
-//! coordinates of frame origins, `ee.x`, `ee.y`, `ee.z`. Springs may be added to a robot read
+//! `sqrt` and `powi(e, n)`, and the constants of `f64::consts` (`PI`, `TAU`, `E`,
+//! `FRAC_PI_2`, …), bare or with their path (`std::f64::consts::PI`, `core::f64::consts::PI`,
+//! `f64::consts::PI`; a field or joint of the same name takes precedence over a bare one).
+//! Fields are named bare (`m`, not `self.m`). Constraints may also use joint coordinates and
+//! the world coordinates of frame origins, `ee.x`, `ee.y`, `ee.z`; a frame's orientation has
+//! no coordinate, it is held by aligning two frames, `closure(NAME, frames = [ee, target],
+//! axes = [], align = [z])`. Springs may be added to a robot read
 //! from a URDF file (naming its joints and links), and their parameters may be struct fields
 //! (stiffness `≥ 0` and rest length `≥ 0` are checked when they are numbers).
 //!
@@ -125,6 +130,7 @@
 //!   coordinate of its own and a constraint row `<joint>_mimic = q_joint − (multiplier ·
 //!   q_source + offset)` ties it to its source. `<mimic>` on a fixed joint is ignored (the
 //!   joint does not move), as urdfdom and Pinocchio do.
+//! - The root link of the file's tree is the base, fixed to the world (`MODEL_REPORT` names it).
 //! - Coordinates (`JOINT_NAMES`): the moving, non-mimic joints in depth-first order from the
 //!   root link, children in document order; their names must be Rust identifiers. Every link is
 //!   a frame by its name (`FRAME_NAMES`: the links in document order, then declared frames).
@@ -140,13 +146,14 @@
 //! ## What did it do with my file?
 //!
 //! Every derived robot has `MODEL_REPORT`, a text saying what the derive made of its
-//! description: the coordinates in `q` order with their joint types, axes (in the joint
+//! description: the base link (fixed to the world), the coordinates in `q` order with their joint types, axes (in the joint
 //! frame) and limits, the fixed joints, the masses merged across them, the mimic joints and
 //! what became of each, the constraint rows, and for a robot file every element it read past,
 //! with counts. `cargo run --example panda_gravity -- --report` prints the Panda's:
 //!
 //! ```text
 //! Panda, from URDF file `tests/robots/panda.urdf`: 8 coordinates, 13 frames, 0 constraint rows, 0 wrench sites
+//! base link, fixed to the world: panda_link0 (the root of the file's tree)
 //!
 //! coordinates, in the order of q:
 //!    0 panda_joint1         revolute   axis [0, 0, 1]           limits [-2.8973, 2.8973], effort 87, velocity 2.175
@@ -173,6 +180,7 @@
 //! struct Ur5;
 //!
 //! assert!(Ur5::MODEL_REPORT.contains("6 coordinates"));
+//! assert!(Ur5::MODEL_REPORT.contains("base link, fixed to the world: world"));
 //! assert!(Ur5::MODEL_REPORT.contains("× <transmission> in <robot>"));
 //! ```
 //!

@@ -49,6 +49,17 @@ use quote::quote;
 #[proc_macro_derive(ConstrainedStatics, attributes(statics))]
 pub fn derive_constrained_statics(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     let input = syn::parse_macro_input!(input as syn::DeriveInput);
+    if let Some(again) = derived_again(&input) {
+        // The later derive writes the robot (or its errors): this one only says so, so that
+        // the two do not define every item twice.
+        let message = format!(
+            "`ConstrainedStatics` is derived twice on `{}`: remove one of the derives",
+            input.ident
+        );
+        return syn::Error::new_spanned(again, message)
+            .to_compile_error()
+            .into();
+    }
     let base_dir = std::env::var_os("CARGO_MANIFEST_DIR").map(std::path::PathBuf::from);
     expand(&input, base_dir.as_deref()).into()
 }
@@ -76,6 +87,31 @@ pub(crate) fn expand(input: &syn::DeriveInput, base_dir: Option<&std::path::Path
             quote!(#errors #dummy)
         }
     }
+}
+
+/// The path of a later `#[derive(..., ConstrainedStatics)]` on the same struct: rustc passes a
+/// derive the attributes after its own `#[derive(...)]` (not that one), so the first of two
+/// derives in separate attributes sees the second. Two in one list, `#[derive(ConstrainedStatics,
+/// ConstrainedStatics)]`, get the same input and neither can tell that the other exists (rustc
+/// then reports every item twice). Checked at the entry only: the tests pass `expand` structs
+/// with their own derive attribute.
+fn derived_again(input: &syn::DeriveInput) -> Option<syn::Path> {
+    input
+        .attrs
+        .iter()
+        .filter(|a| a.path().is_ident("derive"))
+        .filter_map(|a| {
+            a.parse_args_with(
+                syn::punctuated::Punctuated::<syn::Path, syn::Token![,]>::parse_terminated,
+            )
+            .ok()
+        })
+        .flatten()
+        .find(|p| {
+            p.segments
+                .last()
+                .is_some_and(|s| s.ident == "ConstrainedStatics")
+        })
 }
 
 /// What a successful derive writes.

@@ -184,6 +184,8 @@ pub struct Spring {
 pub struct Report {
     /// Where the robot comes from: `attributes`, or the file as the attribute writes it.
     pub source: String,
+    /// Why the root link is the base, in words (`the first link declared`).
+    pub root_rule: &'static str,
     /// The joint type of each coordinate, as its source names it.
     pub kinds: Vec<&'static str>,
     /// The rigid groups whose constant masses were merged into one body.
@@ -206,9 +208,8 @@ pub struct Model {
     pub links: Vec<Link>,
     /// Joints in an order where every parent link is placed before its child.
     pub joints: Vec<Joint>,
-    /// The root link (no stage reads it yet: every pose starts at the world origin; a
-    /// floating base will be attached here).
-    #[allow(dead_code)]
+    /// The root link, the base fixed to the world (`MODEL_REPORT` names it; every pose starts
+    /// at the world origin; a floating base will be attached here).
     pub root: usize,
     /// Declared frames (frame index `links.len() + i`).
     pub frames: Vec<Frame>,

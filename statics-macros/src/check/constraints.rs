@@ -86,16 +86,147 @@ impl Rows {
     }
 }
 
-/// All constraint rows, in declaration order.
-pub fn resolve(cx: &mut Ctxt, constraints: &[RawConstraint], names: &Names) -> Vec<Constraint> {
+/// Which frames a joint moves, by frame index (links, then declared frames), and the name of
+/// the base link: what tells a row that constrains nothing.
+pub struct Moving {
+    pub frames: Vec<bool>,
+    pub base: String,
+}
+
+/// Whether `e` names something that moves: a joint coordinate, or a coordinate or rotation
+/// entry of a frame that a joint moves (every frame, without `moving`). A row that does not
+/// is constant, its Jacobian row zero. (Names only: `q1 - q1` counts as moving.)
+fn names_motion(e: &Expr, moving: Option<&Moving>) -> bool {
+    let frame = |f: usize| moving.is_none_or(|m| m.frames.get(f).copied().unwrap_or(true));
+    match e {
+        Expr::Coord(_) => true,
+        Expr::FramePos(f, _) | Expr::FrameRot(f, _, _) => frame(*f),
+        Expr::Num(_) | Expr::Param(_) | Expr::Point(_) => false,
+        Expr::Neg(a) | Expr::Sin(a) | Expr::Cos(a) | Expr::Sqrt(a) | Expr::Powi(a, _) => {
+            names_motion(a, moving)
+        }
+        Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+            names_motion(a, moving) || names_motion(b, moving)
+        }
+    }
+}
+
+/// The frames `e` names, in order, once each.
+fn named_frames(e: &Expr, out: &mut Vec<usize>) {
+    match e {
+        Expr::FramePos(f, _) | Expr::FrameRot(f, _, _) => {
+            if !out.contains(f) {
+                out.push(*f);
+            }
+        }
+        Expr::Num(_) | Expr::Param(_) | Expr::Point(_) | Expr::Coord(_) => {}
+        Expr::Neg(a) | Expr::Sin(a) | Expr::Cos(a) | Expr::Sqrt(a) | Expr::Powi(a, _) => {
+            named_frames(a, out)
+        }
+        Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+            named_frames(a, out);
+            named_frames(b, out);
+        }
+    }
+}
+
+/// The error for `constraint(name = e)` when `e` (written as `raw`) constrains nothing.
+fn constant_row(
+    cx: &mut Ctxt,
+    name: &Ident,
+    raw: &RawExpr,
+    e: &Expr,
+    names: &Names,
+    moving: Option<&Moving>,
+) {
+    let mut frames = Vec::new();
+    named_frames(e, &mut frames);
+    let frame_name = |f: &usize| {
+        names
+            .frames
+            .iter()
+            .find(|(_, &i)| i == *f)
+            .map_or(String::new(), |(n, _)| format!("`{n}`"))
+    };
+    // The robot's own names as examples: its first coordinate and a frame that moves (the
+    // last declared, most likely a tool).
+    let coord = names
+        .coords
+        .iter()
+        .find(|(_, &i)| i == 0)
+        .map_or("q1", |(n, _)| n.as_str());
+    let moving_frame = moving
+        .and_then(|m| m.frames.iter().rposition(|&moves| moves))
+        .and_then(|f| names.frames.iter().find(|(_, &i)| i == f))
+        .map_or("frame", |(n, _)| n.as_str());
+    let why = match frames.as_slice() {
+        [] => "it names no joint coordinate and no frame coordinate, only parameters and numbers"
+            .to_string(),
+        [f] => format!(
+            "it names no joint coordinate, and no joint moves frame {}",
+            frame_name(f)
+        ),
+        fs => format!(
+            "it names no joint coordinate, and no joint moves frames {}",
+            fs.iter().map(frame_name).collect::<Vec<_>>().join(", ")
+        ),
+    };
+    cx.error_between(
+        raw.span(),
+        raw.end_span(),
+        format!("constraint `{name}` constrains nothing that moves: {why}, so its row of the constraint Jacobian would be zero; write it in joint coordinates (`{coord}`) or in coordinates of a frame that a joint moves (`{moving_frame}.x`)"),
+    );
+}
+
+/// The error for a contact, closure or distance `name` whose frames no joint moves.
+fn fixed_frames(
+    cx: &mut Ctxt,
+    what: &str,
+    name: &Ident,
+    frames: &[&Ident],
+    moving: Option<&Moving>,
+) {
+    let (Some(m), Some(first)) = (moving, frames.first()) else {
+        return;
+    };
+    let (which, them, fix) = match frames {
+        [a, b] => (
+            format!("neither `{a}` nor `{b}` moves"),
+            "them",
+            "at least one of its frames",
+        ),
+        _ => (format!("frame `{first}` does not move"), "it", "its frame"),
+    };
+    cx.error(
+        first.span(),
+        format!(
+            "{what} `{name}` constrains nothing that moves: {which} (no joint lies between {them} and the base link `{}`), so its row of the constraint Jacobian would be zero; put {fix} on a link that a joint moves",
+            m.base
+        ),
+    );
+}
+
+/// All constraint rows, in declaration order; a row that constrains nothing (no joint
+/// coordinate, no frame that a joint moves) is an error.
+pub fn resolve(
+    cx: &mut Ctxt,
+    constraints: &[RawConstraint],
+    names: &Names,
+    moving: Option<&Moving>,
+) -> Vec<Constraint> {
     let mut rows = Rows {
         declared: BTreeMap::new(),
         rows: Vec::new(),
     };
+    let moves = |f: usize| moving.is_none_or(|m| m.frames.get(f).copied().unwrap_or(true));
     for c in constraints {
         match c {
-            RawConstraint::Plain { name, expr: e } => {
-                if let Some(e) = expr(cx, e, names, Scope::Configuration) {
+            RawConstraint::Plain { name, expr: raw } => {
+                if let Some(e) = expr(cx, raw, names, Scope::Configuration) {
+                    // Without a coordinate at all, that is the error that matters.
+                    if !names.coords.is_empty() && !names_motion(&e, moving) {
+                        constant_row(cx, name, raw, &e, names, moving);
+                    }
                     rows.push(cx, name, "", e, false, ConstraintKind::Plain);
                 }
             }
@@ -109,6 +240,9 @@ pub fn resolve(cx: &mut Ctxt, constraints: &[RawConstraint], names: &Names) -> V
                 let Some(f) = frame_ref(cx, frame, names) else {
                     continue;
                 };
+                if !moves(f) {
+                    fixed_frames(cx, "contact", name, &[frame], moving);
+                }
                 let unilateral = !bilateral;
                 let Some((phi, kind)) = contact(cx, names, f, surface, *inside) else {
                     continue;
@@ -120,13 +254,22 @@ pub fn resolve(cx: &mut Ctxt, constraints: &[RawConstraint], names: &Names) -> V
                 frames,
                 axes,
                 align,
-            } => closure(cx, names, &mut rows, name, frames, axes, align),
+            } => {
+                if let Some((a, b)) = closure(cx, names, &mut rows, name, frames, axes, align) {
+                    if !moves(a) && !moves(b) {
+                        fixed_frames(cx, "closure", name, &[&frames.0, &frames.1], moving);
+                    }
+                }
+            }
             RawConstraint::Distance {
                 name,
                 frames,
                 length,
             } => {
-                if let Some(phi) = distance(cx, names, frames, length) {
+                if let Some((phi, a, b)) = distance(cx, names, frames, length) {
+                    if !moves(a) && !moves(b) {
+                        fixed_frames(cx, "distance", name, &[&frames.0, &frames.1], moving);
+                    }
                     rows.push(cx, name, "", phi, false, ConstraintKind::Plain);
                 }
             }
@@ -209,7 +352,8 @@ fn contact(
     Some((phi, ConstraintKind::Contact { normal }))
 }
 
-/// `closure(...)`: one row per position axis (`_x`, ...), then one per aligned axis (`_rx`).
+/// `closure(...)`: one row per position axis (`_x`, ...), then one per aligned axis (`_rx`);
+/// the two frames, when they resolve.
 fn closure(
     cx: &mut Ctxt,
     names: &Names,
@@ -218,12 +362,12 @@ fn closure(
     frames: &(Ident, Ident),
     axes: &[(u8, proc_macro2::Span)],
     align: &[(u8, proc_macro2::Span)],
-) {
+) -> Option<(usize, usize)> {
     let (Some(fa), Some(fb)) = (
         frame_ref(cx, &frames.0, names),
         frame_ref(cx, &frames.1, names),
     ) else {
-        return;
+        return None;
     };
     for &(k, _) in axes {
         let phi = sub(Expr::FramePos(fa, k), Expr::FramePos(fb, k));
@@ -241,22 +385,23 @@ fn closure(
         let suffix = format!("_r{}", ["x", "y", "z"][k as usize]);
         rows.push(cx, name, &suffix, phi, false, ConstraintKind::Plain);
     }
+    Some((fa, fb))
 }
 
-/// `distance(...)`: `|p_A − p_B| − d`.
+/// `distance(...)`: `|p_A − p_B| − d`, with the two frames.
 fn distance(
     cx: &mut Ctxt,
     names: &Names,
     frames: &(Ident, Ident),
     length: &RawExpr,
-) -> Option<Expr> {
+) -> Option<(Expr, usize, usize)> {
     let fa = frame_ref(cx, &frames.0, names);
     let fb = frame_ref(cx, &frames.1, names);
     let d = expr(cx, length, names, Scope::Parameters);
     let (fa, fb, d) = (fa?, fb?, d?);
     let (pa, pb) = (point(fa), point(fb));
     let v: [Expr; 3] = [0, 1, 2].map(|k| sub(pa[k].clone(), pb[k].clone()));
-    Some(sub(norm(&v), d))
+    Some((sub(norm(&v), d), fa, fb))
 }
 
 /// `coupling(...)`: `q_J − (a·q_I + b)`.

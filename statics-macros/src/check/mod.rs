@@ -55,7 +55,13 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
         None => Expr::vec3([0.0, 0.0, -9.81]),
     };
     let wrenches = wrench_sites(cx, raw, &names);
-    let mut constraints = constraints::resolve(cx, &raw.constraints, &names);
+    // Which frames move, for the rows that would constrain nothing: known only for a tree
+    // without errors and with a coordinate (without one, that is the error that matters).
+    let moving = (!cx.has_errors() && !coords.is_empty()).then(|| constraints::Moving {
+        frames: moving_frames(&links, &joints, &frames),
+        base: links[root].name.clone(),
+    });
+    let mut constraints = constraints::resolve(cx, &raw.constraints, &names, moving.as_ref());
     urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
     let springs = springs::resolve(cx, &raw.springs, &joints, &names);
     if coords.is_empty() && !cx.has_errors() {
@@ -152,6 +158,18 @@ fn frames(cx: &mut Ctxt, raw: &RawRobot, links: &[Link], names: &mut Names) -> V
         }
     }
     frames
+}
+
+/// Whether a joint moves each frame (links, then declared frames): a link moves when the
+/// joint to its parent does or its parent moves (`joints` is parent-first).
+fn moving_frames(links: &[Link], joints: &[crate::model::Joint], frames: &[Frame]) -> Vec<bool> {
+    let mut moving = vec![false; links.len()];
+    for j in joints {
+        moving[j.child] = moving[j.parent] || j.motion.is_some();
+    }
+    let declared: Vec<bool> = frames.iter().map(|f| moving[f.link]).collect();
+    moving.extend(declared);
+    moving
 }
 
 /// The frame of each `wrench(...)` site, each declared once.

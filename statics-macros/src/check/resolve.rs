@@ -4,7 +4,7 @@
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::Expr;
 use crate::parse::expr::{BinOp, Func, RawExpr};
-use crate::parse::{AxisSpec, Vec3};
+use crate::parse::{keys, AxisSpec, Vec3};
 use proc_macro2::Span;
 use std::collections::BTreeMap;
 use syn::Ident;
@@ -135,11 +135,20 @@ fn expr_node(cx: &mut Ctxt, e: &RawExpr, names: &Names, scope: Scope) -> Option<
                     ),
                 );
                 return None;
+            } else if let Some(v) = keys::constant(&s) {
+                // `PI`, `TAU`, ... of `f64::consts`, where no field or joint has the name.
+                Expr::Num(v)
             } else {
                 let mut candidates: Vec<&str> = names.params.keys().map(String::as_str).collect();
                 if scope == Scope::Configuration {
                     candidates.extend(names.coords.keys().map(String::as_str));
                 }
+                // `pi` for `PI`.
+                let upper = s.to_uppercase();
+                let hint = match keys::constant(&upper) {
+                    Some(_) => format!("; did you mean `{upper}`?"),
+                    None => suggestion(&s, candidates),
+                };
                 let what = if scope == Scope::Configuration {
                     "a struct field (parameter) or a joint"
                 } else if scope == Scope::Surface {
@@ -149,10 +158,7 @@ fn expr_node(cx: &mut Ctxt, e: &RawExpr, names: &Names, scope: Scope) -> Option<
                 };
                 cx.error(
                     id.span(),
-                    format!(
-                        "unknown name `{s}`: expected {what}{}",
-                        suggestion(&s, candidates)
-                    ),
+                    format!("unknown name `{s}`: expected {what}{hint}"),
                 );
                 return None;
             }

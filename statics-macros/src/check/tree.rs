@@ -55,6 +55,7 @@ pub fn attribute_tree(
     let limits = coordinate_limits(cx, raw, names, &kinds, coords.len());
     let report = Report {
         source: "attributes".to_string(),
+        root_rule: "the first link declared",
         kinds: coords
             .iter()
             .map(|c| {
@@ -248,7 +249,8 @@ fn joint_kind(cx: &mut Ctxt, j: &RawJoint) -> Option<JointKind> {
             let hint = match ks.as_str() {
                 "continuous" | "hinge" => "; write `revolute`: a revolute joint's coordinate is the angle itself, without limits (as a URDF `continuous` joint)".to_string(),
                 "slider" | "linear" => "; write `prismatic` for a sliding joint".to_string(),
-                "floating" | "planar" => "; a floating or planar base can be modelled as a chain of prismatic and revolute joints".to_string(),
+                "planar" => "; a planar joint can be modelled as two `prismatic` joints and a `revolute` joint in a chain, through massless links".to_string(),
+                "floating" | "free" => "; a floating joint can be modelled as a chain of three `prismatic` and three `revolute` joints, through massless links".to_string(),
                 _ => suggestion(&ks, keys::JOINT_KINDS),
             };
             cx.error(
@@ -475,7 +477,30 @@ fn root(cx: &mut Ctxt, raw: &RawRobot, ends: &JointEnds) -> Option<usize> {
             l = *p;
         }
     }
+    if !reported_cycle && roots.len() == 1 {
+        first_link_is_root(cx, raw, ends, root);
+    }
     Some(root)
+}
+
+/// The first declared link is the base, fixed to the world: a tree whose root is another link
+/// is most likely one whose joint has `parent` and `child` swapped, which would silently fix
+/// the wrong link to the world.
+fn first_link_is_root(cx: &mut Ctxt, raw: &RawRobot, ends: &JointEnds, root: usize) {
+    let Some(ji) = ends.parent_of[0] else {
+        return;
+    };
+    let (first, root) = (&raw.links[0].name, &raw.links[root].name);
+    let j = &raw.joints[ji];
+    let parent = j.parent.as_ref().map_or(String::new(), Ident::to_string);
+    let at = j.child.as_ref().map_or(j.name.span(), Ident::span);
+    cx.error(
+        at,
+        format!(
+            "joint `{}` makes `{first}` a child of `{parent}`, but `{first}` is declared first, and the first link declared is the base, fixed to the world: a joint's `parent` is the link nearer the base, so swap `parent` and `child` (or, if `{root}` is the base, declare it first)",
+            j.name
+        ),
+    );
 }
 
 /// The links with their masses and centres of mass; a negative constant mass is an error.

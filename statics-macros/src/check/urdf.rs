@@ -431,6 +431,7 @@ fn report(raw: &RawRobot, desc: &Description, b: &Built, merged: &[merge::Merged
     }
     Report {
         source: format!("URDF file `{}`", written(raw)),
+        root_rule: "the root of the file's tree",
         kinds,
         merged,
         mimics,

@@ -17,6 +17,13 @@ pub fn report(name: &str, model: &Model) -> String {
         model.constraints.len(),
         model.wrenches.len()
     );
+    if let Some(base) = model.links.get(model.root) {
+        let _ = writeln!(
+            out,
+            "base link, fixed to the world: {} ({})",
+            base.name, r.root_rule
+        );
+    }
     let _ = writeln!(out, "\ncoordinates, in the order of q:");
     let width = model.coords.iter().map(String::len).max().unwrap_or(0);
     for (i, c) in model.coords.iter().enumerate() {

@@ -98,10 +98,13 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
     let frame_aliases = super::frames::aliases(&nl);
     let frame_methods = bodies.frame_methods;
     let base_map = base_parameter_map(code, name);
+    let reads = field_reads(code, name);
     quote! {
         #frame_aliases
 
         #base_map
+
+        #reads
 
         #[automatically_derived]
         #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
@@ -126,6 +129,31 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
             fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> { #path::frame(name) }
             #(#forwards)*
         }
+    }
+}
+
+/// A read of every field where rustc's dead-code analysis sees it (a closure in the anonymous
+/// const is live code, a method the user does not call is not): otherwise a field that only
+/// uncalled methods read, or that no formula keeps (a mass on the base link), is "never read"
+/// in the user's crate. A statement after the items of the const's block.
+fn field_reads(code: &Codegen, name: &Ident) -> TokenStream {
+    if code.model.params.is_empty() {
+        return TokenStream::new();
+    }
+    let fields = code
+        .model
+        .params
+        .iter()
+        .map(|p| super::names::user_ident(p));
+    let self_ty = if code.generic_struct {
+        quote!(#name<f64>)
+    } else {
+        quote!(#name)
+    };
+    quote! {
+        let _ = |robot: &#self_ty| {
+            let _ = (#(&robot.#fields,)*);
+        };
     }
 }
 

@@ -1,9 +1,10 @@
 //! The expression language of every value (masses, offsets, gravity, constraints), parsed
 //! from Rust syntax into a small AST that keeps spans for error messages.
 //!
-//! Grammar: numbers, names (parameters and joint coordinates), frame coordinates `frame.x`
-//! (`.y`, `.z`), `+ - * /`, unary `-`, parentheses, `sin(e) cos(e) sqrt(e)` (or the method
-//! forms `e.sin()`), and integer powers `powi(e, n)` / `e.powi(n)`.
+//! Grammar: numbers, the constants of `f64::consts` (`PI`, `std::f64::consts::PI`), names
+//! (parameters and joint coordinates), frame coordinates `frame.x` (`.y`, `.z`), `+ - * /`,
+//! unary `-`, parentheses, `sin(e) cos(e) sqrt(e)` (or the method forms `e.sin()`), and
+//! integer powers `powi(e, n)` / `e.powi(n)`.
 
 use crate::ctxt::Ctxt;
 use proc_macro2::Span;
@@ -94,10 +95,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
         },
         syn::Expr::Path(p) => match p.path.get_ident() {
             Some(id) if p.qself.is_none() => Some(RawExpr::Name(id.clone())),
-            _ => {
-                cx.error_spanned(p, "expected a plain name (a struct field or a joint)");
-                None
-            }
+            _ => path_constant(cx, p),
         },
         syn::Expr::Paren(p) => parse(cx, &p.expr),
         syn::Expr::Group(g) => parse(cx, &g.expr),
@@ -128,6 +126,17 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
             Some(RawExpr::Bin(op, Box::new(l?), Box::new(r?), span))
         }
         syn::Expr::Field(f) => {
+            if matches!(&*f.base, syn::Expr::Path(p) if p.path.is_ident("self")) {
+                let member = match &f.member {
+                    syn::Member::Named(m) => m.to_string(),
+                    syn::Member::Unnamed(i) => i.index.to_string(),
+                };
+                cx.error_spanned(
+                    f,
+                    format!("write `{member}`: fields are named without `self.`"),
+                );
+                return None;
+            }
             let frame = match &*f.base {
                 syn::Expr::Path(p) if p.path.get_ident().is_some() => p
                     .path
@@ -144,7 +153,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
                 syn::Member::Named(m) if m == "y" => 1,
                 syn::Member::Named(m) if m == "z" => 2,
                 m => {
-                    cx.error_spanned(m, "a frame coordinate is `.x`, `.y` or `.z`");
+                    cx.error_spanned(m, member_message(&frame, m));
                     return None;
                 }
             };
@@ -174,6 +183,72 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
             );
             None
         }
+    }
+}
+
+/// A constant of `f64::consts` written with its path (`std::f64::consts::PI`,
+/// `core::f64::consts::PI`, `f64::consts::PI`, `consts::PI`), or the error for another path.
+fn path_constant(cx: &mut Ctxt, p: &syn::ExprPath) -> Option<RawExpr> {
+    let plain = p.qself.is_none()
+        && p.path
+            .segments
+            .iter()
+            .all(|s| matches!(s.arguments, syn::PathArguments::None));
+    let words: Vec<String> = p
+        .path
+        .segments
+        .iter()
+        .map(|s| s.ident.to_string())
+        .collect();
+    let words: Vec<&str> = words.iter().map(String::as_str).collect();
+    let (float, name) = match words.as_slice() {
+        [root, float, "consts", name] if ["std", "core"].contains(root) => (*float, *name),
+        [float, "consts", name] if p.path.leading_colon.is_none() => (*float, *name),
+        ["consts", name] if p.path.leading_colon.is_none() => ("f64", *name),
+        _ => ("", ""),
+    };
+    let span = p.span();
+    match (plain, float, super::keys::constant(name)) {
+        (true, "f64", Some(v)) => return Some(RawExpr::Num(v, span)),
+        (true, "f64", None) => {
+            let names = super::keys::CONSTANTS.iter().map(|(n, _)| *n);
+            let hint = crate::ctxt::suggestion(name, names);
+            cx.error_spanned(
+                p,
+                format!("`{name}` is not a constant of `f64::consts`{hint}"),
+            );
+        }
+        (true, "f32", Some(_)) => cx.error_spanned(
+            p,
+            format!("expressions are in `f64`: write `f64::consts::{name}` (or `{name}`)"),
+        ),
+        _ => cx.error_spanned(
+            p,
+            "expected a plain name (a struct field or a joint) or a constant such as `PI`",
+        ),
+    }
+    None
+}
+
+/// The error for `frame.member` when `member` is not `x`, `y` or `z`: an orientation is held
+/// with a `closure` that aligns two frames.
+fn member_message(frame: &syn::Ident, member: &syn::Member) -> String {
+    let name = match member {
+        syn::Member::Named(m) => m.to_string(),
+        syn::Member::Unnamed(i) => i.index.to_string(),
+    };
+    let axis = match name.as_str() {
+        "roll" | "rx" => Some("x"),
+        "pitch" | "ry" => Some("y"),
+        "yaw" | "rz" | "heading" => Some("z"),
+        "angle" | "theta" | "rot" | "rotation" | "orientation" | "rpy" | "quat" => Some("x, y, z"),
+        _ => None,
+    };
+    match axis {
+        Some(axes) => format!(
+            "a frame has no coordinate `.{name}`: frame coordinates are `.x`, `.y` and `.z` (its origin in world axes); to hold an orientation, align the frame with another one about world axes, `closure(NAME, frames = [{frame}, target], axes = [], align = [{axes}])`, with `target` a frame on the base link turned by its `rpy`"
+        ),
+        None => format!("a frame coordinate is `.x`, `.y` or `.z`, not `.{name}`"),
     }
 }
 
@@ -241,6 +316,9 @@ fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> 
                 "tan" => "; write `sin(x) / cos(x)` for `tan(x)`",
                 "powf" => "; for an integer power write `powi(x, n)`, for a square root `sqrt(x)`",
                 "abs" => "; an absolute value has no derivative at 0: write `sqrt(powi(x, 2))` if that is meant",
+                "hypot" => "; write `sqrt(powi(a, 2) + powi(b, 2))` for `hypot(a, b)`",
+                "atan2" | "atan" | "asin" | "acos" => "; an angle can be constrained without an inverse: `atan2(y, x) = θ` is `y * cos(θ) - x * sin(θ) = 0` (the point on the line at angle θ), and a frame's orientation is held by `closure(NAME, frames = [a, b], axes = [], align = [z])`",
+                "exp" | "exp2" | "exp_m1" | "ln" | "ln_1p" | "log" | "log2" | "log10" | "sinh" | "cosh" | "tanh" => "; there are no exponentials or logarithms: compute the value of parameters outside and pass it as a struct field",
                 _ => "",
             };
             let hint = if instead.is_empty() {

@@ -68,6 +68,17 @@ pub fn fields(cx: &mut Ctxt, input: &syn::DeriveInput) -> Fields {
         syn::Fields::Named(named) => {
             for f in &named.named {
                 let Some(name) = f.ident.clone() else { continue };
+                // A helper attribute is accepted by rustc on a field too, where the derive
+                // would not read it.
+                for attr in f.attrs.iter().filter(|a| a.path().is_ident("statics")) {
+                    cx.error_spanned(
+                        attr,
+                        format!(
+                            "`#[statics]` belongs on the struct, not on a field: move it above `struct {}`",
+                            input.ident
+                        ),
+                    );
+                }
                 let ok = match &raw.scalar {
                     Some(t) => matches!(&f.ty, syn::Type::Path(p) if p.qself.is_none() && p.path.is_ident(t)),
                     None => is_f64(&f.ty),

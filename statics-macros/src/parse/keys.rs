@@ -95,3 +95,36 @@ pub const AXES: [&str; 3] = ["x", "y", "z"];
 
 /// The functions of the expression language.
 pub const FUNCTIONS: [&str; 4] = ["sin", "cos", "sqrt", "powi"];
+
+/// The constants of `core::f64::consts`, numbers in every expression: bare (`PI`, unless a
+/// field or joint has the name) or with their path (`std::f64::consts::PI`,
+/// `core::f64::consts::PI`, `f64::consts::PI`, `consts::PI`).
+pub const CONSTANTS: [(&str, f64); 19] = {
+    use core::f64::consts::*;
+    [
+        ("PI", PI),
+        ("TAU", TAU),
+        ("E", E),
+        ("FRAC_PI_2", FRAC_PI_2),
+        ("FRAC_PI_3", FRAC_PI_3),
+        ("FRAC_PI_4", FRAC_PI_4),
+        ("FRAC_PI_6", FRAC_PI_6),
+        ("FRAC_PI_8", FRAC_PI_8),
+        ("FRAC_1_PI", FRAC_1_PI),
+        ("FRAC_2_PI", FRAC_2_PI),
+        ("FRAC_2_SQRT_PI", FRAC_2_SQRT_PI),
+        ("SQRT_2", SQRT_2),
+        ("FRAC_1_SQRT_2", FRAC_1_SQRT_2),
+        ("LN_2", LN_2),
+        ("LN_10", LN_10),
+        ("LOG2_E", LOG2_E),
+        ("LOG2_10", LOG2_10),
+        ("LOG10_E", LOG10_E),
+        ("LOG10_2", LOG10_2),
+    ]
+};
+
+/// The value of the constant `name` of `core::f64::consts`.
+pub fn constant(name: &str) -> Option<f64> {
+    CONSTANTS.iter().find(|(n, _)| *n == name).map(|&(_, v)| v)
+}

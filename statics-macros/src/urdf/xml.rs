@@ -423,7 +423,12 @@ impl Reader<'_, '_> {
             Some("fixed") => Some(JointType::Fixed),
             Some(t @ ("floating" | "planar")) => {
                 let p = self.value_pos(node, "type");
-                self.diag.error(p, format!("joint `{name}`: `{t}` joints are not supported yet (revolute, continuous, prismatic and fixed are); a floating base can be modelled as a chain of prismatic and revolute joints"));
+                let instead = if t == "planar" {
+                    "a planar joint can be modelled as two prismatic joints and a revolute joint in a chain, through massless links"
+                } else {
+                    "a floating joint can be modelled as a chain of three prismatic and three revolute joints, through massless links"
+                };
+                self.diag.error(p, format!("joint `{name}`: `{t}` joints are not supported yet (revolute, continuous, prismatic and fixed are); {instead}"));
                 None
             }
             Some(t) => {
