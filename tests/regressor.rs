@@ -33,13 +33,18 @@ struct Panda;
 struct MixedJoints;
 
 /// Every regressor identity at random configurations, and the base map for random `π`.
+/// `y(q)`, `Y(q)` and `Y_b(q)` of one robot.
+type Regressors<'a, const N: usize, const P: usize, const B: usize> = (
+    &'a dyn Fn(&SVector<f64, N>) -> SMatrix<f64, 1, P>,
+    &'a dyn Fn(&SVector<f64, N>) -> SMatrix<f64, N, P>,
+    &'a dyn Fn(&SVector<f64, N>) -> SMatrix<f64, N, B>,
+);
+
 fn check<const N: usize, const P: usize, const B: usize>(
     name: &str,
     rng: &mut SplitMix64,
     weight: impl Fn(&SVector<f64, N>) -> (f64, SVector<f64, N>),
-    y: impl Fn(&SVector<f64, N>) -> SMatrix<f64, 1, P>,
-    gravity: impl Fn(&SVector<f64, N>) -> SMatrix<f64, N, P>,
-    base: impl Fn(&SVector<f64, N>) -> SMatrix<f64, N, B>,
+    (y, gravity, base): Regressors<N, P, B>,
     pi: &SVector<f64, P>,
     map: &SMatrix<f64, B, P>,
 ) {
@@ -111,9 +116,11 @@ fn planar_2r_has_four_base_parameters_with_the_textbook_grouping() {
         "planar 2R",
         &mut rng,
         |q| (arm.weight_potential(q), arm.weight_torque(q)),
-        |q| arm.potential_regressor(q),
-        |q| arm.gravity_regressor(q),
-        |q| arm.base_regressor(q),
+        (
+            &|q| arm.potential_regressor(q),
+            &|q| arm.gravity_regressor(q),
+            &|q| arm.base_regressor(q),
+        ),
         &pi,
         &map,
     );
@@ -129,9 +136,11 @@ fn panda_regressor_and_base_parameters() {
         "Panda",
         &mut rng,
         |q| (Panda.weight_potential(q), Panda.weight_torque(q)),
-        |q| Panda.potential_regressor(q),
-        |q| Panda.gravity_regressor(q),
-        |q| Panda.base_regressor(q),
+        (
+            &|q| Panda.potential_regressor(q),
+            &|q| Panda.gravity_regressor(q),
+            &|q| Panda.base_regressor(q),
+        ),
         &pi,
         &map,
     );
@@ -160,9 +169,11 @@ fn mixed_joints_regressor_and_base_parameters() {
                 MixedJoints.weight_torque(q),
             )
         },
-        |q| MixedJoints.potential_regressor(q),
-        |q| MixedJoints.gravity_regressor(q),
-        |q| MixedJoints.base_regressor(q),
+        (
+            &|q| MixedJoints.potential_regressor(q),
+            &|q| MixedJoints.gravity_regressor(q),
+            &|q| MixedJoints.base_regressor(q),
+        ),
         &pi,
         &map,
     );
