@@ -554,6 +554,32 @@
 //! [`select_poses`](crate::identify::select_poses) picks well-conditioned poses from
 //! candidates; [`identify_payload`](crate::identify::identify_payload) finds an unknown
 //! payload's mass and centre of mass at a frame (`tests/regressor.rs` does both on the Panda).
+//! The 2R arm's four base parameters from its torques at six poses:
+//!
+//! ```
+//! # use constrained_statics::nalgebra::{SVector, Vector2};
+//! # use constrained_statics::ConstrainedStatics;
+//! # #[derive(ConstrainedStatics)]
+//! # #[statics(gravity = [0.0, -9.81, 0.0])]
+//! # #[statics(link(base), link(upper, mass = m1, com = [l1 / 2.0, 0.0, 0.0]),
+//! #           link(fore, mass = m2, com = [l2 / 2.0, 0.0, 0.0]))]
+//! # #[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+//! # #[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [l1, 0.0, 0.0]))]
+//! # struct Arm { l1: f64, l2: f64, m1: f64, m2: f64 }
+//! use constrained_statics::identify::{identify, IdentifyOptions};
+//!
+//! let arm = Arm { l1: 1.0, l2: 0.7, m1: 2.0, m2: 1.0 };
+//! // "Measured" torques: the arm's own weight torque at six static poses.
+//! let samples: Vec<(Vector2<f64>, Vector2<f64>)> = (0..6)
+//!     .map(|i| Vector2::new(0.5 * i as f64, 1.0 - 0.4 * i as f64))
+//!     .map(|q| (q, arm.weight_torque(&q)))
+//!     .collect();
+//! let fit = identify(&samples, |q| arm.base_regressor(q), &IdentifyOptions::default()).unwrap();
+//! let pi: SVector<f64, 12> = arm.inertial_parameters();
+//! let truth = arm.base_parameter_map() * pi;
+//! assert!((fit.parameters - truth).amax() < 1e-12);
+//! assert!(fit.condition_number < 10.0);
+//! ```
 //!
 //! **Capacity.** [`capacity`](crate::capacity) compares the torques with the joints' effort
 //! limits (`JOINT_LIMITS`): [`effort_margin`](crate::capacity::effort_margin), the heaviest
