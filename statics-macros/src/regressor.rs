@@ -16,9 +16,8 @@
 //! may depend on the struct's lengths, so the derived `base_parameter_map` computes it at run
 //! time from the same sample configurations.
 
-use crate::kinematics::{lower, Env, Vars, V3};
+use crate::kinematics::{lower, Env, Vars, M3, V3};
 use crate::model::Model;
-use crate::statics::FrameSym;
 use crate::sym::{eval_many, gradient, Graph, Id};
 
 /// Configurations `Y` is sampled at (each gives `n` rows).
@@ -41,8 +40,9 @@ pub struct Regressor {
     pub samples: Vec<Vec<f64>>,
 }
 
-/// `y` and `Y` over the link frames, and the base columns.
-pub fn build(g: &mut Graph, vars: &Vars, model: &Model, frames: &[FrameSym]) -> Regressor {
+/// `y` and `Y` over the link frames' poses (position and rotation, link `i` at `poses[i]`),
+/// and the base columns.
+pub fn build(g: &mut Graph, vars: &Vars, model: &Model, poses: &[(V3, M3)]) -> Regressor {
     let gravity: V3 = model
         .gravity
         .clone()
@@ -50,9 +50,9 @@ pub fn build(g: &mut Graph, vars: &Vars, model: &Model, frames: &[FrameSym]) -> 
     let mut potential = Vec::with_capacity(4 * model.links.len());
     let mut names = Vec::with_capacity(4 * model.links.len());
     for (i, link) in model.links.iter().enumerate() {
-        let frame = &frames[i];
+        let (position, rotation) = &poses[i];
         let mut height = Graph::ZERO;
-        for (&gk, &pk) in gravity.iter().zip(&frame.position) {
+        for (&gk, &pk) in gravity.iter().zip(position) {
             let t = g.mul(gk, pk);
             height = g.add(height, t);
         }
@@ -60,7 +60,7 @@ pub fn build(g: &mut Graph, vars: &Vars, model: &Model, frames: &[FrameSym]) -> 
         names.push(format!("{}.m", link.name));
         for (c, axis) in ["x", "y", "z"].iter().enumerate() {
             let mut along = Graph::ZERO;
-            for (row, &gk) in frame.rotation.iter().zip(&gravity) {
+            for (row, &gk) in rotation.iter().zip(&gravity) {
                 let t = g.mul(row[c], gk);
                 along = g.add(along, t);
             }

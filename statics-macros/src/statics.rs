@@ -141,7 +141,9 @@ pub fn build(model: &Model) -> Symbolic {
 
     // The springs read the frame origins; their energy is differentiated apart from the
     // weight's, so a robot without springs keeps the weight's expressions unchanged.
-    let energy = spring_energy(&mut g, &vars, model, &frames);
+    // The frames' poses, read by the springs and the regressor.
+    let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
+    let energy = spring_energy(&mut g, &vars, model, &poses);
     let springs = Part::of(&mut g, energy, &coords);
     let whole = weight.plus(&mut g, &springs);
 
@@ -187,7 +189,7 @@ pub fn build(model: &Model) -> Symbolic {
     }
 
     // Last, so that the nodes of every other quantity keep their order.
-    let regressor = crate::regressor::build(&mut g, &vars, model, &frames);
+    let regressor = crate::regressor::build(&mut g, &vars, model, &poses);
     let inertial = inertial_parameters(&mut g, &vars, model);
 
     Symbolic {
@@ -283,10 +285,9 @@ fn weight_energy(g: &mut Graph, vars: &Vars, model: &Model, kin: &Kinematics) ->
 }
 
 /// `V_springs`: the sum of the springs' energies, over the frames' poses.
-fn spring_energy(g: &mut Graph, vars: &Vars, model: &Model, frames: &[FrameSym]) -> Id {
-    let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
+fn spring_energy(g: &mut Graph, vars: &Vars, model: &Model, poses: &[(V3, M3)]) -> Id {
     let env = Env {
-        frames: &poses,
+        frames: poses,
         point: [Graph::ZERO; 3],
     };
     let mut energy = Graph::ZERO;
