@@ -90,51 +90,33 @@ impl Env<'static> {
 
 /// Symbolic form of a model expression.
 pub fn lower(g: &mut Graph, vars: &Vars, e: &Expr, env: &Env) -> Id {
-    let frames = env;
-    match e {
-        Expr::Num(v) => g.constant(*v),
-        Expr::Param(i) => g.var(vars.param(*i)),
-        Expr::Coord(i) => g.var(vars.coord(*i)),
-        Expr::FramePos(f, k) => env
-            .frames
-            .get(*f)
-            .map_or(Graph::ZERO, |fr| fr.0[*k as usize]),
-        Expr::FrameRot(f, i, j) => env
-            .frames
-            .get(*f)
-            .map_or(Graph::ZERO, |fr| fr.1[*i as usize][*j as usize]),
-        Expr::Point(k) => env.point[*k as usize],
-        Expr::Neg(a) => {
-            let a = lower(g, vars, a, frames);
-            g.neg(a)
+    e.fold(|node, args: Vec<Id>| {
+        let x = args.first().copied().unwrap_or(Graph::ZERO);
+        let y = args.get(1).copied().unwrap_or(Graph::ZERO);
+        match node {
+            Expr::Num(v) => g.constant(*v),
+            Expr::Param(i) => g.var(vars.param(*i)),
+            Expr::Coord(i) => g.var(vars.coord(*i)),
+            Expr::FramePos(f, k) => env
+                .frames
+                .get(*f)
+                .map_or(Graph::ZERO, |fr| fr.0[*k as usize]),
+            Expr::FrameRot(f, i, j) => env
+                .frames
+                .get(*f)
+                .map_or(Graph::ZERO, |fr| fr.1[*i as usize][*j as usize]),
+            Expr::Point(k) => env.point[*k as usize],
+            Expr::Neg(_) => g.neg(x),
+            Expr::Add(..) => g.add(x, y),
+            Expr::Sub(..) => g.sub(x, y),
+            Expr::Mul(..) => g.mul(x, y),
+            Expr::Div(..) => g.div(x, y),
+            Expr::Sin(_) => g.sin(x),
+            Expr::Cos(_) => g.cos(x),
+            Expr::Sqrt(_) => g.sqrt(x),
+            Expr::Powi(_, n) => g.powi(x, *n),
         }
-        Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
-            let x = lower(g, vars, a, frames);
-            let y = lower(g, vars, b, frames);
-            match e {
-                Expr::Add(..) => g.add(x, y),
-                Expr::Sub(..) => g.sub(x, y),
-                Expr::Mul(..) => g.mul(x, y),
-                _ => g.div(x, y),
-            }
-        }
-        Expr::Sin(a) => {
-            let a = lower(g, vars, a, frames);
-            g.sin(a)
-        }
-        Expr::Cos(a) => {
-            let a = lower(g, vars, a, frames);
-            g.cos(a)
-        }
-        Expr::Sqrt(a) => {
-            let a = lower(g, vars, a, frames);
-            g.sqrt(a)
-        }
-        Expr::Powi(a, n) => {
-            let a = lower(g, vars, a, frames);
-            g.powi(a, *n)
-        }
-    }
+    })
 }
 
 fn identity() -> M3 {

@@ -40,10 +40,13 @@ pub enum Expr {
 impl Expr {
     /// The value when the expression is made of numbers only.
     pub fn as_constant(&self) -> Option<f64> {
-        let un = |e: &Expr, f: fn(f64) -> f64| e.as_constant().map(f);
-        let bin = |a: &Expr, b: &Expr, f: fn(f64, f64) -> f64| {
-            Some(f(a.as_constant()?, b.as_constant()?))
-        };
+        self.fold(|e, args: Vec<Option<f64>>| e.constant_step(&args))
+    }
+
+    /// The value of this node from the values of its operands (`None`: not a number).
+    pub fn constant_step(&self, operands: &[Option<f64>]) -> Option<f64> {
+        let x = operands.first().copied().flatten();
+        let y = operands.get(1).copied().flatten();
         match self {
             Expr::Num(v) => Some(*v),
             Expr::Param(_)
@@ -51,16 +54,72 @@ impl Expr {
             | Expr::FramePos(..)
             | Expr::FrameRot(..)
             | Expr::Point(_) => None,
-            Expr::Neg(e) => un(e, |x| -x),
-            Expr::Add(a, b) => bin(a, b, |x, y| x + y),
-            Expr::Sub(a, b) => bin(a, b, |x, y| x - y),
-            Expr::Mul(a, b) => bin(a, b, |x, y| x * y),
-            Expr::Div(a, b) => bin(a, b, |x, y| x / y),
-            Expr::Sin(e) => un(e, f64::sin),
-            Expr::Cos(e) => un(e, f64::cos),
-            Expr::Sqrt(e) => un(e, f64::sqrt),
-            Expr::Powi(e, n) => e.as_constant().map(|x| x.powi(*n)),
+            Expr::Neg(_) => x.map(|x| -x),
+            Expr::Add(..) => Some(x? + y?),
+            Expr::Sub(..) => Some(x? - y?),
+            Expr::Mul(..) => Some(x? * y?),
+            Expr::Div(..) => Some(x? / y?),
+            Expr::Sin(_) => x.map(f64::sin),
+            Expr::Cos(_) => x.map(f64::cos),
+            Expr::Sqrt(_) => x.map(f64::sqrt),
+            Expr::Powi(_, n) => x.map(|x| x.powi(*n)),
         }
+    }
+
+    /// The operands of this node, left to right (none for a leaf).
+    pub fn operands(&self) -> Operands<'_> {
+        match self {
+            Expr::Num(_)
+            | Expr::Param(_)
+            | Expr::Coord(_)
+            | Expr::FramePos(..)
+            | Expr::FrameRot(..)
+            | Expr::Point(_) => Operands::None,
+            Expr::Neg(a) | Expr::Sin(a) | Expr::Cos(a) | Expr::Sqrt(a) | Expr::Powi(a, _) => {
+                Operands::One(a)
+            }
+            Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+                Operands::Two(a, b)
+            }
+        }
+    }
+
+    /// Folds the expression bottom-up: `f(node, values of its operands)`, operands before the
+    /// node that reads them, left to right. An explicit stack instead of recursion, so an
+    /// expression nested ten thousand deep folds without a stack overflow.
+    pub fn fold<T>(&self, mut f: impl FnMut(&Expr, Vec<T>) -> T) -> T {
+        let mut work: Vec<(&Expr, bool)> = vec![(self, false)];
+        let mut values: Vec<T> = Vec::new();
+        while let Some((e, operands_done)) = work.pop() {
+            let operands = e.operands();
+            if operands_done || operands.len() == 0 {
+                let args = values.split_off(values.len() - operands.len());
+                values.push(f(e, args));
+            } else {
+                work.push((e, true));
+                match operands {
+                    Operands::Two(a, b) => work.extend([(b, false), (a, false)]),
+                    Operands::One(a) => work.push((a, false)),
+                    Operands::None => {}
+                }
+            }
+        }
+        // One value is left: the root's (every node pops its operands' values).
+        values.pop().unwrap_or_else(|| f(self, Vec::new()))
+    }
+
+    /// Every node, parents before their operands, left to right (without recursion).
+    pub fn nodes(&self) -> impl Iterator<Item = &Expr> {
+        let mut stack = vec![self];
+        std::iter::from_fn(move || {
+            let e = stack.pop()?;
+            match e.operands() {
+                Operands::Two(a, b) => stack.extend([b, a]),
+                Operands::One(a) => stack.push(a),
+                Operands::None => {}
+            }
+            Some(e)
+        })
     }
 
     /// `[x, y, z]` of numbers.
@@ -231,5 +290,64 @@ impl Model {
             .map(|l| l.name.clone())
             .chain(self.frames.iter().map(|f| f.name.clone()))
             .collect()
+    }
+}
+
+/// The operands of one [`Expr`] node.
+#[derive(Clone, Copy)]
+pub enum Operands<'a> {
+    /// A leaf.
+    None,
+    /// `-a`, `sin a`, `aⁿ`, ...
+    One(&'a Expr),
+    /// `a + b`, `a / b`, ...
+    Two(&'a Expr, &'a Expr),
+}
+
+impl Operands<'_> {
+    /// How many operands.
+    pub fn len(self) -> usize {
+        match self {
+            Operands::None => 0,
+            Operands::One(_) => 1,
+            Operands::Two(..) => 2,
+        }
+    }
+}
+
+/// Drops an expression without recursion: the derived drop of a `Box` tree recurses once per
+/// level, and a user's expression can be ten thousand levels deep.
+impl Drop for Expr {
+    fn drop(&mut self) {
+        let mut stack: Vec<Expr> = Vec::new();
+        take_operands(self, &mut stack);
+        while let Some(mut e) = stack.pop() {
+            take_operands(&mut e, &mut stack);
+        }
+    }
+}
+
+/// Moves the operands of `e` onto `stack`, leaving leaves in their place.
+fn take_operands(e: &mut Expr, stack: &mut Vec<Expr>) {
+    let mut take = |b: &mut Box<Expr>| stack.push(std::mem::replace(&mut **b, Expr::Num(0.0)));
+    match e {
+        Expr::Num(_)
+        | Expr::Param(_)
+        | Expr::Coord(_)
+        | Expr::FramePos(..)
+        | Expr::FrameRot(..)
+        | Expr::Point(_) => {}
+        Expr::Neg(a) | Expr::Sin(a) | Expr::Cos(a) | Expr::Sqrt(a) | Expr::Powi(a, _) => {
+            if a.operands().len() > 0 {
+                take(a)
+            }
+        }
+        Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+            for x in [a, b] {
+                if x.operands().len() > 0 {
+                    take(x)
+                }
+            }
+        }
     }
 }

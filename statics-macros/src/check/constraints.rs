@@ -98,34 +98,20 @@ pub struct Moving {
 /// is constant, its Jacobian row zero. (Names only: `q1 - q1` counts as moving.)
 fn names_motion(e: &Expr, moving: Option<&Moving>) -> bool {
     let frame = |f: usize| moving.is_none_or(|m| m.frames.get(f).copied().unwrap_or(true));
-    match e {
+    e.nodes().any(|n| match n {
         Expr::Coord(_) => true,
         Expr::FramePos(f, _) | Expr::FrameRot(f, _, _) => frame(*f),
-        Expr::Num(_) | Expr::Param(_) | Expr::Point(_) => false,
-        Expr::Neg(a) | Expr::Sin(a) | Expr::Cos(a) | Expr::Sqrt(a) | Expr::Powi(a, _) => {
-            names_motion(a, moving)
-        }
-        Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
-            names_motion(a, moving) || names_motion(b, moving)
-        }
-    }
+        _ => false,
+    })
 }
 
 /// The frames `e` names, in order, once each.
 fn named_frames(e: &Expr, out: &mut Vec<usize>) {
-    match e {
-        Expr::FramePos(f, _) | Expr::FrameRot(f, _, _) => {
+    for n in e.nodes() {
+        if let Expr::FramePos(f, _) | Expr::FrameRot(f, _, _) = n {
             if !out.contains(f) {
                 out.push(*f);
             }
-        }
-        Expr::Num(_) | Expr::Param(_) | Expr::Point(_) | Expr::Coord(_) => {}
-        Expr::Neg(a) | Expr::Sin(a) | Expr::Cos(a) | Expr::Sqrt(a) | Expr::Powi(a, _) => {
-            named_frames(a, out)
-        }
-        Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
-            named_frames(a, out);
-            named_frames(b, out);
         }
     }
 }

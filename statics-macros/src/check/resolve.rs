@@ -88,24 +88,40 @@ pub fn frame_ref(cx: &mut Ctxt, id: &Ident, names: &Names) -> Option<usize> {
 }
 
 /// Lowers a user expression; a constant part that overflows `f64` (`1e300 * 1e300`) is an
-/// error at that part.
+/// error at that part. Bottom-up over the expression without recursion (it may be deep).
 pub fn expr(cx: &mut Ctxt, e: &RawExpr, names: &Names, scope: Scope) -> Option<Expr> {
-    let lowered = expr_node(cx, e, names, scope)?;
-    match lowered.as_constant() {
-        Some(v) if !v.is_finite() => {
-            cx.error_between(
-                e.span(),
-                e.end_span(),
-                format!("this constant expression is not a finite number in f64 (it evaluates to {v}); use smaller numbers"),
-            );
-            None
+    type Lowered = Option<(Expr, Option<f64>)>;
+    let lowered = e.fold(|raw, operands: Vec<Lowered>| {
+        // An operand already reported its mistake: report nothing more above it.
+        let operands: Vec<(Expr, Option<f64>)> = operands.into_iter().collect::<Option<_>>()?;
+        let (operands, values): (Vec<Expr>, Vec<Option<f64>>) = operands.into_iter().unzip();
+        let node = expr_node(cx, raw, operands, names, scope)?;
+        let value = node.constant_step(&values);
+        match value {
+            Some(v) if !v.is_finite() => {
+                cx.error_between(
+                    raw.span(),
+                    raw.end_span(),
+                    format!("this constant expression is not a finite number in f64 (it evaluates to {v}); use smaller numbers"),
+                );
+                None
+            }
+            _ => Some((node, value)),
         }
-        _ => Some(lowered),
-    }
+    });
+    lowered.map(|(e, _)| e)
 }
 
-fn expr_node(cx: &mut Ctxt, e: &RawExpr, names: &Names, scope: Scope) -> Option<Expr> {
-    let bx = |x: Option<Expr>| x.map(Box::new);
+/// One node of a user expression, its operands already lowered (left to right).
+fn expr_node(
+    cx: &mut Ctxt,
+    e: &RawExpr,
+    operands: Vec<Expr>,
+    names: &Names,
+    scope: Scope,
+) -> Option<Expr> {
+    let mut operands = operands.into_iter().map(Box::new);
+    let mut operand = || operands.next().unwrap_or_else(|| Box::new(Expr::Num(0.0)));
     Some(match e {
         RawExpr::Num(v, _) => Expr::Num(*v),
         RawExpr::Name(id) => {
@@ -170,11 +186,9 @@ fn expr_node(cx: &mut Ctxt, e: &RawExpr, names: &Names, scope: Scope) -> Option<
             }
             Expr::FramePos(frame_ref(cx, frame, names)?, *axis)
         }
-        RawExpr::Neg(a, _) => Expr::Neg(bx(expr(cx, a, names, scope))?),
-        RawExpr::Bin(op, a, b, _) => {
-            let a = expr(cx, a, names, scope);
-            let b = expr(cx, b, names, scope);
-            let (a, b) = (Box::new(a?), Box::new(b?));
+        RawExpr::Neg(..) => Expr::Neg(operand()),
+        RawExpr::Bin(op, ..) => {
+            let (a, b) = (operand(), operand());
             match op {
                 BinOp::Add => Expr::Add(a, b),
                 BinOp::Sub => Expr::Sub(a, b),
@@ -182,14 +196,14 @@ fn expr_node(cx: &mut Ctxt, e: &RawExpr, names: &Names, scope: Scope) -> Option<
                 BinOp::Div => Expr::Div(a, b),
             }
         }
-        RawExpr::Call(f, a, _) => {
-            let a = bx(expr(cx, a, names, scope))?;
+        RawExpr::Call(f, ..) => {
+            let a = operand();
             match f {
                 Func::Sin => Expr::Sin(a),
                 Func::Cos => Expr::Cos(a),
                 Func::Sqrt => Expr::Sqrt(a),
             }
         }
-        RawExpr::Powi(a, n, _) => Expr::Powi(bx(expr(cx, a, names, scope))?, *n),
+        RawExpr::Powi(_, n, _) => Expr::Powi(operand(), *n),
     })
 }

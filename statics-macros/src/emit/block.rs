@@ -51,6 +51,7 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
         uses_constants: false,
     };
     let mut statements = Vec::new();
+    let mut names_bound: Vec<Vec<Ident>> = Vec::new();
     for b in &plan.bindings {
         match b {
             Binding::SinCos {
@@ -64,6 +65,7 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
                 em.ops.sin_cos += 1;
                 let (si, ci) = (ident(sin_name), ident(cos_name));
                 statements.push(quote!(let (#si, #ci) = __cs::math::sin_cos(#arg_tokens);));
+                names_bound.push(vec![si.clone(), ci.clone()]);
                 em.bound.insert(*sin, quote!(#si));
                 em.bound.insert(*cos, quote!(#ci));
             }
@@ -71,18 +73,42 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
                 let value = em.expr(*id, 0);
                 let ni = ident(name);
                 statements.push(quote!(let #ni = #value;));
+                names_bound.push(vec![ni.clone()]);
                 em.bound.insert(*id, quote!(#ni));
             }
         }
     }
     let roots = roots.iter().map(|&r| em.expr(r, 0)).collect();
     Block {
-        statements,
+        statements: chunked(statements, names_bound),
         roots,
         used_vars: plan.used_vars,
         ops: em.ops,
         uses_constants: em.uses_constants,
     }
+}
+
+/// Bodies with more statements than this are written in chunks.
+const MAX_FLAT_STATEMENTS: usize = 1024;
+/// Statements per chunk.
+const CHUNK: usize = 64;
+
+/// Very long bodies in chunks, `let (a, b, …) = { let a = …; let b = …; …; (a, b, …) };`: every
+/// `let` opens a lexical scope nested in the previous one, and LLVM's debug information
+/// recurses once per level, overflowing rustc's stack at some ten thousand `let`s in a row.
+/// Chunks keep the nesting at about `n / CHUNK + CHUNK`. Shorter bodies are left as they are.
+fn chunked(statements: Vec<TokenStream>, names: Vec<Vec<Ident>>) -> Vec<TokenStream> {
+    if statements.len() <= MAX_FLAT_STATEMENTS {
+        return statements;
+    }
+    let mut out = Vec::new();
+    let mut pairs = statements.into_iter().zip(names).peekable();
+    while pairs.peek().is_some() {
+        let (body, bound): (Vec<TokenStream>, Vec<Vec<Ident>>) = pairs.by_ref().take(CHUNK).unzip();
+        let bound: Vec<Ident> = bound.into_iter().flatten().collect();
+        out.push(quote!(let (#(#bound,)*) = { #(#body)* (#(#bound,)*) };));
+    }
+    out
 }
 
 fn ident(name: &str) -> Ident {

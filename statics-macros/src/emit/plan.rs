@@ -64,6 +64,10 @@ pub fn plan(g: &Graph, roots: &[Id], short: &[String], reserved: &BTreeSet<Strin
     let mut bound: BTreeSet<Id> = BTreeSet::new();
     let mut bindings = Vec::new();
     let mut temp = 0usize;
+    // How deeply each unbound node nests when written inline (bound nodes are a name: 0).
+    let mut depth = vec![0usize; g.len()];
+    // How many terms (factors) an unbound sum (product) has when written flat.
+    let mut width = vec![1usize; g.len()];
     for &id in &order {
         let node = g.node(id);
         let pair = match node {
@@ -90,17 +94,77 @@ pub fn plan(g: &Graph, roots: &[Id], short: &[String], reserved: &BTreeSet<Strin
             continue;
         }
         let worth_binding = !matches!(node, Node::Const(_) | Node::Var(_));
-        if worth_binding && uses[id.index()] > 1 {
+        let nesting = inline_depth(g, id, &bound, &depth);
+        let terms = inline_terms(g, id, &bound, &width);
+        let too_big = nesting > MAX_INLINE_DEPTH || terms > MAX_INLINE_TERMS;
+        if worth_binding && (uses[id.index()] > 1 || too_big) {
             let name = fresh(&mut taken, &format!("t{temp}"));
             temp += 1;
             bound.insert(id);
             bindings.push(Binding::Value { id, name });
+        } else {
+            depth[id.index()] = nesting;
+            width[id.index()] = terms;
         }
     }
     Plan {
         bindings: trigonometry_first(g, bindings),
         used_vars,
     }
+}
+
+/// The deepest an expression is nested when written inline: a node that would nest deeper is
+/// bound to a name, so the emitters (which recurse into inline operands) and the compiler
+/// reading the generated code see shallow expressions, however deep the expression is.
+const MAX_INLINE_DEPTH: usize = 64;
+
+/// The most terms a sum (or factors a product) may have when written inline: a longer one is
+/// written in named parts, because rustc reads `a + b + c + …` as a tree as deep as the sum
+/// is long and overflows its stack at some thousands of terms.
+const MAX_INLINE_TERMS: usize = 256;
+
+/// How many terms `id` has when written flat: a sum opens its unbound sums, a product its
+/// unbound products; anything else is one term.
+fn inline_terms(g: &Graph, id: Id, bound: &BTreeSet<Id>, width: &[usize]) -> usize {
+    let node = g.node(id);
+    if !matches!(node, Node::Add(..) | Node::Mul(..)) {
+        return 1;
+    }
+    node.children()
+        .map(|c| {
+            let same = std::mem::discriminant(&g.node(c)) == std::mem::discriminant(&node);
+            if same && !bound.contains(&c) {
+                width[c.index()]
+            } else {
+                1
+            }
+        })
+        .sum()
+}
+
+/// How deeply `id` nests when written inline, from the depths of its operands. Sums of sums
+/// and products of products are written flat (one level).
+fn inline_depth(g: &Graph, id: Id, bound: &BTreeSet<Id>, depth: &[usize]) -> usize {
+    let node = g.node(id);
+    node.children()
+        .map(|c| {
+            let d = if bound.contains(&c) {
+                0
+            } else {
+                depth[c.index()]
+            };
+            let flat = matches!(
+                (node, g.node(c)),
+                (Node::Add(..), Node::Add(..)) | (Node::Mul(..), Node::Mul(..))
+            );
+            if flat && !bound.contains(&c) {
+                d
+            } else {
+                d + 1
+            }
+        })
+        .max()
+        .unwrap_or(1)
 }
 
 /// Moves every `sin_cos` whose argument reads no other binding to the front. On x86-64 and

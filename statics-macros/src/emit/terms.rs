@@ -28,17 +28,19 @@ pub fn signed_terms(g: &Graph, id: Id, is_bound: &impl Fn(Id) -> bool) -> Vec<(b
     terms
 }
 
+/// The terms of a sum left to right, with a stack rather than recursion (sums can be chains
+/// thousands of terms long).
 fn collect_terms(g: &Graph, id: Id, is_bound: &impl Fn(Id) -> bool, out: &mut Vec<(bool, Id)>) {
-    match g.node(id) {
-        Node::Add(a, b) if !is_bound(id) => {
-            collect_terms(g, a, is_bound, out);
-            collect_terms(g, b, is_bound, out);
+    let mut stack = vec![id];
+    while let Some(id) = stack.pop() {
+        match g.node(id) {
+            Node::Add(a, b) if !is_bound(id) => stack.extend([b, a]),
+            Node::Mul(c, _) if g.as_const(c).is_some_and(|c| c < 0.0) && !is_bound(id) => {
+                out.push((true, id))
+            }
+            Node::Const(bits) if f64::from_bits(bits) < 0.0 => out.push((true, id)),
+            _ => out.push((false, id)),
         }
-        Node::Mul(c, _) if g.as_const(c).is_some_and(|c| c < 0.0) && !is_bound(id) => {
-            out.push((true, id))
-        }
-        Node::Const(bits) if f64::from_bits(bits) < 0.0 => out.push((true, id)),
-        _ => out.push((false, id)),
     }
 }
 
@@ -50,11 +52,11 @@ pub fn factors(g: &Graph, id: Id, is_bound: &impl Fn(Id) -> bool) -> Vec<Id> {
 }
 
 fn collect_factors(g: &Graph, id: Id, is_bound: &impl Fn(Id) -> bool, out: &mut Vec<Id>) {
-    match g.node(id) {
-        Node::Mul(a, b) if !is_bound(id) => {
-            collect_factors(g, a, is_bound, out);
-            collect_factors(g, b, is_bound, out);
+    let mut stack = vec![id];
+    while let Some(id) = stack.pop() {
+        match g.node(id) {
+            Node::Mul(a, b) if !is_bound(id) => stack.extend([b, a]),
+            _ => out.push(id),
         }
-        _ => out.push(id),
     }
 }

@@ -22,9 +22,67 @@ pub enum Arg {
     /// A bare name: `base`, `revolute`.
     Flag(Ident),
     /// `key = value`.
-    KeyValue(Ident, Expr),
+    KeyValue(Ident, Syntax),
     /// Any other expression.
-    Positional(Expr),
+    Positional(Syntax),
+}
+
+/// An expression as syn parsed it, dropped without recursion: syn reads a chain of binary
+/// operators (`a * b / c * ...`) in a loop but builds a tree as deep as the chain, and the
+/// tree's derived drop recurses once per level, overflowing the stack at a few thousand.
+pub struct Syntax(pub Expr);
+
+impl std::ops::Deref for Syntax {
+    type Target = Expr;
+    fn deref(&self) -> &Expr {
+        &self.0
+    }
+}
+
+impl Syntax {
+    /// Moves the expression out of `slot`, leaving an empty one.
+    pub fn take(slot: &mut Expr) -> Syntax {
+        Syntax(std::mem::replace(
+            slot,
+            Expr::Verbatim(proc_macro2::TokenStream::new()),
+        ))
+    }
+}
+
+impl quote::ToTokens for Syntax {
+    fn to_tokens(&self, tokens: &mut proc_macro2::TokenStream) {
+        self.0.to_tokens(tokens)
+    }
+}
+
+impl Drop for Syntax {
+    fn drop(&mut self) {
+        let placeholder = || Expr::Verbatim(proc_macro2::TokenStream::new());
+        let mut stack = vec![std::mem::replace(&mut self.0, placeholder())];
+        while let Some(mut e) = stack.pop() {
+            // Detach the operands that can nest (the rest of a node is shallow).
+            let operands: Vec<&mut Box<Expr>> = match &mut e {
+                Expr::Binary(b) => vec![&mut b.left, &mut b.right],
+                Expr::Unary(u) => vec![&mut u.expr],
+                Expr::Paren(p) => vec![&mut p.expr],
+                Expr::Group(g) => vec![&mut g.expr],
+                Expr::Field(f) => vec![&mut f.base],
+                Expr::MethodCall(m) => vec![&mut m.receiver],
+                Expr::Call(c) => vec![&mut c.func],
+                _ => Vec::new(),
+            };
+            for o in operands {
+                stack.push(std::mem::replace(&mut **o, placeholder()));
+            }
+            match &mut e {
+                Expr::MethodCall(syn::ExprMethodCall { args, .. })
+                | Expr::Call(syn::ExprCall { args, .. }) => {
+                    stack.extend(std::mem::take(args));
+                }
+                _ => {}
+            }
+        }
+    }
 }
 
 impl Parse for Arg {
@@ -42,7 +100,7 @@ impl Parse for Arg {
             let key: Ident = input.call(Ident::parse_any)?;
             input.parse::<Token![=]>()?;
             let value: Expr = input.parse()?;
-            return Ok(Arg::KeyValue(key, value));
+            return Ok(Arg::KeyValue(key, Syntax(value)));
         }
         let e: Expr = input.parse()?;
         if let Expr::Path(p) = &e {
@@ -50,14 +108,14 @@ impl Parse for Arg {
                 return Ok(Arg::Flag(id.clone()));
             }
         }
-        Ok(Arg::Positional(e))
+        Ok(Arg::Positional(Syntax(e)))
     }
 }
 
 /// One item of a `#[statics(...)]` list: `key`, `key = value` or `key(args)`.
 pub struct Item {
     pub key: Ident,
-    pub value: Option<Expr>,
+    pub value: Option<Syntax>,
     pub args: Option<Vec<Arg>>,
 }
 
@@ -69,7 +127,7 @@ impl Parse for Item {
             let value: Expr = input.parse()?;
             return Ok(Item {
                 key,
-                value: Some(value),
+                value: Some(Syntax(value)),
                 args: None,
             });
         }

@@ -12,10 +12,10 @@
 //! coupling(NAME, joint = J, source = I, ratio = a, offset = b)            q_J = a·q_I + b
 //! ```
 
-use super::args::Vec3;
 use super::args::{
     arg_span, frame_pair, ident_value, known_key, leading_name, unknown_key, vec3, Arg, Slot,
 };
+use super::args::{Syntax, Vec3};
 use super::expr::{self, RawExpr};
 use super::keys;
 use crate::ctxt::Ctxt;
@@ -126,7 +126,7 @@ struct ContactSettings {
     through: Slot<Vec3>,
     radius: Slot<RawExpr>,
     /// `plane = ...`, `sphere = ...`, `cylinder = ...` or `surface = ...`.
-    shape: Option<(Ident, Expr)>,
+    shape: Option<(Ident, Syntax)>,
     inside: bool,
     bilateral: bool,
 }

@@ -70,40 +70,169 @@ impl RawExpr {
     /// The span of the expression's last token (`1.5` in `-1.5`, `b` in `a * b`): with
     /// [`RawExpr::span`], what [`Ctxt::error_between`] underlines.
     pub fn end_span(&self) -> Span {
+        let mut e = self;
+        loop {
+            match e {
+                RawExpr::Neg(a, _) => e = a,
+                RawExpr::Bin(_, _, b, _) => e = b,
+                other => return other.span(),
+            }
+        }
+    }
+
+    /// The operands, left to right (none for a leaf).
+    fn operands(&self) -> Vec<&RawExpr> {
         match self {
-            RawExpr::Neg(a, _) => a.end_span(),
-            RawExpr::Bin(_, _, b, _) => b.end_span(),
-            other => other.span(),
+            RawExpr::Num(..) | RawExpr::Name(_) | RawExpr::Coord(..) => Vec::new(),
+            RawExpr::Neg(a, _) | RawExpr::Call(_, a, _) | RawExpr::Powi(a, _, _) => vec![a],
+            RawExpr::Bin(_, a, b, _) => vec![a, b],
+        }
+    }
+
+    /// Folds the expression bottom-up, `f(node, values of its operands)`, left to right, with
+    /// an explicit stack: an expression ten thousand levels deep folds without overflowing.
+    pub fn fold<T>(&self, mut f: impl FnMut(&RawExpr, Vec<T>) -> T) -> T {
+        let mut work: Vec<(&RawExpr, bool)> = vec![(self, false)];
+        let mut values: Vec<T> = Vec::new();
+        while let Some((e, operands_done)) = work.pop() {
+            let operands = e.operands();
+            if operands_done || operands.is_empty() {
+                let args = values.split_off(values.len() - operands.len());
+                values.push(f(e, args));
+            } else {
+                work.push((e, true));
+                work.extend(operands.into_iter().rev().map(|o| (o, false)));
+            }
+        }
+        values.pop().unwrap_or_else(|| f(self, Vec::new()))
+    }
+}
+
+/// Drops an expression without recursion (the derived drop recurses once per level).
+impl Drop for RawExpr {
+    fn drop(&mut self) {
+        let mut stack: Vec<RawExpr> = Vec::new();
+        take_operands(self, &mut stack);
+        while let Some(mut e) = stack.pop() {
+            take_operands(&mut e, &mut stack);
         }
     }
 }
 
-/// Parses a Rust expression as a user expression; reports what it cannot accept.
+/// Moves the operands of `e` that have operands of their own onto `stack`.
+fn take_operands(e: &mut RawExpr, stack: &mut Vec<RawExpr>) {
+    let leaf = || RawExpr::Num(0.0, Span::call_site());
+    let mut take = |b: &mut Box<RawExpr>| {
+        if !b.operands().is_empty() {
+            stack.push(std::mem::replace(&mut **b, leaf()));
+        }
+    };
+    match e {
+        RawExpr::Num(..) | RawExpr::Name(_) | RawExpr::Coord(..) => {}
+        RawExpr::Neg(a, _) | RawExpr::Call(_, a, _) | RawExpr::Powi(a, _, _) => take(a),
+        RawExpr::Bin(_, a, b, _) => {
+            take(a);
+            take(b);
+        }
+    }
+}
+
+/// Parses a Rust expression as a user expression; reports what it cannot accept. An explicit
+/// stack instead of recursion: an expression ten thousand levels deep parses without a stack
+/// overflow. Operands are read left to right, so mistakes are reported in the order written.
 pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
-    let span = e.span();
+    enum Work<'a> {
+        Read(&'a syn::Expr),
+        Build(Op<'a>, usize),
+    }
+    let mut work = vec![Work::Read(e)];
+    let mut done: Vec<Option<RawExpr>> = Vec::new();
+    while let Some(w) = work.pop() {
+        match w {
+            Work::Read(e) => match step(cx, e) {
+                Step::Leaf(r) => done.push(r),
+                Step::Inner(e) => work.push(Work::Read(e)),
+                Step::Node(op, operands) => {
+                    work.push(Work::Build(op, operands.len()));
+                    work.extend(operands.into_iter().rev().map(Work::Read));
+                }
+            },
+            Work::Build(op, n) => {
+                let operands = done.split_off(done.len().saturating_sub(n));
+                done.push(build(cx, op, operands));
+            }
+        }
+    }
+    done.pop().flatten()
+}
+
+/// One syntax node, read before its operands.
+enum Step<'a> {
+    /// A leaf, or `None` for a mistake already reported.
+    Leaf(Option<RawExpr>),
+    /// Parentheses or an invisible group: the expression inside.
+    Inner(&'a syn::Expr),
+    /// An operator and its operands, left to right.
+    Node(Op<'a>, Vec<&'a syn::Expr>),
+}
+
+/// An operator waiting for its operands.
+enum Op<'a> {
+    Neg(Span),
+    Bin(BinOp, Span),
+    Call(Func, Span),
+    /// `powi(base, exponent)`: the exponent is read after the base (as written).
+    Powi(String, &'a syn::Expr, Span),
+}
+
+/// The node of `op` over its parsed operands (`None` where one of them was a mistake).
+fn build(cx: &mut Ctxt, op: Op<'_>, operands: Vec<Option<RawExpr>>) -> Option<RawExpr> {
+    if let Op::Powi(name, exponent, span) = op {
+        let base = operands.into_iter().next().flatten();
+        let exp = integer_exponent(cx, &name, exponent);
+        return Some(RawExpr::Powi(Box::new(base?), exp?, span));
+    }
+    let mut operands = operands
+        .into_iter()
+        .collect::<Option<Vec<RawExpr>>>()?
+        .into_iter()
+        .map(Box::new);
+    let mut operand = || operands.next();
+    Some(match op {
+        Op::Neg(span) => RawExpr::Neg(operand()?, span),
+        Op::Bin(op, span) => RawExpr::Bin(op, operand()?, operand()?, span),
+        Op::Call(func, span) => RawExpr::Call(func, operand()?, span),
+        Op::Powi(..) => return None,
+    })
+}
+
+/// Reads one node of `e`: a leaf, or what it applies to which operands.
+fn step<'a>(cx: &mut Ctxt, e: &'a syn::Expr) -> Step<'a> {
+    let span = span_of(e);
+    let leaf = |r: Option<RawExpr>| Step::Leaf(r);
     match e {
         syn::Expr::Lit(lit) => match &lit.lit {
-            syn::Lit::Float(f) => number(cx, f.base10_parse::<f64>(), f.suffix(), span),
-            syn::Lit::Int(i) => number(cx, i.base10_parse::<f64>(), i.suffix(), span),
+            syn::Lit::Float(f) => leaf(number(cx, f.base10_parse::<f64>(), f.suffix(), span)),
+            syn::Lit::Int(i) => leaf(number(cx, i.base10_parse::<f64>(), i.suffix(), span)),
             other => {
                 cx.error_spanned(
                     other,
                     "expected a number, a parameter name or an expression",
                 );
-                None
+                leaf(None)
             }
         },
         syn::Expr::Path(p) => match p.path.get_ident() {
-            Some(id) if p.qself.is_none() => Some(RawExpr::Name(id.clone())),
-            _ => path_constant(cx, p),
+            Some(id) if p.qself.is_none() => leaf(Some(RawExpr::Name(id.clone()))),
+            _ => leaf(path_constant(cx, p)),
         },
-        syn::Expr::Paren(p) => parse(cx, &p.expr),
-        syn::Expr::Group(g) => parse(cx, &g.expr),
+        syn::Expr::Paren(p) => Step::Inner(&p.expr),
+        syn::Expr::Group(g) => Step::Inner(&g.expr),
         syn::Expr::Unary(u) => match u.op {
-            syn::UnOp::Neg(_) => Some(RawExpr::Neg(Box::new(parse(cx, &u.expr)?), span)),
+            syn::UnOp::Neg(_) => Step::Node(Op::Neg(span), vec![&u.expr]),
             _ => {
                 cx.error_spanned(&u.op, "only `-` is supported as a unary operator");
-                None
+                leaf(None)
             }
         },
         syn::Expr::Binary(b) => {
@@ -114,16 +243,14 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
                 syn::BinOp::Div(_) => BinOp::Div,
                 syn::BinOp::BitXor(_) => {
                     cx.error_spanned(&b.op, caret_message(&b.left, &b.right));
-                    return None;
+                    return leaf(None);
                 }
                 _ => {
                     cx.error_spanned(&b.op, "only `+ - * /` are supported in expressions");
-                    return None;
+                    return leaf(None);
                 }
             };
-            let l = parse(cx, &b.left);
-            let r = parse(cx, &b.right);
-            Some(RawExpr::Bin(op, Box::new(l?), Box::new(r?), span))
+            Step::Node(Op::Bin(op, span), vec![&b.left, &b.right])
         }
         syn::Expr::Field(f) => {
             if matches!(&*f.base, syn::Expr::Path(p) if p.path.is_ident("self")) {
@@ -135,7 +262,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
                     f,
                     format!("write `{member}`: fields are named without `self.`"),
                 );
-                return None;
+                return leaf(None);
             }
             let frame = match &*f.base {
                 syn::Expr::Path(p) if p.path.get_ident().is_some() => p
@@ -145,7 +272,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
                     .unwrap_or_else(|| syn::Ident::new("_", span)),
                 other => {
                     cx.error_spanned(other, "expected a frame name before `.x`, `.y` or `.z`");
-                    return None;
+                    return leaf(None);
                 }
             };
             let axis = match &f.member {
@@ -154,10 +281,10 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
                 syn::Member::Named(m) if m == "z" => 2,
                 m => {
                     cx.error_spanned(m, member_message(&frame, m));
-                    return None;
+                    return leaf(None);
                 }
             };
-            Some(RawExpr::Coord(frame, axis, span))
+            leaf(Some(RawExpr::Coord(frame, axis, span)))
         }
         syn::Expr::Call(c) => {
             let name = match &*c.func {
@@ -166,7 +293,7 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
             };
             let Some(name) = name else {
                 cx.error_spanned(&c.func, "expected a function name: sin, cos, sqrt or powi");
-                return None;
+                return leaf(None);
             };
             let args: Vec<&syn::Expr> = c.args.iter().collect();
             call(cx, &name, args, span)
@@ -181,7 +308,45 @@ pub fn parse(cx: &mut Ctxt, e: &syn::Expr) -> Option<RawExpr> {
                 other,
                 "unsupported expression: use numbers, names, `frame.x`, `+ - * /`, sin, cos, sqrt, powi",
             );
-            None
+            leaf(None)
+        }
+    }
+}
+
+/// The span syn gives `e` (`Spanned::span`: its first token joined to its last, or the first
+/// where spans cannot be joined), found by walking down to those two tokens. `Spanned::span`
+/// prints the whole expression to find them, which recurses once per level and makes reading
+/// a chain of n operators cost n².
+fn span_of(e: &syn::Expr) -> Span {
+    let first = edge_token(e, true);
+    let last = edge_token(e, false);
+    first.join(last).unwrap_or(first)
+}
+
+/// The span of the first (`first`) or last token of `e`, as `quote` prints it.
+fn edge_token(mut e: &syn::Expr, first: bool) -> Span {
+    use quote::ToTokens;
+    loop {
+        match e {
+            syn::Expr::Binary(b) if b.attrs.is_empty() => {
+                e = if first { &b.left } else { &b.right }
+            }
+            syn::Expr::Unary(u) if u.attrs.is_empty() && first => return u.op.span(),
+            syn::Expr::Unary(u) if u.attrs.is_empty() => e = &u.expr,
+            syn::Expr::Paren(p) if p.attrs.is_empty() => return p.paren_token.span.join(),
+            syn::Expr::Group(g) if g.attrs.is_empty() => return g.group_token.span,
+            syn::Expr::Call(c) if c.attrs.is_empty() && first => e = &c.func,
+            syn::Expr::Call(c) if c.attrs.is_empty() => return c.paren_token.span.join(),
+            syn::Expr::MethodCall(m) if m.attrs.is_empty() && first => e = &m.receiver,
+            syn::Expr::MethodCall(m) if m.attrs.is_empty() => return m.paren_token.span.join(),
+            syn::Expr::Field(f) if f.attrs.is_empty() && first => e = &f.base,
+            syn::Expr::Field(f) if f.attrs.is_empty() => return f.member.span(),
+            // Leaves and rare shapes: small enough to print.
+            other => {
+                let mut tokens = other.to_token_stream().into_iter();
+                let token = if first { tokens.next() } else { tokens.last() };
+                return token.map_or_else(Span::call_site, |t| t.span());
+            }
         }
     }
 }
@@ -303,7 +468,7 @@ fn number(cx: &mut Ctxt, v: syn::Result<f64>, suffix: &str, span: Span) -> Optio
     }
 }
 
-fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> Option<RawExpr> {
+fn call<'a>(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&'a syn::Expr>, span: Span) -> Step<'a> {
     let fname = name.to_string();
     let func = match fname.as_str() {
         "sin" => Some(Func::Sin),
@@ -332,16 +497,16 @@ fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> 
                     "unknown function `{fname}`: expressions may use sin, cos, sqrt and powi{hint}"
                 ),
             );
-            return None;
+            return Step::Leaf(None);
         }
     };
     match func {
         Some(func) => {
             if args.len() != 1 {
                 cx.error(span, format!("`{fname}` takes one argument"));
-                return None;
+                return Step::Leaf(None);
             }
-            Some(RawExpr::Call(func, Box::new(parse(cx, args[0])?), span))
+            Step::Node(Op::Call(func, span), vec![args[0]])
         }
         None => {
             if args.len() != 2 {
@@ -349,52 +514,54 @@ fn call(cx: &mut Ctxt, name: &syn::Ident, args: Vec<&syn::Expr>, span: Span) -> 
                     span,
                     format!("`{fname}` takes a base and an integer exponent: `powi(x, 2)`"),
                 );
-                return None;
+                return Step::Leaf(None);
             }
-            let base = parse(cx, args[0]);
-            let exp = match args[1] {
-                syn::Expr::Lit(syn::ExprLit {
-                    lit: syn::Lit::Int(i),
-                    ..
-                }) => i.base10_parse::<i32>().ok(),
-                syn::Expr::Unary(syn::ExprUnary {
-                    op: syn::UnOp::Neg(_),
-                    expr,
-                    ..
-                }) => match &**expr {
-                    syn::Expr::Lit(syn::ExprLit {
-                        lit: syn::Lit::Int(i),
-                        ..
-                    }) => i.base10_parse::<i32>().ok().map(|n| -n),
-                    _ => None,
-                },
-                _ => None,
-            };
-            let Some(exp) = exp else {
-                // A float literal: `2.0` is meant as `2`, `0.5` as a square root.
-                let float = match args[1] {
-                    syn::Expr::Lit(syn::ExprLit {
-                        lit: syn::Lit::Float(f),
-                        ..
-                    }) => f.base10_parse::<f64>().ok(),
-                    _ => None,
-                };
-                let message = match float {
-                    Some(v) if v.fract() == 0.0 && v.abs() < 1e9 => format!(
-                        "the exponent of `{fname}` is an integer literal: write `{}`, not `{v:?}`",
-                        v as i64
-                    ),
-                    Some(0.5) => format!(
-                        "the exponent of `{fname}` is an integer literal; for a square root write `sqrt(x)`"
-                    ),
-                    _ => format!(
-                        "the exponent of `{fname}` must be an integer literal such as `2` or `-1`"
-                    ),
-                };
-                cx.error_spanned(args[1], message);
-                return None;
-            };
-            Some(RawExpr::Powi(Box::new(base?), exp, span))
+            Step::Node(Op::Powi(fname, args[1], span), vec![args[0]])
         }
     }
+}
+
+/// The integer exponent of `powi(x, n)` (`n` or `-n`), or the error for what is written.
+fn integer_exponent(cx: &mut Ctxt, fname: &str, exponent: &syn::Expr) -> Option<i32> {
+    let exp = match exponent {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(i),
+            ..
+        }) => i.base10_parse::<i32>().ok(),
+        syn::Expr::Unary(syn::ExprUnary {
+            op: syn::UnOp::Neg(_),
+            expr,
+            ..
+        }) => match &**expr {
+            syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Int(i),
+                ..
+            }) => i.base10_parse::<i32>().ok().map(|n| -n),
+            _ => None,
+        },
+        _ => None,
+    };
+    if exp.is_some() {
+        return exp;
+    }
+    // A float literal: `2.0` is meant as `2`, `0.5` as a square root.
+    let float = match exponent {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Float(f),
+            ..
+        }) => f.base10_parse::<f64>().ok(),
+        _ => None,
+    };
+    let message = match float {
+        Some(v) if v.fract() == 0.0 && v.abs() < 1e9 => format!(
+            "the exponent of `{fname}` is an integer literal: write `{}`, not `{v:?}`",
+            v as i64
+        ),
+        Some(0.5) => format!(
+            "the exponent of `{fname}` is an integer literal; for a square root write `sqrt(x)`"
+        ),
+        _ => format!("the exponent of `{fname}` must be an integer literal such as `2` or `-1`"),
+    };
+    cx.error_spanned(exponent, message);
+    None
 }

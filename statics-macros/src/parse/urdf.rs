@@ -6,7 +6,7 @@
 //! urdf_mimic = substitute | constraint        how <mimic> joints are modelled
 //! ```
 
-use super::args::Arg;
+use super::args::{Arg, Syntax};
 use super::expr::{self, RawExpr};
 use crate::ctxt::Ctxt;
 use proc_macro2::Span;
@@ -57,7 +57,7 @@ const MASS_EXAMPLE: &str = "urdf_mass(panda_hand = m_hand)";
 pub fn item(
     cx: &mut Ctxt,
     key: &Ident,
-    value: Option<Expr>,
+    value: Option<Syntax>,
     args: Option<Vec<Arg>>,
     raw: &mut RawUrdf,
 ) {
@@ -77,7 +77,7 @@ pub fn item(
             ),
         },
         ("urdf_mimic", Some(v), None) => {
-            let mode = match &v {
+            let mode = match &*v {
                 Expr::Path(p) if p.path.is_ident("substitute") => Some(MimicMode::Substitute),
                 Expr::Path(p) if p.path.is_ident("constraint") => Some(MimicMode::Constraint),
                 _ => None,
@@ -126,16 +126,21 @@ fn string_literal(v: &Expr) -> Option<syn::LitStr> {
 fn parse_mass(cx: &mut Ctxt, a: Arg, raw: &mut RawUrdf) {
     let (link, span, value) = match a {
         Arg::KeyValue(k, v) => (k.to_string(), k.span(), v),
-        Arg::Positional(Expr::Assign(assign)) => match string_literal(&assign.left) {
-            Some(s) => (s.value(), s.span(), *assign.right),
-            None => {
-                cx.error_spanned(
-                    &assign.left,
-                    format!("expected a link name, or a string for a name that is not a Rust identifier: `{MASS_EXAMPLE}`"),
-                );
+        Arg::Positional(mut e) if matches!(e.0, Expr::Assign(_)) => {
+            let Expr::Assign(assign) = &mut e.0 else {
                 return;
+            };
+            match string_literal(&assign.left) {
+                Some(s) => (s.value(), s.span(), Syntax::take(&mut assign.right)),
+                None => {
+                    cx.error_spanned(
+                        &assign.left,
+                        format!("expected a link name, or a string for a name that is not a Rust identifier: `{MASS_EXAMPLE}`"),
+                    );
+                    return;
+                }
             }
-        },
+        }
         Arg::Flag(k) => {
             cx.error(
                 k.span(),

@@ -190,18 +190,21 @@ impl Graph {
         }
     }
 
+    /// The number of terms of a sum, counted up to `limit` (a longer sum counts as `limit`).
+    /// A loop, not recursion: an unsimplified sum can be a chain thousands of terms long.
     fn count_terms(&self, id: Id, limit: usize) -> usize {
-        match self.node(id) {
-            Node::Add(a, b) => {
-                let n = self.count_terms(a, limit);
-                if n >= limit {
-                    n
-                } else {
-                    n + self.count_terms(b, limit - n)
-                }
+        let mut n = 0;
+        let mut stack = vec![id];
+        while let Some(id) = stack.pop() {
+            if n >= limit {
+                break;
             }
-            _ => 1,
+            match self.node(id) {
+                Node::Add(a, b) => stack.extend([b, a]),
+                _ => n += 1,
+            }
         }
+        n
     }
 
     /// `a + b`, with like terms collected and constants summed.

@@ -1,5 +1,6 @@
 //! Unit tests of the macro's internals (they can call `expand` and the symbolic engine).
 
+mod deep;
 mod expressions;
 mod snapshots;
 mod urdf;
