@@ -196,7 +196,13 @@ where
 {
     let reference = RefRobot::from_urdf(&corpus_file(file))
         .unwrap_or_else(|e| panic!("statics-reference reads {file}: {e}"));
-    check_robot(robot, &reference, REFERENCE_CONFIGS, seed);
+    check_robot(
+        robot,
+        &reference,
+        REFERENCE_CONFIGS,
+        seed,
+        &common::rows::none,
+    );
     let worst = against_pinocchio(robot, file);
     println!(
         "{file}: {N} coordinates, {} frames, worst relative error against Pinocchio {worst:.1e}",

@@ -5,6 +5,7 @@
 mod common;
 
 use common::check_robot;
+use common::rows::{plain, pos, Row};
 use constrained_statics::nalgebra::{Isometry3, Vector3};
 use constrained_statics::ConstrainedStatics;
 use statics_reference::{pose_xyz_rpy, JointType, RefJoint, RefRobot};
@@ -42,8 +43,8 @@ struct Planar2R {
     x0: f64,
 }
 
-#[test]
-fn planar_2r() {
+/// The 2R arm and its reference twin.
+fn planar_2r_and_reference() -> (Planar2R, RefRobot) {
     let arm = Planar2R {
         l1: 1.0,
         l2: 0.7,
@@ -76,7 +77,24 @@ fn planar_2r() {
         .gravity([0.0, -9.81, 0.0])
         .build()
         .expect("reference robot");
-    check_robot(&arm, &reference, CONFIGS, 1);
+    (arm, reference)
+}
+
+#[test]
+fn planar_2r() {
+    let (arm, reference) = planar_2r_and_reference();
+    // wall = ee.x − x0
+    let rows = |r: &RefRobot, q: &[f64]| -> Vec<Row> { vec![plain(pos(r, q, "ee").x - 0.4)] };
+    check_robot(&arm, &reference, CONFIGS, 1, &rows);
+}
+
+/// The shared check compares φ with the expected rows: a wall 1 cm off is found.
+#[test]
+#[should_panic(expected = "constraints vs the kinds' formulas")]
+fn constraint_rows_are_checked() {
+    let (arm, reference) = planar_2r_and_reference();
+    let rows = |r: &RefRobot, q: &[f64]| -> Vec<Row> { vec![plain(pos(r, q, "ee").x - 0.41)] };
+    check_robot(&arm, &reference, CONFIGS, 1, &rows);
 }
 
 /// A planar 3R arm in the x–z plane (axes along y), with off-axis centres of mass and a
@@ -136,7 +154,15 @@ fn planar_3r() {
         .frame("tip", "c", [0.25, 0.0, 0.0], [0.0; 3])
         .build()
         .expect("reference robot");
-    check_robot(&arm, &reference, CONFIGS, 2);
+    // height = tip.z − h, reach = tip.x² + tip.y² − r²
+    let rows = |r: &RefRobot, q: &[f64]| -> Vec<Row> {
+        let tip = pos(r, q, "tip");
+        vec![
+            plain(tip.z - 0.2),
+            plain(tip.x * tip.x + tip.y * tip.y - 0.25),
+        ]
+    };
+    check_robot(&arm, &reference, CONFIGS, 2, &rows);
 }
 
 /// A spatial 3-DOF arm: base yaw, shoulder pitch on a tilted mount, and a prismatic forearm,
@@ -195,7 +221,14 @@ fn spatial_arm_with_prismatic_joint() {
         .frame("tool", "slider", [0.1, 0.0, 0.05], [0.1, 0.2, 0.3])
         .build()
         .expect("reference robot");
-    check_robot(&arm, &reference, CONFIGS, 3);
+    // table = tool.z − 0.1, coupling = pitch − 0.5 yaw + extend² (q = [yaw, pitch, extend])
+    let rows = |r: &RefRobot, q: &[f64]| -> Vec<Row> {
+        vec![
+            plain(pos(r, q, "tool").z - 0.1),
+            plain(q[1] - 0.5 * q[0] + q[2] * q[2]),
+        ]
+    };
+    check_robot(&arm, &reference, CONFIGS, 3, &rows);
 }
 
 /// A branched tree: a torso with a waist and two arms, one ending in a massive tool on a fixed
@@ -270,7 +303,11 @@ fn branched_tree_with_fixed_joint() {
         .frame("right_tip", "right_tool", [0.0, 0.0, 0.1], [0.0; 3])
         .build()
         .expect("reference robot");
-    check_robot(&torso, &reference, CONFIGS, 4);
+    // level = left_tip.z − right_tip.z
+    let rows = |r: &RefRobot, q: &[f64]| -> Vec<Row> {
+        vec![plain(pos(r, q, "left_tip").z - pos(r, q, "right_tip").z)]
+    };
+    check_robot(&torso, &reference, CONFIGS, 4, &rows);
 }
 
 /// The Jacobian's linear rows are checked against their own scale: a 1e-9 relative error in
@@ -297,4 +334,19 @@ fn jacobian_blocks_catch_errors_in_small_linear_rows() {
     let caught =
         std::panic::catch_unwind(|| common::assert_jacobian_blocks("perturbed", &ours, &reference));
     assert!(caught.is_err(), "the linear block's error is found");
+}
+
+/// A frame on the base has a zero Jacobian: rounding noise of 1e-17 on one side passes (the
+/// absolute floor), a real error of 1e-12 does not.
+#[test]
+fn jacobian_blocks_of_a_fixed_frame_have_an_absolute_floor() {
+    use constrained_statics::nalgebra::{DMatrix, SMatrix};
+    let reference = DMatrix::<f64>::zeros(6, 2);
+    let mut ours = SMatrix::<f64, 6, 2>::zeros();
+    ours[(0, 1)] = 1e-17;
+    common::assert_jacobian_blocks("noise", &ours, &reference);
+    ours[(4, 0)] = 1e-12;
+    let caught =
+        std::panic::catch_unwind(|| common::assert_jacobian_blocks("error", &ours, &reference));
+    assert!(caught.is_err(), "an error above the floor is found");
 }

@@ -242,7 +242,7 @@ fn springs_on_a_urdf_robot_match_the_reference() {
     for spring in springs {
         reference.add_spring(spring).expect("valid spring");
     }
-    common::check_robot(&robot, &reference, 300, 41);
+    common::check_robot(&robot, &reference, 300, 41, &common::rows::none);
 }
 
 /// The classic parallelogram gravity balancer of a 2R arm: a crank at the base stays parallel

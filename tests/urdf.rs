@@ -5,6 +5,7 @@
 
 mod common;
 
+use common::rows::{none, plain, pos, Row};
 use common::{assert_close, check_robot, random_q, REFERENCE_TOLERANCE};
 use constrained_statics::nalgebra::{Point3, SMatrix, SVector, Vector3};
 use constrained_statics::ConstrainedStatics;
@@ -35,7 +36,7 @@ struct Hand;
 #[test]
 fn panda_matches_reference() {
     assert_eq!(Panda::DOF, 8);
-    check_robot(&Panda, &load_fixture("panda.urdf"), CONFIGS, 11);
+    check_robot(&Panda, &load_fixture("panda.urdf"), CONFIGS, 11, &none);
 }
 
 #[test]
@@ -46,6 +47,7 @@ fn panda_nomimic_matches_reference() {
         &load_fixture("panda_nomimic.urdf"),
         CONFIGS,
         12,
+        &none,
     );
 }
 
@@ -56,6 +58,7 @@ fn torso_two_arms_matches_reference() {
         &load_fixture("torso_two_arms.urdf"),
         CONFIGS,
         13,
+        &none,
     );
 }
 
@@ -66,12 +69,13 @@ fn mixed_joints_matches_reference() {
         &load_fixture("mixed_joints.urdf"),
         CONFIGS,
         14,
+        &none,
     );
 }
 
 #[test]
 fn hand_matches_reference() {
-    check_robot(&Hand, &load_fixture("hand.urdf"), CONFIGS, 15);
+    check_robot(&Hand, &load_fixture("hand.urdf"), CONFIGS, 15, &none);
 }
 
 #[test]
@@ -143,7 +147,10 @@ fn panda_with_attribute_constraint() {
     assert_eq!(PandaOnPlane::CONSTRAINT_NAMES, ["flange_plane"]);
     assert_eq!(PandaOnPlane::WRENCH_FRAMES, ["panda_hand_tcp"]);
     // Everything except the declared frame, which the reference does not know.
-    check_robot(&PandaOnPlaneLinksOnly, &reference, CONFIGS, 22);
+    // flange_plane = panda_link8.z − 0.3
+    let rows =
+        |r: &RefRobot, q: &[f64]| -> Vec<Row> { vec![plain(pos(r, q, "panda_link8").z - 0.3)] };
+    check_robot(&PandaOnPlaneLinksOnly, &reference, CONFIGS, 22, &rows);
 }
 
 #[derive(ConstrainedStatics)]
@@ -188,7 +195,13 @@ struct PandaLink7Mass {
 fn panda_symbolic_link_mass_with_merged_hand() {
     for (k, m7) in [0.735522, 2.0].into_iter().enumerate() {
         let robot = PandaLink7Mass { m7 };
-        check_robot(&robot, &panda_with_masses(0.73, m7), 200, 35 + k as u64);
+        check_robot(
+            &robot,
+            &panda_with_masses(0.73, m7),
+            200,
+            35 + k as u64,
+            &none,
+        );
     }
 }
 
@@ -199,7 +212,13 @@ fn panda_symbolic_masses() {
         .enumerate()
     {
         let robot = PandaSymbolicMass { m_hand, m7 };
-        check_robot(&robot, &panda_with_masses(m_hand, m7), 200, 30 + k as u64);
+        check_robot(
+            &robot,
+            &panda_with_masses(m_hand, m7),
+            200,
+            30 + k as u64,
+            &none,
+        );
     }
     // Same numbers as the constant-mass derive at the file's masses.
     let robot = PandaSymbolicMass {
@@ -228,7 +247,7 @@ struct TorsoOnWall;
 fn gravity_override() {
     let mut reference = load_fixture("torso_two_arms.urdf");
     reference.set_gravity(Vector3::new(0.0, -9.81, 0.0));
-    check_robot(&TorsoOnWall, &reference, CONFIGS, 40);
+    check_robot(&TorsoOnWall, &reference, CONFIGS, 40, &none);
 }
 
 /// The mimic joint of `mixed_joints.urdf` as a coordinate of its own, tied by a constraint row.

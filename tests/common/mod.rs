@@ -6,6 +6,9 @@ use constrained_statics::nalgebra::{DMatrix, SMatrix, SVector, Vector3};
 use constrained_statics::{ConstrainedStatics, Wrench};
 use statics_reference::{RefRobot, SplitMix64};
 
+pub mod rows;
+pub use rows::Row;
+
 /// Central-difference step.
 pub const STEP: f64 = 1e-6;
 /// Agreement required with the reference implementation (relative to the size of the values).
@@ -49,8 +52,13 @@ fn assert_within(what: &str, a: &[f64], b: &[f64], tol: f64, floor: f64) {
 /// The linear rows (0–2) and the angular rows (3–5) of a Jacobian each against their own
 /// scale: with millimetre links the linear rows are a thousandth of the angular ones, and a
 /// relative error there would hide under the angular rows' scale. A block's scale is its
-/// largest entry, at least 1e-6 of the whole Jacobian's (so rounding in a block that is zero
-/// on one side and 1e-17 on the other is not an error).
+/// largest entry, at least 1e-6 of the whole Jacobian's and at least [`BLOCK_FLOOR`] (so
+/// rounding in a block that is zero on one side and 1e-17 on the other is not an error, even
+/// when the whole Jacobian is zero, as for a frame on the base).
+/// The smallest scale of a Jacobian block: with [`REFERENCE_TOLERANCE`], 1e-16 absolute (metres
+/// per radian, or radians per metre), the rounding of a metre-sized lever arm.
+pub const BLOCK_FLOOR: f64 = 1e-6;
+
 pub fn assert_jacobian_blocks<const N: usize>(
     what: &str,
     ours: &SMatrix<f64, 6, N>,
@@ -68,7 +76,8 @@ pub fn assert_jacobian_blocks<const N: usize>(
         let b: Vec<f64> = rows
             .flat_map(|r| (0..N).map(move |c| reference[(r, c)]))
             .collect();
-        let scale = a.iter().chain(&b).fold(1e-6 * whole, |m, x| m.max(x.abs()));
+        let floor = (1e-6 * whole).max(BLOCK_FLOOR);
+        let scale = a.iter().chain(&b).fold(floor, |m, x| m.max(x.abs()));
         for (i, (x, y)) in a.iter().zip(&b).enumerate() {
             assert!(
                 (x - y).abs() <= REFERENCE_TOLERANCE * scale,
@@ -105,12 +114,15 @@ fn dm(m: &DMatrix<f64>) -> Vec<f64> {
 
 /// Checks every generated function of `robot` on `configs` random configurations: against the
 /// reference for potential, gravity torque, frame poses and Jacobians (every frame in
-/// `R::FRAME_NAMES`), and against finite differences for every derivative.
+/// `R::FRAME_NAMES`); `φ` and the contact normals against `expected`, the constraint kinds'
+/// formulas ([`rows`]) evaluated on the reference's poses, with `J_φ` against finite
+/// differences of those formulas; and against finite differences for every derivative.
 pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
     robot: &R,
     reference: &RefRobot,
     configs: usize,
     seed: u64,
+    expected: &dyn Fn(&RefRobot, &[f64]) -> Vec<Row>,
 ) where
     R: ConstrainedStatics<N, K, W>,
 {
@@ -245,6 +257,7 @@ pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
             fd_springs.as_slice(),
             FD_TOLERANCE,
         );
+        check_rows(robot, reference, &q, expected);
         let jphi = robot.constraint_jacobian(&q);
         let fd_jphi = fd_columns(&q, |q| robot.constraints(q));
         assert_close(
@@ -345,4 +358,42 @@ pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
             1e-12,
         );
     }
+}
+
+/// `φ`, the contact normals and `J_φ` of `robot` at `q` against the rows `expected` computes
+/// from the reference's poses (and central differences of them for `J_φ`).
+fn check_rows<R, const N: usize, const K: usize, const W: usize>(
+    robot: &R,
+    reference: &RefRobot,
+    q: &SVector<f64, N>,
+    expected: &dyn Fn(&RefRobot, &[f64]) -> Vec<Row>,
+) where
+    R: ConstrainedStatics<N, K, W>,
+{
+    let rows = expected(reference, q.as_slice());
+    assert_eq!(rows.len(), K, "expected rows for every constraint row");
+    let phi: Vec<f64> = rows.iter().map(|r| r.0).collect();
+    let normals: Vec<f64> = rows.iter().flat_map(|r| r.1).collect();
+    assert_close(
+        "constraints vs the kinds' formulas",
+        robot.constraints(q).as_slice(),
+        &phi,
+        REFERENCE_TOLERANCE,
+    );
+    assert_close(
+        "contact_normals vs the kinds' formulas",
+        robot.contact_normals(q).as_slice(),
+        &normals,
+        REFERENCE_TOLERANCE,
+    );
+    let fd = fd_columns(q, |q| {
+        let rows = expected(reference, q.as_slice());
+        SVector::<f64, K>::from_iterator(rows.iter().map(|r| r.0))
+    });
+    assert_close(
+        "constraint_jacobian vs FD of the formulas",
+        robot.constraint_jacobian(q).as_slice(),
+        fd.as_slice(),
+        FD_TOLERANCE,
+    );
 }

@@ -4,7 +4,7 @@
 use crate::emit::counts::OpCount;
 use std::fmt::Write;
 
-fn counts(input: &str) -> Vec<(String, OpCount)> {
+pub fn counts(input: &str) -> Vec<(String, OpCount)> {
     let input: syn::DeriveInput = syn::parse_str(input).expect("test input parses");
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     match crate::generate(&input, Some(&root)) {
@@ -34,7 +34,7 @@ fn table(ops: &[(String, OpCount)], keep: impl Fn(&str) -> bool) -> String {
     out
 }
 
-fn get<'a>(ops: &'a [(String, OpCount)], name: &str) -> &'a OpCount {
+pub fn get<'a>(ops: &'a [(String, OpCount)], name: &str) -> &'a OpCount {
     &ops.iter()
         .find(|(n, _)| n == name)
         .unwrap_or_else(|| panic!("no {name}"))
