@@ -435,3 +435,104 @@ fn finding_keyword_joint_names_are_rejected() {
         "{out}"
     );
 }
+
+/// Accepted mutants in the order a fixed stream makes them: mutants (seeds drawn uniformly, so
+/// the stream does not depend on timing) that parse, expand without a `compile_error!`, are
+/// valid Rust on their own side (no `derive` but ours, which the file adds), and differ from
+/// every seed and from each other.
+fn accepted_mutants(count: usize, seed: u64) -> Vec<String> {
+    let inputs = seeds();
+    let seeds: Vec<Vec<Tok>> = inputs.iter().map(|d| tree(quote::quote!(#d))).collect();
+    let originals: std::collections::BTreeSet<String> = inputs
+        .iter()
+        .map(|d| quote::quote!(#d).to_string())
+        .collect();
+    let base = base_dir();
+    let mut m = Mutator {
+        rng: statics_reference::SplitMix64::new(seed),
+        corpus: &seeds,
+    };
+    let mut out: Vec<String> = Vec::new();
+    let mut seen = std::collections::BTreeSet::new();
+    let mut attempts = 0;
+    while out.len() < count && attempts < 200 * count {
+        attempts += 1;
+        let pick = (m.rng.next_u64() % seeds.len() as u64) as usize;
+        let mut toks = seeds[pick].clone();
+        let edits = 1 + (m.rng.next_u64().trailing_ones() as usize).min(3);
+        for _ in 0..edits {
+            m.mutate(&mut toks);
+        }
+        let Ok(mut input) = syn::parse2::<syn::DeriveInput>(stream(&toks)) else {
+            continue;
+        };
+        let out_tokens = crate::expand(&input, Some(&base));
+        if has_compile_error(out_tokens) {
+            continue;
+        }
+        input.attrs.retain(|a| !a.path().is_ident("derive"));
+        if !plain_attributes(&input) {
+            // rustc refuses the struct itself (an unknown attribute, a `doc` that is not a
+            // string): not a question about the generated code.
+            continue;
+        }
+        input.ident = quote::format_ident!("Mutant");
+        let text = quote::quote!(#input).to_string();
+        if originals.contains(&text) || !seen.insert(text.clone()) {
+            continue;
+        }
+        out.push(text);
+    }
+    out
+}
+
+/// Whether every attribute of the struct and its fields is one rustc accepts as written:
+/// `#[statics(...)]` on the struct, `#[doc = "..."]` anywhere.
+fn plain_attributes(input: &syn::DeriveInput) -> bool {
+    let doc = |a: &syn::Attribute| match &a.meta {
+        syn::Meta::NameValue(nv) if nv.path.is_ident("doc") => matches!(
+            &nv.value,
+            syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) if s.suffix().is_empty()
+        ),
+        _ => false,
+    };
+    let fields_ok = match &input.data {
+        syn::Data::Struct(s) => s.fields.iter().all(|f| f.attrs.iter().all(doc)),
+        _ => true,
+    };
+    fields_ok
+        && input
+            .attrs
+            .iter()
+            .all(|a| doc(a) || matches!(&a.meta, syn::Meta::List(l) if l.path.is_ident("statics")))
+}
+
+/// Writes `tests/fuzz_mutants/mutants.rs`, the accepted mutants that the root crate's test
+/// `tests/fuzz_mutants.rs` compiles (so "the output is valid Rust" means it type-checks, not only
+/// that it parses): `STATICS_WRITE_MUTANTS=1 cargo test -p statics-macros --lib write_accepted_mutants -- --ignored`.
+#[test]
+#[ignore = "writes tests/fuzz_mutants/mutants.rs (STATICS_WRITE_MUTANTS=1)"]
+fn write_accepted_mutants() {
+    if std::env::var_os("STATICS_WRITE_MUTANTS").is_none() {
+        panic!("set STATICS_WRITE_MUTANTS=1");
+    }
+    const COUNT: usize = 240;
+    let mutants = accepted_mutants(COUNT, 0x5eed_0017);
+    assert_eq!(mutants.len(), COUNT, "not enough accepted mutants");
+    let mut text = format!(
+        "// Written by `STATICS_WRITE_MUTANTS=1 cargo test -p statics-macros --lib write_accepted_mutants -- --ignored`\n\
+         // (statics-macros/src/tests/fuzz.rs): {COUNT} mutants of the workspace's derive inputs that the\n\
+         // derive accepts, each in its own module. Do not edit.\n\n"
+    );
+    for (i, m) in mutants.iter().enumerate() {
+        text.push_str(&format!(
+            "pub mod m{i} {{\n    #[allow(unused_imports)]\n    use super::*;\n    #[derive(ConstrainedStatics)]\n    {m}\n}}\n\n"
+        ));
+    }
+    text.push_str(&format!(
+        "/// Mutants in this file.\npub const MUTANTS: usize = {COUNT};\n"
+    ));
+    let path = base_dir().join("tests/fuzz_mutants/mutants.rs");
+    std::fs::create_dir_all(path.parent().expect("folder")).expect("folder");
+    std::fs::write(&path, text).expect("write mutants");
+}
