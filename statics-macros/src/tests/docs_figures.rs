@@ -173,3 +173,52 @@ fn generated_lines_and_expansion_time_in_the_docs_hold() {
     assert_states("docs/performance.md", &perf, "Panda < 0.3 s");
     assert!(median < 0.3, "the Panda expands in {median:.3} s");
 }
+
+/// The links of the Markdown files the repository ships resolve offline: every relative link
+/// names a file of the repository, and the README links to nothing outside it.
+#[test]
+fn links_in_the_docs_resolve_in_the_repository() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut files = vec![
+        root.join("README.md"),
+        root.join("ARCHITECTURE.md"),
+        root.join("CHANGELOG.md"),
+    ];
+    for dir in ["docs", "tests/robots/corpus"] {
+        if let Ok(entries) = std::fs::read_dir(root.join(dir)) {
+            files.extend(
+                entries
+                    .flatten()
+                    .map(|e| e.path())
+                    .filter(|p| p.extension().is_some_and(|x| x == "md")),
+            );
+        }
+    }
+    let mut checked = 0;
+    for file in &files {
+        let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{file:?}: {e}"));
+        // `[text](target)`: the target up to the closing parenthesis, anchors dropped.
+        for (i, _) in text.match_indices("](") {
+            let rest = &text[i + 2..];
+            let Some(end) = rest.find(')') else { continue };
+            let target = rest[..end].split('#').next().unwrap_or("").trim();
+            if target.is_empty() {
+                continue;
+            }
+            if target.starts_with("http://") || target.starts_with("https://") {
+                assert!(
+                    !file.ends_with("README.md"),
+                    "README.md links outside the repository: {target}"
+                );
+                continue;
+            }
+            let resolved = file.parent().expect("folder").join(target);
+            assert!(
+                resolved.exists(),
+                "{file:?} links to {target}, which does not exist"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 4, "only {checked} relative links found");
+}
