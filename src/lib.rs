@@ -80,6 +80,57 @@
 //! from a URDF file (naming its joints and links), and their parameters may be struct fields
 //! (stiffness `≥ 0` and rest length `≥ 0` are checked when they are numbers).
 //!
+//! ### Frames and offsets
+//!
+//! `xyz` and `rpy` are optional everywhere (zero by default), as are `mass` and `com`. A
+//! link's frame sits at the joint that carries it: the child link's frame is the parent's
+//! frame moved by the joint's `xyz`, turned by its `rpy`, then by the joint's motion about
+//! (or along) its `axis`, given in that frame. A link's `com` and its frames' `xyz` are in
+//! the link's frame.
+//!
+//! ### Contacts: what `φ` is and which way `λ` pushes
+//!
+//! A contact row is the penetration depth of the frame's origin `p` along the unit normal
+//! `n̂`, which points to the robot's side, and `contact_normals(q)` returns that `n̂`:
+//!
+//! | surface | `φ` | `n̂` |
+//! |---|---|---|
+//! | `plane = n, offset = d` | `d − n̂·p` (`n̂ = n/‖n‖`) | `n̂` |
+//! | `sphere = c, radius = r` | `r − ‖p − c‖` (from outside); `‖p − c‖ − r` (`inside`) | `(p − c)/‖p − c‖`; its opposite inside |
+//! | `cylinder = a, through = o, radius = r` | the same with `p − c` replaced by the part of `p − o` across the axis `a` | likewise |
+//! | `surface = ψ` | `−ψ/‖∇ψ‖` | `∇ψ/‖∇ψ‖` |
+//!
+//! So `J_φ = −n̂ᵀ J_p` and, in `τ_a = g + Σ Jᵀw + J_φᵀλ`, a multiplier `λ ≥ 0` is the push of
+//! the surface on the robot, in newtons, along `+n̂` (the robot presses on the surface with
+//! `−λ n̂`). A floor and a wall side by side, on a foot moved by two sliders:
+//!
+//! ```
+//! use constrained_statics::ConstrainedStatics;
+//! use constrained_statics::nalgebra::{Vector2, SVector};
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, 0.0, -9.81])]
+//! #[statics(link(ground), link(carriage), link(foot, mass = 2.0))]
+//! #[statics(joint(x, prismatic, parent = ground, child = carriage, axis = x))]
+//! #[statics(joint(z, prismatic, parent = carriage, child = foot, axis = z))]
+//! #[statics(frame(sole, link = foot))]
+//! // The floor z = 0 below the foot: n̂ = +z, φ = −z.
+//! #[statics(contact(floor, frame = sole, plane = [0.0, 0.0, 1.0], offset = 0.0))]
+//! // A wall at x = 0.5 with the foot on its −x side: n̂ = −x, φ = x − 0.5.
+//! #[statics(contact(wall, frame = sole, plane = [-1.0, 0.0, 0.0], offset = -0.5))]
+//! struct Foot;
+//!
+//! let q = Vector2::new(0.5, 0.0); // on the floor, against the wall
+//! assert_eq!(Foot.constraints(&q), Vector2::new(0.0, 0.0));
+//! let n = Foot.contact_normals(&q);
+//! assert_eq!((n.column(0).z, n.column(1).x), (1.0, -1.0));
+//! // The floor carries the weight (λ = 19.62 N up), the wall pushes 5 N towards −x:
+//! // the z slider needs no force, the x slider pushes +5 N to hold the foot there.
+//! let tau = Foot.actuator_torque(&q, &[], &Vector2::new(19.62, 5.0));
+//! assert!((tau - Vector2::new(5.0, 0.0)).norm() < 1e-12);
+//! # let _ = SVector::<f64, 2>::zeros();
+//! ```
+//!
 //! ## URDF
 //!
 //! A robot can be read from a URDF file at compile time, with frames, wrench sites,
