@@ -46,6 +46,12 @@ pub struct Symbolic {
     pub inertial: Vec<Id>,
     /// `y(q)`, `Y(q)` and the base columns.
     pub regressor: Regressor,
+    /// `M = Σ mᵢ`, the robot's total mass.
+    pub total_mass: Id,
+    /// `c(q) = Σ mᵢ cᵢ(q) / M`, the whole robot's centre of mass in world coordinates.
+    pub center_of_mass: Vec<Id>,
+    /// `∂c/∂q`, 3 × n, row by row.
+    pub center_of_mass_jacobian: Vec<Vec<Id>>,
 }
 
 fn dot(g: &mut Graph, a: &V3, b: &V3) -> Id {
@@ -191,6 +197,15 @@ pub fn build(model: &Model) -> Symbolic {
     // Last, so that the nodes of every other quantity keep their order.
     let regressor = crate::regressor::build(&mut g, &vars, model, &poses);
     let inertial = inertial_parameters(&mut g, &vars, model);
+    let (total_mass, center_of_mass) = center_of_mass(&mut g, &vars, model, &kin);
+    let center_of_mass_jacobian = center_of_mass
+        .iter()
+        .map(|&c| match g.as_const(c) {
+            // No mass: no centre of mass, and no motion of it either.
+            Some(v) if v.is_nan() => vec![c; coords.len()],
+            _ => gradient(&mut g, c, &coords),
+        })
+        .collect();
 
     Symbolic {
         graph: g,
@@ -213,7 +228,35 @@ pub fn build(model: &Model) -> Symbolic {
         actuator_torque,
         inertial,
         regressor,
+        total_mass,
+        center_of_mass,
+        center_of_mass_jacobian,
     }
+}
+
+/// `M = Σ mᵢ` and `c = Σ mᵢ cᵢ / M` over the links (world centres of mass). With no mass at
+/// all, `c` is `0/0`: NaN, as the centre of mass of nothing is undefined.
+fn center_of_mass(g: &mut Graph, vars: &Vars, model: &Model, kin: &Kinematics) -> (Id, Vec<Id>) {
+    let mut mass = Graph::ZERO;
+    let mut moment = [Graph::ZERO; 3];
+    for (i, link) in model.links.iter().enumerate() {
+        let m = lower(g, vars, &link.mass, &Env::EMPTY);
+        if m == Graph::ZERO {
+            continue;
+        }
+        mass = g.add(mass, m);
+        for (k, acc) in moment.iter_mut().enumerate() {
+            let t = g.mul(m, kin.com[i][k]);
+            *acc = g.add(*acc, t);
+        }
+    }
+    if mass == Graph::ZERO {
+        // `0/0` would fold to 0: say that there is no centre of mass.
+        let nan = g.constant(f64::NAN);
+        return (mass, vec![nan; 3]);
+    }
+    let com = moment.iter().map(|&mk| g.div(mk, mass)).collect();
+    (mass, com)
 }
 
 /// `(m, m·cx, m·cy, m·cz)` of every link, from its mass and centre of mass.

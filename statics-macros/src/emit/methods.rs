@@ -100,7 +100,7 @@ use Arg::{Frame, Lambda, Wrenches, Q};
 use Dim::{Fixed, B, K, N, P};
 
 /// Every generated method, in the order the impls list them.
-pub const METHODS: [Method; 23] = [
+pub const METHODS: [Method; 26] = [
     Method {
         name: "potential",
         doc: "Potential energy `V(q)` (the links' weight and the springs), joules.",
@@ -258,6 +258,30 @@ pub const METHODS: [Method; 23] = [
         output: Output::Vector(N),
         value: Value::Expressions(|s| s.actuator_torque.clone()),
         in_trait: true,
+    },
+    Method {
+        name: "total_mass",
+        doc: "The robot's total mass `M = Σ mᵢ` (the base link's included).",
+        args: &[],
+        output: Output::Scalar,
+        value: Value::Expressions(|s| vec![s.total_mass]),
+        in_trait: false,
+    },
+    Method {
+        name: "center_of_mass",
+        doc: "The whole robot's centre of mass `c(q) = Σ mᵢ cᵢ(q) / M` in world coordinates (NaN for a robot\nwith no mass); `V_weight = −M gᵀc`.",
+        args: &[Q],
+        output: Output::Vector3,
+        value: Value::Expressions(|s| s.center_of_mass.clone()),
+        in_trait: false,
+    },
+    Method {
+        name: "center_of_mass_jacobian",
+        doc: "The Jacobian `∂c/∂q` (3 × n, world axes) of the centre of mass: `g_weight = −M J_cᵀ g`.",
+        args: &[Q],
+        output: Output::Matrix(Fixed(3), N),
+        value: Value::Expressions(|s| s.center_of_mass_jacobian.concat()),
+        in_trait: false,
     },
     Method {
         name: "inertial_parameters",
