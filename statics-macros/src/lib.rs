@@ -11,6 +11,8 @@
 //!    ├─ parse/         ──▶ parse::RawRobot      every item as written, spans kept, nothing resolved
 //!    ├─ urdf/          ──▶ urdf::Source         the file `urdf = "..."` names, read into a
 //!    │                                          urdf::desc::Description (or file:line:col messages)
+//!    ├─ mjcf/          ──▶ mjcf::Source         the file `mjcf = "..."` names and its includes,
+//!    │                                          read into a mjcf::desc::Description
 //!    ├─ check/         ──▶ model::Model         names resolved, one tree, expressions lowered;
 //!    │                                          every mistake collected in ctxt::Ctxt
 //!    ├─ kinematics.rs  ──▶ kinematics::Kinematics  symbolic poses, joint axes, lever arms
@@ -30,6 +32,7 @@ mod ctxt;
 mod emit;
 mod geometry;
 mod kinematics;
+mod mjcf;
 mod model;
 mod parse;
 mod regressor;
@@ -120,7 +123,7 @@ pub(crate) struct Expansion {
     pub generated: emit::robot::Generated,
     /// The path of the facade crate (`::constrained_statics` unless renamed).
     pub krate: TokenStream,
-    /// The `include_bytes!` that makes Cargo track the URDF file (empty without one).
+    /// The `include_bytes!`s that make Cargo track the URDF or MJCF files (empty without one).
     pub track: TokenStream,
 }
 
@@ -137,11 +140,26 @@ pub(crate) fn generate(
         .as_ref()
         .map(|path| urdf::read(&path.value(), base_dir));
     // Makes Cargo rebuild when the URDF file changes (also after an error in it).
-    let track = source
+    let mut track = source
         .as_ref()
         .map(|s| urdf::tracking(&s.resolved))
         .unwrap_or_default();
-    let model = check::check(&mut cx, &raw, source.as_ref(), input.ident.span());
+    let mjcf_source = raw
+        .mjcf
+        .path
+        .as_ref()
+        .map(|path| mjcf::read(&path.value(), base_dir));
+    // The MJCF file and every file it includes.
+    if let Some(s) = &mjcf_source {
+        track.extend(mjcf::tracking(&s.resolved));
+    }
+    let model = check::check_files(
+        &mut cx,
+        &raw,
+        source.as_ref(),
+        mjcf_source.as_ref(),
+        input.ident.span(),
+    );
     if let Some(errors) = cx.into_compile_errors() {
         return Err(quote!(#errors #track));
     }

@@ -12,6 +12,7 @@
 mod algebra;
 mod constraints;
 mod merge;
+mod mjcf;
 mod resolve;
 mod springs;
 mod tree;
@@ -27,14 +28,33 @@ use std::collections::BTreeMap;
 use tree::Tree;
 
 /// Turns the raw description (and the URDF file it names, read) into a validated [`Model`];
-/// `None` when errors were reported.
+/// `None` when errors were reported. (The derive calls [`check_files`], which takes the MJCF
+/// file as well.)
+#[cfg(test)]
 pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span) -> Option<Model> {
+    check_files(cx, raw, source, None, span)
+}
+
+/// [`check`] with the MJCF file `mjcf = "..."` names, read, as well.
+pub fn check_files(
+    cx: &mut Ctxt,
+    raw: &RawRobot,
+    source: Option<&Source>,
+    mjcf_source: Option<&crate::mjcf::Source>,
+    span: Span,
+) -> Option<Model> {
     let mut names = Names::default();
     for (i, p) in raw.params.iter().enumerate() {
         names.params.insert(p.name.to_string(), i);
     }
     let mut urdf_rows = Vec::new();
-    let tree = if raw.urdf.is_used() {
+    let mut mjcf_rows = Vec::new();
+    let mut file_gravity = None;
+    let tree = if raw.mjcf.path.is_some() {
+        let (tree, g) = mjcf::tree(cx, raw, mjcf_source, &mut names, &mut mjcf_rows)?;
+        file_gravity = Some(Expr::vec3(g));
+        tree
+    } else if raw.urdf.is_used() {
         urdf::tree(cx, raw, source, &mut names, span, &mut urdf_rows)?
     } else {
         tree::attribute_tree(cx, raw, &mut names, span)?
@@ -48,11 +68,12 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
         report,
     } = tree;
     let frames = frames(cx, raw, &links, &mut names);
-    let gravity = match &raw.gravity {
-        Some(v) => {
+    let gravity = match (&raw.gravity, file_gravity) {
+        (_, Some(g)) => g,
+        (Some(v), None) => {
             vec_expr(cx, v, &names, Scope::Parameters).unwrap_or_else(|| Expr::vec3([0.0; 3]))
         }
-        None => Expr::vec3([0.0, 0.0, -9.81]),
+        (None, None) => Expr::vec3([0.0, 0.0, -9.81]),
     };
     let wrenches = wrench_sites(cx, raw, &names);
     // Which frames move, for the rows that would constrain nothing: known only for a tree
@@ -63,6 +84,7 @@ pub fn check(cx: &mut Ctxt, raw: &RawRobot, source: Option<&Source>, span: Span)
     });
     let mut constraints = constraints::resolve(cx, &raw.constraints, &names, moving.as_ref());
     urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
+    mjcf::append_rows(cx, raw, &mut constraints, mjcf_rows);
     let springs = springs::resolve(cx, &raw.springs, &joints, &names);
     if coords.is_empty() && !cx.has_errors() {
         no_moving_joint(cx, raw, source, span);

@@ -2,7 +2,7 @@
 //! these, and "expected one of ..." messages and did-you-mean suggestions are built from them.
 
 /// The items of a `#[statics(...)]` list, in the order messages list them.
-pub const ITEMS: [&str; 15] = [
+pub const ITEMS: [&str; 16] = [
     "gravity",
     "link",
     "joint",
@@ -17,6 +17,7 @@ pub const ITEMS: [&str; 15] = [
     "urdf",
     "urdf_mass",
     "urdf_mimic",
+    "mjcf",
     "crate",
 ];
 
@@ -39,6 +40,9 @@ pub const CONSTRAINT_ITEMS: [&str; 4] = ["contact", "closure", "distance", "coup
 
 /// The items that read a robot from a URDF file.
 pub const URDF_ITEMS: [&str; 3] = ["urdf", "urdf_mass", "urdf_mimic"];
+
+/// The item that reads a robot from an MJCF (MuJoCo XML) file.
+pub const MJCF_ITEMS: [&str; 1] = ["mjcf"];
 
 /// Settings of `link(NAME, ...)`.
 pub const LINK: [&str; 2] = ["mass", "com"];

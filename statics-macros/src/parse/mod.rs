@@ -15,6 +15,7 @@
 //! contact(...), closure(...), distance(...), coupling(...)     see `constraint`
 //! spring(NAME, joint = J | between = [A, B], ...)              see `spring`
 //! urdf = "robot.urdf", urdf_mass(LINK = e, ...), urdf_mimic = substitute | constraint
+//! mjcf = "robot.xml"
 //! crate = "path::to::constrained_statics"
 //! ```
 //!
@@ -27,6 +28,7 @@ pub mod constraint;
 pub mod expr;
 mod fields;
 pub mod keys;
+pub mod mjcf;
 pub mod spring;
 pub mod tree;
 pub mod urdf;
@@ -60,6 +62,8 @@ pub struct RawRobot {
     pub springs: Vec<spring::RawSpring>,
     /// `urdf = "..."`, `urdf_mass(...)`, `urdf_mimic = ...`: the robot read from a URDF file.
     pub urdf: urdf::RawUrdf,
+    /// `mjcf = "..."`: the robot read from an MJCF (MuJoCo XML) file.
+    pub mjcf: mjcf::RawMjcf,
 }
 
 /// Reads the struct's fields and every `#[statics(...)]` attribute.
@@ -114,6 +118,10 @@ fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
         ("crate", Some(v), None) => krate(cx, &v, raw),
         (k, value, args) if keys::URDF_ITEMS.contains(&k) => {
             urdf::item(cx, &item.key, value, args, &mut raw.urdf)
+        }
+        (k, value, args) if keys::MJCF_ITEMS.contains(&k) => {
+            let value = value.filter(|_| args.is_none());
+            mjcf::item(cx, &item.key, value, &mut raw.mjcf)
         }
         ("gravity", _, _) => cx.error(item.key.span(), "write gravity as `gravity = [gx, gy, gz]`"),
         _ if list => cx.error(
