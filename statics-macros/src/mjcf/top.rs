@@ -53,6 +53,8 @@ pub struct Reader<'a, 'i> {
     pub doc: Doc<'a, 'i>,
     pub compiler: Compiler,
     pub desc: Description,
+    /// `<option><flag gravity="disable"/>`: MuJoCo then applies no gravity.
+    pub gravity_off: bool,
 }
 
 /// Reads the parsed files into a description; the messages when something is wrong.
@@ -82,6 +84,7 @@ pub fn parse(files: &Files) -> Result<Description, Vec<String>> {
             gravity: [0.0, 0.0, -9.81],
             ..Description::default()
         },
+        gravity_off: false,
     };
     model(&mut r);
     let mut desc = r.desc;
@@ -114,6 +117,9 @@ fn model(r: &mut Reader) {
             "option" => option(r, el),
             _ => {}
         }
+    }
+    if r.gravity_off {
+        r.desc.gravity = [0.0; 3];
     }
     for &el in kids.iter().filter(|e| e.tag() == "default") {
         defaults::read(&mut r.doc, el);
@@ -191,7 +197,7 @@ fn valid_seq(s: &str) -> bool {
     s.len() == 3 && s.bytes().all(|b| b"xyzXYZ".contains(&b))
 }
 
-/// `<option gravity>`; its children (flags) are read past.
+/// `<option gravity>` and `<flag gravity="disable">`; the other flags are read past.
 fn option(r: &mut Reader, el: El) {
     if let Some(t) = el.attr("gravity") {
         if let Some(g) = r.doc.exactly::<3>(el, "gravity", t, "0 0 -9.81") {
@@ -199,6 +205,15 @@ fn option(r: &mut Reader, el: El) {
         }
     }
     for kid in r.doc.kids(el) {
+        match (kid.tag(), kid.attr("gravity")) {
+            ("flag", Some("disable")) => r.gravity_off = true,
+            ("flag", Some("enable") | None) => {}
+            ("flag", Some(v)) => {
+                let p = r.doc.value_pos(kid, "gravity");
+                r.doc.error(p, format!("<flag gravity=\"{v}\">: expected `enable` or `disable`"));
+            }
+            _ => {}
+        }
         r.doc.ignore(format!("<{}> in <option>", kid.tag()));
     }
 }

@@ -14,7 +14,8 @@ ref +- 0.5), this script records:
 * the coordinates: MuJoCo's joints in its order (qpos, which includes each joint's `ref`:
   the body is drawn as the file draws it at qpos = ref), and the range of the limited ones;
 * g(q) = qfrc_bias with zero velocity (mj_forward), the gravity torque dV/dq;
-* V(q) - V(q_0), with V = -sum over bodies of body_mass * (gravity . xipos), from MuJoCo's
+* V(q) - V(q_0), with V = -sum over bodies of body_mass * (gravity . xipos) (gravity zero
+  under <flag gravity="disable"/>), from MuJoCo's
   compiled masses and centres of mass (mj_energyPos would add joint springs);
 * for the first FRAME_CONFIGS configurations, every body's (but the world's) and site's
   world position, rotation (row-major) and 6 x nv Jacobian in world axes at its origin
@@ -67,8 +68,16 @@ def sample(m, rng):
     return q
 
 
+def gravity(m):
+    """The gravity MuJoCo applies: none under <flag gravity="disable"/>."""
+    if m.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_GRAVITY:
+        return np.zeros(3)
+    return m.opt.gravity
+
+
 def potential(m, d):
-    return -sum(m.body_mass[b] * float(np.dot(m.opt.gravity, d.xipos[b])) for b in range(m.nbody))
+    g = gravity(m)
+    return -sum(m.body_mass[b] * float(np.dot(g, d.xipos[b])) for b in range(m.nbody))
 
 
 def frames(m, d):
