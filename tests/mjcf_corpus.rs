@@ -36,6 +36,7 @@ corpus! {
     Acrobot = "tests/robots/mjcf/dm_control/acrobot.xml",
     Cartpole = "tests/robots/mjcf/dm_control/cartpole.xml",
     Finger = "tests/robots/mjcf/dm_control/finger.xml",
+    Oddities = "tests/robots/mjcf/synthetic/oddities.xml",
 }
 
 fn mujoco() -> &'static Value {
@@ -52,10 +53,12 @@ fn floats(v: &Value) -> Vec<f64> {
     a.iter().map(|x| x.as_f64().expect("a number")).collect()
 }
 
-/// The robot against MuJoCo's values of `file`; returns the worst relative error.
-fn check<R, const N: usize>(robot: &R, file: &str)
+/// The robot against MuJoCo's values of `file`, printing the worst relative error;
+/// `phi_rows` pairs our constraint rows with MuJoCo's equality residuals (the rows whose
+/// form is the same; a weld's orientation rows are not: MuJoCo's are quaternion errors).
+fn check<R, const N: usize, const K: usize>(robot: &R, file: &str, phi_rows: &[(usize, usize)])
 where
-    R: ConstrainedStatics<N, 0, 0>,
+    R: ConstrainedStatics<N, K, 0>,
 {
     let entry = &mujoco()["models"][file];
     let names: Vec<&str> = entry["coordinates"]
@@ -95,6 +98,12 @@ where
     };
     let configs = entry["configs"].as_array().expect("configs");
     assert!(configs.len() >= 50, "{file}: 50 configurations");
+    // At qpos0 the file draws every constraint satisfied, but for a coupling's offset c0.
+    let q0 = SVector::<f64, N>::from_column_slice(&floats(&entry["qpos0"]));
+    for (k, name) in R::CONSTRAINT_NAMES.iter().enumerate() {
+        let phi = robot.constraints(&q0)[k];
+        assert!(phi.abs() < 1e-12 || !name.contains('_'), "{file}: {name} at qpos0: {phi:e}");
+    }
     let mut v0 = None;
     for (i, c) in configs.iter().enumerate() {
         let q = SVector::<f64, N>::from_column_slice(&floats(&c["q"]));
@@ -104,6 +113,14 @@ where
         compare(&format!("config {i}: V − V₀"), &[v - v0], &[dv]);
         let g = robot.gravity_torque(&q);
         compare(&format!("config {i}: g"), g.as_slice(), &floats(&c["g"]));
+        if let Some(theirs) = c.get("phi") {
+            let (phi, theirs) = (robot.constraints(&q), floats(theirs));
+            assert_eq!(theirs.len(), K, "{file}: as many equality rows as MuJoCo");
+            for &(ours, mj) in phi_rows {
+                let what = format!("config {i}: constraint row {}", R::CONSTRAINT_NAMES[ours]);
+                compare(&what, &[phi[ours]], &[theirs[mj]]);
+            }
+        }
         let Some(frames) = c.get("frames").and_then(Value::as_object) else {
             continue;
         };
@@ -127,35 +144,46 @@ where
 
 #[test]
 fn reacher() {
-    check(&Reacher, "gymnasium/reacher.xml");
+    check(&Reacher, "gymnasium/reacher.xml", &[]);
 }
 
 #[test]
 fn inverted_double_pendulum() {
-    check(&InvertedDoublePendulum, "gymnasium/inverted_double_pendulum.xml");
+    check(&InvertedDoublePendulum, "gymnasium/inverted_double_pendulum.xml", &[]);
 }
 
 #[test]
 fn walker2d() {
-    check(&Walker2d, "gymnasium/walker2d.xml");
+    check(&Walker2d, "gymnasium/walker2d.xml", &[]);
 }
 
 #[test]
 fn hopper() {
-    check(&Hopper, "gymnasium/hopper.xml");
+    check(&Hopper, "gymnasium/hopper.xml", &[]);
 }
 
 #[test]
 fn acrobot() {
-    check(&Acrobot, "dm_control/acrobot.xml");
+    check(&Acrobot, "dm_control/acrobot.xml", &[]);
 }
 
 #[test]
 fn cartpole() {
-    check(&Cartpole, "dm_control/cartpole.xml");
+    check(&Cartpole, "dm_control/cartpole.xml", &[]);
 }
 
 #[test]
 fn finger() {
-    check(&Finger, "dm_control/finger.xml");
+    check(&Finger, "dm_control/finger.xml", &[]);
+}
+
+/// Our own file of accepted oddities (`synthetic/oddities.xml`: every orientation form, Euler
+/// sequence `zYx`, degrees, nested defaults and `childclass`, three joints in one body with
+/// anchors, geom masses of every shape with `fromto`, `inertiagrouprange`, an included body,
+/// and connect, weld and joint equalities), against MuJoCo like the shipped models.
+#[test]
+fn oddities() {
+    // tie_x/y/z and glue_x/y/z are MuJoCo's rows 0-5; gear is its row 9.
+    let rows = [(0, 0), (1, 1), (2, 2), (3, 3), (4, 4), (5, 5), (9, 9)];
+    check(&Oddities, "synthetic/oddities.xml", &rows);
 }

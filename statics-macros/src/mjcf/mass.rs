@@ -28,21 +28,21 @@ impl Shape {
     }
 
     /// How many `size` numbers the volume reads, without and with `fromto` (which gives
-    /// the length along the shape's z axis).
+    /// the length along the shape's z axis, and leaves one number: as MuJoCo 3 does, a box
+    /// or ellipsoid given by `fromto` has the first size as both of its other half-widths).
     pub fn sizes(self, fromto: bool) -> usize {
         match (self, fromto) {
-            (Shape::Sphere, _) => 1,
+            (Shape::Sphere, _) | (_, true) => 1,
             (Shape::Capsule | Shape::Cylinder, false) => 2,
-            (Shape::Capsule | Shape::Cylinder, true) => 1,
             (Shape::Ellipsoid | Shape::Box, false) => 3,
-            (Shape::Ellipsoid | Shape::Box, true) => 2,
         }
     }
 
     /// The volume for `size` (radius, half-lengths) and, with `fromto`, the half-length
-    /// `half` along z that replaces the size's z entry.
+    /// `half` along z (then only the first size is read).
     pub fn volume(self, size: [f64; 3], half: Option<f64>) -> f64 {
         let [a, b, c] = size;
+        let b = if half.is_some() { a } else { b };
         match self {
             Shape::Sphere => 4.0 / 3.0 * PI * a.powi(3),
             Shape::Capsule => {

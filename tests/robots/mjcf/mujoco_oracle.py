@@ -12,11 +12,14 @@ limited joint uniform in its range, an unlimited hinge in ref +- pi, an unlimite
 ref +- 0.5), this script records:
 
 * the coordinates: MuJoCo's joints in its order (qpos, which includes each joint's `ref`:
-  the body is drawn as the file draws it at qpos = ref), and the range of the limited ones;
+  the body is drawn as the file draws it at qpos = ref = qpos0), qpos0, and the range of
+  the limited ones;
 * g(q) = qfrc_bias with zero velocity (mj_forward), the gravity torque dV/dq;
 * V(q) - V(q_0), with V = -sum over bodies of body_mass * (gravity . xipos) (gravity zero
   under <flag gravity="disable"/>), from MuJoCo's
   compiled masses and centres of mass (mj_energyPos would add joint springs);
+* for a model with <equality> constraints, their residuals (efc_pos of the equality rows,
+  in MuJoCo's order: 3 per connect, 6 per weld, 1 per joint coupling);
 * for the first FRAME_CONFIGS configurations, every body's (but the world's) and site's
   world position, rotation (row-major) and 6 x nv Jacobian in world axes at its origin
   (mj_jacBody / mj_jacSite: rows 0-2 linear, 3-5 angular velocity); unnamed bodies and
@@ -46,6 +49,7 @@ FILES = [
     "dm_control/acrobot.xml",
     "dm_control/cartpole.xml",
     "dm_control/finger.xml",
+    "synthetic/oddities.xml",
 ]
 
 
@@ -106,6 +110,7 @@ def model(path, rng):
     d = mujoco.MjData(m)
     entry = {
         "coordinates": [name(m, mujoco.mjtObj.mjOBJ_JOINT, j, "joint") for j in range(m.njnt)],
+        "qpos0": m.qpos0.tolist(),
         "limits": [m.jnt_range[j].tolist() if m.jnt_limited[j] else None for j in range(m.njnt)],
         "configs": [],
     }
@@ -117,6 +122,9 @@ def model(path, rng):
         v = potential(m, d)
         v0 = v if v0 is None else v0
         c = {"q": d.qpos.tolist(), "dV": v - v0, "g": d.qfrc_bias.tolist()}
+        if m.neq:
+            rows = d.efc_type[: d.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY
+            c["phi"] = d.efc_pos[: d.nefc][rows].tolist()
         if i < FRAME_CONFIGS:
             c["frames"] = frames(m, d)
         entry["configs"].append(c)
