@@ -37,6 +37,7 @@ corpus! {
     Cartpole = "tests/robots/mjcf/dm_control/cartpole.xml",
     Finger = "tests/robots/mjcf/dm_control/finger.xml",
     Oddities = "tests/robots/mjcf/synthetic/oddities.xml",
+    Radians = "tests/robots/mjcf/synthetic/radians.xml",
 }
 
 fn mujoco() -> &'static Value {
@@ -67,8 +68,17 @@ where
         .iter()
         .map(|c| c.as_str().expect("a name"))
         .collect();
-    assert_eq!(R::JOINT_NAMES, names.as_slice(), "{file}: MuJoCo's joint order");
-    for (k, l) in entry["limits"].as_array().expect("limits").iter().enumerate() {
+    assert_eq!(
+        R::JOINT_NAMES,
+        names.as_slice(),
+        "{file}: MuJoCo's joint order"
+    );
+    for (k, l) in entry["limits"]
+        .as_array()
+        .expect("limits")
+        .iter()
+        .enumerate()
+    {
         let ours = R::JOINT_LIMITS[k];
         let expected = match l.as_array() {
             Some(_) => {
@@ -102,7 +112,10 @@ where
     let q0 = SVector::<f64, N>::from_column_slice(&floats(&entry["qpos0"]));
     for (k, name) in R::CONSTRAINT_NAMES.iter().enumerate() {
         let phi = robot.constraints(&q0)[k];
-        assert!(phi.abs() < 1e-12 || !name.contains('_'), "{file}: {name} at qpos0: {phi:e}");
+        assert!(
+            phi.abs() < 1e-12 || !name.contains('_'),
+            "{file}: {name} at qpos0: {phi:e}"
+        );
     }
     let mut v0 = None;
     for (i, c) in configs.iter().enumerate() {
@@ -127,13 +140,25 @@ where
         for (name, frame) in frames {
             let f = R::frame(name).unwrap_or_else(|| panic!("{file}: no frame `{name}`"));
             let p = robot.frame_position(f, &q);
-            compare(&format!("config {i}: position of {name}"), p.as_slice(), &floats(&frame["p"]));
+            compare(
+                &format!("config {i}: position of {name}"),
+                p.as_slice(),
+                &floats(&frame["p"]),
+            );
             let r = robot.frame_rotation(f, &q);
             let rows: Vec<f64> = (0..9).map(|e| r[(e / 3, e % 3)]).collect();
-            compare(&format!("config {i}: rotation of {name}"), &rows, &floats(&frame["R"]));
+            compare(
+                &format!("config {i}: rotation of {name}"),
+                &rows,
+                &floats(&frame["R"]),
+            );
             let j = robot.frame_jacobian(f, &q);
             let rows: Vec<f64> = (0..6 * N).map(|e| j[(e / N, e % N)]).collect();
-            compare(&format!("config {i}: Jacobian of {name}"), &rows, &floats(&frame["J"]));
+            compare(
+                &format!("config {i}: Jacobian of {name}"),
+                &rows,
+                &floats(&frame["J"]),
+            );
         }
     }
     println!(
@@ -149,7 +174,11 @@ fn reacher() {
 
 #[test]
 fn inverted_double_pendulum() {
-    check(&InvertedDoublePendulum, "gymnasium/inverted_double_pendulum.xml", &[]);
+    check(
+        &InvertedDoublePendulum,
+        "gymnasium/inverted_double_pendulum.xml",
+        &[],
+    );
 }
 
 #[test]
@@ -186,4 +215,12 @@ fn oddities() {
     // tie_x/y/z and glue_x/y/z are MuJoCo's rows 0-5; gear is its row 9.
     let rows = [(0, 0), (1, 1), (2, 2), (3, 3), (4, 4), (5, 5), (9, 9)];
     check(&Oddities, "synthetic/oddities.xml", &rows);
+}
+
+/// Our own file of compiler settings (`synthetic/radians.xml`: radians, the extrinsic
+/// sequence `XYZ`, `settotalmass`, `boundmass`, `inertiafromgeom="false"` (a body of geoms
+/// only is massless, but for `boundmass`), `autolimits="false"`).
+#[test]
+fn radians() {
+    check(&Radians, "synthetic/radians.xml", &[]);
 }

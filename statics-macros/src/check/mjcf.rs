@@ -28,7 +28,9 @@ use crate::ctxt::{suggestion, Ctxt};
 use crate::mjcf::desc::{self, Description, Diag, Ends, Equality, JointType, Rot};
 use crate::mjcf::orient::{apply, mat_mul, quat_matrix, rpy, transpose};
 use crate::mjcf::Source;
-use crate::model::{Constraint, ConstraintKind, Expr, Joint, JointKind, Limits, Link, Motion, Report};
+use crate::model::{
+    Constraint, ConstraintKind, Expr, Joint, JointKind, Limits, Link, Motion, Report,
+};
 use crate::parse::RawRobot;
 use proc_macro2::Span;
 use std::collections::BTreeMap;
@@ -61,7 +63,10 @@ pub fn tree(
     rows.extend(equalities(desc, &built, &mut diag));
     let limits = limits(desc, &mut diag);
     if built.coords.is_empty() && diag.errors.is_empty() {
-        diag.error(desc.model, "the robot has no moving joint: a robot needs a hinge or slide joint in a <body>");
+        diag.error(
+            desc.model,
+            "the robot has no moving joint: a robot needs a hinge or slide joint in a <body>",
+        );
     }
     for e in &diag.errors {
         cx.error(span, e);
@@ -189,7 +194,8 @@ fn body_joints(
     let body = &desc.bodies[i];
     let parent = b.body_link[body.parent];
     let Some((&last, _)) = body.joints.split_last() else {
-        b.joints.push(fixed(&body.name, parent, link, body.xyz, &body.rot));
+        b.joints
+            .push(fixed(&body.name, parent, link, body.xyz, &body.rot));
         return;
     };
     let (mut prev, mut anchor) = (parent, [0.0; 3]);
@@ -232,7 +238,13 @@ fn body_joints(
         (prev, anchor) = (child, j.anchor);
     }
     if prev != link {
-        b.joints.push(fixed(&body.name, prev, link, anchor.map(|x| -x), &desc::IDENTITY));
+        b.joints.push(fixed(
+            &body.name,
+            prev,
+            link,
+            anchor.map(|x| -x),
+            &desc::IDENTITY,
+        ));
     }
 }
 
@@ -307,17 +319,35 @@ fn equalities(desc: &Description, b: &Built, diag: &mut Diag) -> Vec<Constraint>
         let name = name.clone().unwrap_or_else(|| format!("equality{i}"));
         let before = rows.len();
         match eq {
-            Equality::Connect { ends, .. } => weld_rows(desc, b, diag, &name, ends, None, false, &mut rows),
+            Equality::Connect { ends, .. } => {
+                weld_rows(desc, b, diag, &name, ends, None, false, &mut rows)
+            }
             Equality::Weld { ends, relpose, .. } => {
                 let rel = relpose.map(|(p, q)| (p, quat_matrix(q)));
                 weld_rows(desc, b, diag, &name, ends, rel, true, &mut rows)
             }
-            Equality::Joint { joint1, joint2, coef, .. } => {
-                rows.extend(coupling_row(desc, diag, &name, joint1, joint2.as_ref(), *coef))
-            }
+            Equality::Joint {
+                joint1,
+                joint2,
+                coef,
+                ..
+            } => rows.extend(coupling_row(
+                desc,
+                diag,
+                &name,
+                joint1,
+                joint2.as_ref(),
+                *coef,
+            )),
         }
-        if rows[before..].iter().any(|r| rows[..before].iter().any(|o| o.name == r.name)) {
-            diag.error(pos, format!("two equality constraints are named `{name}`: rename one"));
+        if rows[before..]
+            .iter()
+            .any(|r| rows[..before].iter().any(|o| o.name == r.name))
+        {
+            diag.error(
+                pos,
+                format!("two equality constraints are named `{name}`: rename one"),
+            );
         }
     }
     rows
@@ -376,15 +406,28 @@ fn weld_rows(
 ) {
     let (fa, fb, pa, pb, c) = match ends {
         Ends::Sites { site1, site2 } => {
-            let (Some(s1), Some(s2)) = (site_of(desc, diag, site1), site_of(desc, diag, site2)) else {
+            let (Some(s1), Some(s2)) = (site_of(desc, diag, site1), site_of(desc, diag, site2))
+            else {
                 return;
             };
-            (b.site_link[s1], b.site_link[s2], [0.0; 3], [0.0; 3], desc::IDENTITY)
+            (
+                b.site_link[s1],
+                b.site_link[s2],
+                [0.0; 3],
+                [0.0; 3],
+                desc::IDENTITY,
+            )
         }
-        Ends::Bodies { body1, body2, anchor } => {
+        Ends::Bodies {
+            body1,
+            body2,
+            anchor,
+        } => {
             let b1 = body_of(desc, diag, body1);
             let b2 = body2.as_ref().map_or(Some(0), |n| body_of(desc, diag, n));
-            let (Some(b1), Some(b2)) = (b1, b2) else { return };
+            let (Some(b1), Some(b2)) = (b1, b2) else {
+                return;
+            };
             let (p1, r1) = pose0(desc, b1);
             let (p2, r2) = pose0(desc, b2);
             // Body 2 in body 1's frame: `relpose`, or where qpos0 puts it.
@@ -416,11 +459,16 @@ fn weld_rows(
     // about world axis k is ½ vee(Ra Rbᵀ − Rb Raᵀ)ₖ, as `closure(..., align = ...)` forms it.
     let ra = |i: u8, l: u8| {
         (0..3).fold(Expr::Num(0.0), |acc, m| {
-            add(acc, mul(Expr::FrameRot(fa, i, m as u8), Expr::Num(c[m][l as usize])))
+            add(
+                acc,
+                mul(Expr::FrameRot(fa, i, m as u8), Expr::Num(c[m][l as usize])),
+            )
         })
     };
     let m = |i: u8, j: u8| {
-        (0..3u8).fold(Expr::Num(0.0), |acc, l| add(acc, mul(ra(i, l), Expr::FrameRot(fb, j, l))))
+        (0..3u8).fold(Expr::Num(0.0), |acc, l| {
+            add(acc, mul(ra(i, l), Expr::FrameRot(fb, j, l)))
+        })
     };
     for (k, (i, j)) in [(2, 1), (0, 2), (1, 0)].into_iter().enumerate() {
         let phi = mul(Expr::Num(0.5), sub(m(i, j), m(j, i)));
@@ -441,7 +489,10 @@ fn coupling_row(
         let found = desc.joints.iter().position(|j| j.name == n.name);
         if found.is_none() {
             let hint = suggestion(&n.name, desc.joints.iter().map(|j| j.name.as_str()));
-            diag.error(n.pos, format!("there is no hinge or slide joint `{}`{hint}", n.name));
+            diag.error(
+                n.pos,
+                format!("there is no hinge or slide joint `{}`{hint}", n.name),
+            );
         }
         found
     };
@@ -478,15 +529,29 @@ fn report(raw: &RawRobot, desc: &Description, b: &Built) -> Report {
         .iter()
         .map(|m| {
             let others: Vec<&str> = m.members[1..].iter().map(|&l| link(l)).collect();
-            format!("{} carries {} kg, its own and that of {}", link(m.carrier), m.mass, others.join(", "))
+            format!(
+                "{} carries {} kg, its own and that of {}",
+                link(m.carrier),
+                m.mass,
+                others.join(", ")
+            )
         })
         .collect();
-    let mut ignored: Vec<(String, usize)> = desc.ignored.iter().map(|(k, &n)| (k.clone(), n)).collect();
+    let mut ignored: Vec<(String, usize)> =
+        desc.ignored.iter().map(|(k, &n)| (k.clone(), n)).collect();
     let springs = desc.joints.iter().filter(|j| j.stiffness != 0.0).count();
     if springs > 0 {
-        ignored.push(("joint `stiffness` (MuJoCo joint springs: not in V)".to_string(), springs));
+        ignored.push((
+            "joint `stiffness` (MuJoCo joint springs: not in V)".to_string(),
+            springs,
+        ));
     }
-    let file = raw.mjcf.path.as_ref().map(syn::LitStr::value).unwrap_or_default();
+    let file = raw
+        .mjcf
+        .path
+        .as_ref()
+        .map(syn::LitStr::value)
+        .unwrap_or_default();
     Report {
         source: format!("MJCF file `{file}`"),
         root_rule: "the world body",
@@ -505,7 +570,11 @@ pub fn append_rows(
     constraints: &mut Vec<Constraint>,
     rows: Vec<Constraint>,
 ) {
-    let span = raw.mjcf.path.as_ref().map_or_else(Span::call_site, |l| l.span());
+    let span = raw
+        .mjcf
+        .path
+        .as_ref()
+        .map_or_else(Span::call_site, |l| l.span());
     for row in rows {
         if constraints.iter().any(|c| c.name == row.name) {
             let m = format!("the equality constraint row `{}` has the name of a declared constraint: rename the declared one", row.name);

@@ -15,7 +15,14 @@ const ORIENTATIONS: [&str; 5] = ["quat", "axisangle", "euler", "xyaxes", "zaxis"
 
 /// Elements that add bodies or geometry in ways not read: refused rather than read past,
 /// since the robot would silently lose parts.
-const REFUSED: [&str; 6] = ["frame", "replicate", "attach", "composite", "flexcomp", "plugin"];
+const REFUSED: [&str; 6] = [
+    "frame",
+    "replicate",
+    "attach",
+    "composite",
+    "flexcomp",
+    "plugin",
+];
 
 /// `<worldbody>`: body 0, named `world`.
 pub fn world<'a, 'i>(r: &mut Reader<'a, 'i>, el: El<'a, 'i>) {
@@ -53,7 +60,10 @@ fn contents<'a, 'i>(
             "body" => {}
             "joint" if index == 0 => {
                 let p = r.doc.pos(kid);
-                r.doc.error(p, "a <joint> directly in <worldbody> would move the world: put it in a <body>");
+                r.doc.error(
+                    p,
+                    "a <joint> directly in <worldbody> would move the world: put it in a <body>",
+                );
             }
             "joint" => joint(r, kid, index, class),
             "freejoint" => free(r, kid),
@@ -146,7 +156,9 @@ fn orientation(r: &mut Reader, el: El, class: Option<usize>) -> Option<Rot> {
     if let Some(c) = class {
         let mut c = Some(c);
         while let Some(i) = c {
-            let Some(k) = r.doc.classes.list.get(i) else { break };
+            let Some(k) = r.doc.classes.list.get(i) else {
+                break;
+            };
             levels.extend(k.elems.get(el.tag()).copied());
             c = k.parent;
         }
@@ -161,7 +173,13 @@ fn orientation(r: &mut Reader, el: El, class: Option<usize>) -> Option<Rot> {
             [one] => return rotation(r, level, one),
             [first, second, ..] => {
                 let p = r.doc.value_pos(level, second);
-                r.doc.error(p, format!("<{}> gives its orientation twice, as `{first}` and `{second}`: keep one", level.tag()));
+                r.doc.error(
+                    p,
+                    format!(
+                        "<{}> gives its orientation twice, as `{first}` and `{second}`: keep one",
+                        level.tag()
+                    ),
+                );
                 return None;
             }
         }
@@ -172,7 +190,11 @@ fn orientation(r: &mut Reader, el: El, class: Option<usize>) -> Option<Rot> {
 /// One orientation attribute as a matrix (angles in the compiler's unit).
 fn rotation(r: &mut Reader, el: El, form: &str) -> Option<Rot> {
     let t = el.attr(form).unwrap_or("");
-    let unit = if r.compiler.degree { std::f64::consts::PI / 180.0 } else { 1.0 };
+    let unit = if r.compiler.degree {
+        std::f64::consts::PI / 180.0
+    } else {
+        1.0
+    };
     let q = match form {
         "quat" => orient::normalised(r.doc.exactly::<4>(el, form, t, "1 0 0 0")?),
         "axisangle" => {
@@ -187,7 +209,13 @@ fn rotation(r: &mut Reader, el: El, form: &str) -> Option<Rot> {
             let v = r.doc.exactly::<6>(el, form, t, "1 0 0 0 1 0")?;
             return orient::xyaxes_matrix(v).or_else(|| {
                 let p = r.doc.value_pos(el, form);
-                r.doc.error(p, format!("<{} xyaxes=\"{t}\">: the x axis is zero or the y axis is parallel to it", el.tag()));
+                r.doc.error(
+                    p,
+                    format!(
+                        "<{} xyaxes=\"{t}\">: the x axis is zero or the y axis is parallel to it",
+                        el.tag()
+                    ),
+                );
                 None
             });
         }
@@ -197,7 +225,13 @@ fn rotation(r: &mut Reader, el: El, form: &str) -> Option<Rot> {
         Some(q) => Some(orient::quat_matrix(q)),
         None => {
             let p = r.doc.value_pos(el, form);
-            r.doc.error(p, format!("<{} {form}=\"{t}\">: a zero vector gives no orientation", el.tag()));
+            r.doc.error(
+                p,
+                format!(
+                    "<{} {form}=\"{t}\">: a zero vector gives no orientation",
+                    el.tag()
+                ),
+            );
             None
         }
     }
@@ -210,7 +244,9 @@ fn joint(r: &mut Reader, el: El, body: usize, class: usize) {
     };
     let index = r.desc.joints.len();
     let pos = r.doc.pos(el);
-    let name = el.attr("name").map_or_else(|| format!("joint{index}"), str::to_string);
+    let name = el
+        .attr("name")
+        .map_or_else(|| format!("joint{index}"), str::to_string);
     let kind = match value(&r.doc, el, class, "type") {
         None | Some((_, "hinge")) => Some(JointType::Hinge),
         Some((_, "slide")) => Some(JointType::Slide),
@@ -227,7 +263,10 @@ fn joint(r: &mut Reader, el: El, body: usize, class: usize) {
         Some((at, t)) => {
             let p = r.doc.value_pos(at, "type");
             let hint = crate::ctxt::suggestion(t, ["hinge", "slide", "ball", "free"]);
-            r.doc.error(p, format!("joint `{name}`: unknown joint type `{t}`: expected hinge or slide{hint}"));
+            r.doc.error(
+                p,
+                format!("joint `{name}`: unknown joint type `{t}`: expected hinge or slide{hint}"),
+            );
             None
         }
     };
@@ -269,7 +308,10 @@ fn unit_axis(r: &mut Reader, el: El, class: usize, a: Option<[f64; 3]>) -> Optio
     }
     let at = value(&r.doc, el, class, "axis").map_or(el, |(at, _)| at);
     let p = r.doc.value_pos(at, "axis");
-    r.doc.error(p, "the joint axis is zero: give its direction, e.g. axis=\"0 0 1\"");
+    r.doc.error(
+        p,
+        "the joint axis is zero: give its direction, e.g. axis=\"0 0 1\"",
+    );
     None
 }
 
@@ -297,7 +339,10 @@ fn limits(r: &mut Reader, el: El, class: usize, name: &str) -> Option<Option<(f6
         (Some(other), _) => {
             let (at, _) = limited.unwrap_or((el, ""));
             let p = r.doc.value_pos(at, "limited");
-            r.doc.error(p, format!("joint `{name}`: limited=\"{other}\": expected `true`, `false` or `auto`"));
+            r.doc.error(
+                p,
+                format!("joint `{name}`: limited=\"{other}\": expected `true`, `false` or `auto`"),
+            );
             return None;
         }
     };
@@ -320,7 +365,9 @@ fn site(r: &mut Reader, el: El, body: usize, class: usize) {
     };
     let index = r.desc.sites.len();
     let pos = r.doc.pos(el);
-    let name = el.attr("name").map_or_else(|| format!("site{index}"), str::to_string);
+    let name = el
+        .attr("name")
+        .map_or_else(|| format!("site{index}"), str::to_string);
     let xyz = get::<3>(r, el, class, "pos", "0 0 0");
     let rot = orientation(r, el, Some(class));
     let (Some(xyz), Some(rot)) = (xyz, rot) else {
@@ -351,7 +398,9 @@ fn mass(r: &mut Reader, body: usize, class: usize, inertial: Option<El>, geoms: 
     let Some((m, c, from)) = found else { return };
     let b = &mut r.desc.bodies[body];
     b.mass = m.max(r.compiler.boundmass);
-    b.com = c;
+    // MuJoCo leaves the inertial frame of a body that gets no mass at the body's `pos`
+    // (read in the body's own frame): it matters only when `boundmass` gives it a mass.
+    b.com = if from == MassFrom::Nothing { b.xyz } else { c };
     b.mass_from = from;
 }
 
@@ -371,7 +420,10 @@ fn explicit(r: &mut Reader, el: El) -> Option<(f64, [f64; 3], MassFrom)> {
     let c = r.doc.exactly::<3>(el, "pos", el.attr("pos")?, "0 0 0")?;
     if m < 0.0 {
         let p = r.doc.value_pos(el, "mass");
-        r.doc.error(p, format!("the mass is negative ({m}); masses are in kilograms, ≥ 0"));
+        r.doc.error(
+            p,
+            format!("the mass is negative ({m}); masses are in kilograms, ≥ 0"),
+        );
         return None;
     }
     Some((m, c, MassFrom::Inertial))
@@ -398,11 +450,24 @@ fn from_geoms(
     }
     let n = parts.len();
     let (m, c) = combine(&parts);
-    Some((m, c, if n == 0 { MassFrom::Nothing } else { MassFrom::Geoms(n) }))
+    Some((
+        m,
+        c,
+        if n == 0 {
+            MassFrom::Nothing
+        } else {
+            MassFrom::Geoms(n)
+        },
+    ))
 }
 
 /// One geom's `(mass, centre)`; `Some(None)` for a geom outside the inertia groups.
-fn geom(r: &mut Reader, el: El, class: usize, has_inertial: bool) -> Option<Option<(f64, [f64; 3])>> {
+fn geom(
+    r: &mut Reader,
+    el: El,
+    class: usize,
+    has_inertial: bool,
+) -> Option<Option<(f64, [f64; 3])>> {
     let class = class_of(&mut r.doc, el, "class", class)?;
     let group = get::<1>(r, el, class, "group", "0")?.map_or(0.0, |[g]| g) as i64;
     if group < r.compiler.groups.0 || group > r.compiler.groups.1 {
@@ -440,7 +505,10 @@ fn geom(r: &mut Reader, el: El, class: usize, has_inertial: bool) -> Option<Opti
             let mid = [0, 1, 2].map(|k| (f[k] + f[k + 3]) / 2.0);
             (mid, Some(len / 2.0))
         }
-        None => (get::<3>(r, el, class, "pos", "0 0 0")?.unwrap_or([0.0; 3]), None),
+        None => (
+            get::<3>(r, el, class, "pos", "0 0 0")?.unwrap_or([0.0; 3]),
+            None,
+        ),
     };
     let volume = shape.volume(s, half);
     let mass = match get::<1>(r, el, class, "mass", "1")? {
@@ -449,7 +517,8 @@ fn geom(r: &mut Reader, el: El, class: usize, has_inertial: bool) -> Option<Opti
     };
     if mass < 0.0 {
         let p = r.doc.pos(el);
-        r.doc.error(p, format!("the geom's mass is negative ({mass})"));
+        r.doc
+            .error(p, format!("the geom's mass is negative ({mass})"));
         return None;
     }
     Some(Some((mass, centre)))

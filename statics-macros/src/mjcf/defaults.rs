@@ -67,13 +67,25 @@ fn class_body<'a, 'i>(doc: &mut Doc<'a, 'i>, el: El<'a, 'i>, class: usize) {
         }
         let Some(name) = kid.attr("class") else {
             let p = doc.pos(kid);
-            doc.error(p, "a nested <default> needs a `class` attribute: write <default class=\"name\">");
+            doc.error(
+                p,
+                "a nested <default> needs a `class` attribute: write <default class=\"name\">",
+            );
             continue;
         };
         if let Some(first) = doc.classes.index(name) {
             let p = doc.value_pos(kid, "class");
-            let what = if first == 0 { " (the top-level class)" } else { "" };
-            doc.error(p, format!("default class `{name}` is defined twice{what}: class names must be unique"));
+            let what = if first == 0 {
+                " (the top-level class)"
+            } else {
+                ""
+            };
+            doc.error(
+                p,
+                format!(
+                    "default class `{name}` is defined twice{what}: class names must be unique"
+                ),
+            );
             continue;
         }
         doc.classes.list.push(Class {

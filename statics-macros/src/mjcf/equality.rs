@@ -9,7 +9,8 @@ use super::xml::El;
 pub fn read<'a, 'i>(r: &mut Reader<'a, 'i>, el: El<'a, 'i>) {
     for kid in r.doc.kids(el) {
         if kid.attr("active") == Some("false") {
-            r.doc.ignore(format!("inactive <{}> in <equality>", kid.tag()));
+            r.doc
+                .ignore(format!("inactive <{}> in <equality>", kid.tag()));
             continue;
         }
         let pos = r.doc.pos(kid);
@@ -100,7 +101,10 @@ fn weld(r: &mut Reader, el: El) -> Option<(Ends, Relpose)> {
 fn coupling(r: &mut Reader, el: El) -> Option<(Named, Option<Named>, [f64; 2])> {
     let Some(joint1) = named(r, el, "joint1") else {
         let p = r.doc.pos(el);
-        r.doc.error(p, "<joint> in <equality> is missing the required attribute `joint1`");
+        r.doc.error(
+            p,
+            "<joint> in <equality> is missing the required attribute `joint1`",
+        );
         return None;
     };
     let c = match el.attr("polycoef") {

@@ -50,7 +50,9 @@ pub fn tracking(paths: &[PathBuf]) -> TokenStream {
     let mut out = TokenStream::new();
     for path in paths.iter().filter(|p| p.is_absolute() && p.is_file()) {
         if let Some(s) = path.to_str() {
-            out.extend(quote!(const _: &[u8] = ::core::include_bytes!(#s);));
+            out.extend(quote!(
+                const _: &[u8] = ::core::include_bytes!(#s);
+            ));
         }
     }
     out
@@ -128,9 +130,7 @@ fn scan(files: &mut Files, index: usize, chain: &mut Vec<usize>, diag: &mut Diag
         files.resolved.push(path);
         files.written.push(shown);
         files.texts.push(text);
-        files
-            .includes
-            .insert((index, node.range().start), included);
+        files.includes.insert((index, node.range().start), included);
         chain.push(included);
         scan(files, included, chain, diag);
         chain.pop();
@@ -155,13 +155,15 @@ fn read(path: &Path, written: &str) -> Result<String, String> {
         ));
     }
     let too_large = |n: u64| {
-        format!("the MJCF file `{shown}` is too large ({n} bytes; at most {MAX_MJCF_BYTES} are read)")
+        format!(
+            "the MJCF file `{shown}` is too large ({n} bytes; at most {MAX_MJCF_BYTES} are read)"
+        )
     };
     if meta.len() > MAX_MJCF_BYTES {
         return Err(too_large(meta.len()));
     }
-    let file =
-        std::fs::File::open(path).map_err(|e| format!("cannot open the MJCF file `{shown}`: {e}"))?;
+    let file = std::fs::File::open(path)
+        .map_err(|e| format!("cannot open the MJCF file `{shown}`: {e}"))?;
     let mut bytes = Vec::new();
     // The cap holds even if the file grows between the check and the read.
     file.take(MAX_MJCF_BYTES + 1)

@@ -140,7 +140,10 @@ fn model(r: &mut Reader) {
     }
     if world.is_none() && r.doc.diag.errors.is_empty() {
         let p = r.doc.pos(root);
-        r.doc.error(p, "the model has no <worldbody>: add <worldbody> with the robot's <body> elements");
+        r.doc.error(
+            p,
+            "the model has no <worldbody>: add <worldbody> with the robot's <body> elements",
+        );
     }
 }
 
@@ -154,8 +157,13 @@ fn compiler(r: &mut Reader, el: El) {
             ("angle", "degree") => c.degree = true,
             ("angle", "radian") => c.degree = false,
             ("angle", _) => bad.push(("angle", "`degree` or `radian`")),
-            ("eulerseq", s) if valid_seq(s) => c.eulerseq = [s.as_bytes()[0], s.as_bytes()[1], s.as_bytes()[2]],
-            ("eulerseq", _) => bad.push(("eulerseq", "three of x, y, z, X, Y, Z, e.g. `xyz` (lower case: axes that move with the frame)")),
+            ("eulerseq", s) if valid_seq(s) => {
+                c.eulerseq = [s.as_bytes()[0], s.as_bytes()[1], s.as_bytes()[2]]
+            }
+            ("eulerseq", _) => bad.push((
+                "eulerseq",
+                "three of x, y, z, X, Y, Z, e.g. `xyz` (lower case: axes that move with the frame)",
+            )),
             ("inertiafromgeom", "auto") => c.from_geom = FromGeom::Auto,
             ("inertiafromgeom", "true") => c.from_geom = FromGeom::Always,
             ("inertiafromgeom", "false") => c.from_geom = FromGeom::Never,
@@ -164,14 +172,18 @@ fn compiler(r: &mut Reader, el: El) {
             ("autolimits", "false") => c.autolimits = false,
             ("autolimits", _) => bad.push(("autolimits", "`true` or `false`")),
             ("coordinate", "local") => {}
-            ("coordinate", _) => bad.push(("coordinate", "`local` (MuJoCo 3 removed global coordinates)")),
+            ("coordinate", _) => bad.push((
+                "coordinate",
+                "`local` (MuJoCo 3 removed global coordinates)",
+            )),
             _ => {}
         }
     }
     for (name, expected) in bad {
         let p = r.doc.value_pos(el, name);
         let v = el.attr(name).unwrap_or("");
-        r.doc.error(p, format!("<compiler {name}=\"{v}\">: expected {expected}"));
+        r.doc
+            .error(p, format!("<compiler {name}=\"{v}\">: expected {expected}"));
     }
     if let Some(t) = el.attr("inertiagrouprange") {
         if let Some([a, b]) = r.doc.exactly::<2>(el, "inertiagrouprange", t, "0 5") {
@@ -210,7 +222,10 @@ fn option(r: &mut Reader, el: El) {
             ("flag", Some("enable") | None) => {}
             ("flag", Some(v)) => {
                 let p = r.doc.value_pos(kid, "gravity");
-                r.doc.error(p, format!("<flag gravity=\"{v}\">: expected `enable` or `disable`"));
+                r.doc.error(
+                    p,
+                    format!("<flag gravity=\"{v}\">: expected `enable` or `disable`"),
+                );
             }
             _ => {}
         }

@@ -138,7 +138,10 @@ impl<'a, 'i> Doc<'a, 'i> {
                 _ => {
                     let p = self.value_pos(el, name);
                     let tag = el.tag();
-                    self.error(p, format!("<{tag} {name}=\"{text}\">: `{part}` is not a finite number"));
+                    self.error(
+                        p,
+                        format!("<{tag} {name}=\"{text}\">: `{part}` is not a finite number"),
+                    );
                     return None;
                 }
             }

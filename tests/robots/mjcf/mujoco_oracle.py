@@ -50,6 +50,7 @@ FILES = [
     "dm_control/cartpole.xml",
     "dm_control/finger.xml",
     "synthetic/oddities.xml",
+    "synthetic/radians.xml",
 ]
 
 
