@@ -1,7 +1,7 @@
 //! Compile-fail UI tests of the derive's diagnostics: every `tests/ui/<stage>/*.rs` must fail
 //! to compile with exactly the neighbouring `.stderr`. The stages are those of the derive:
-//! `parse/` (the attribute syntax and the struct), `check/` (names, the tree, expressions) and
-//! `urdf/` (robot files and their items). See the crate documentation (`src/lib.rs`).
+//! `parse/` (the attribute syntax and the struct), `check/` (names, the tree, expressions),
+//! `urdf/` (URDF files and their items) and `mjcf/` (MuJoCo XML files). See the crate documentation (`src/lib.rs`).
 //!
 //! Regenerate after an intended change of a message: `TRYBUILD=overwrite cargo test -p
 //! statics-ui-tests`, then read every changed `.stderr` as a user would.
@@ -13,14 +13,15 @@ use std::process::Command;
 fn ui() {
     copy_fixtures();
     let t = trybuild::TestCases::new();
-    for stage in ["parse", "check", "urdf"] {
+    for stage in ["parse", "check", "urdf", "mjcf"] {
         t.compile_fail(format!("tests/ui/{stage}/*.rs"));
     }
 }
 
 /// trybuild compiles the test files as binaries of a crate it writes to
 /// `<target>/tests/trybuild/statics-ui-tests/`, which is then the `CARGO_MANIFEST_DIR` that
-/// `urdf = "..."` paths are resolved against. The URDF fixtures are copied there, to the same
+/// `urdf = "..."` and `mjcf = "..."` paths are resolved against. The robot file fixtures
+/// (`.urdf`, `.xml`) are copied there, to the same
 /// relative path they have here, so `urdf = "tests/ui/robots/x.urdf"` finds them.
 fn copy_fixtures() {
     let manifest_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -33,9 +34,9 @@ fn copy_fixtures() {
     std::fs::create_dir_all(&to).expect("create the trybuild fixture directory");
     for entry in std::fs::read_dir(&from).expect("tests/ui/robots") {
         let path = entry.expect("a fixture").path();
-        if path.extension().is_some_and(|e| e == "urdf") {
+        if path.extension().is_some_and(|e| e == "urdf" || e == "xml") {
             let dest = to.join(path.file_name().expect("a file name"));
-            std::fs::copy(&path, &dest).expect("copy a URDF fixture");
+            std::fs::copy(&path, &dest).expect("copy a robot file fixture");
         }
     }
 }

@@ -391,7 +391,7 @@ fn mass(r: &mut Reader, body: usize, class: usize, inertial: Option<El>, geoms: 
         FromGeom::Auto => inertial.is_none(),
     };
     let found = match (use_geoms, inertial) {
-        (true, _) => from_geoms(r, class, geoms, inertial.is_some()),
+        (true, _) => from_geoms(r, body, class, geoms, inertial.is_some()),
         (false, Some(i)) => explicit(r, i),
         (false, None) => Some((0.0, [0.0; 3], MassFrom::Nothing)),
     };
@@ -432,14 +432,23 @@ fn explicit(r: &mut Reader, el: El) -> Option<(f64, [f64; 3], MassFrom)> {
 /// The mass and centre of the geoms in the inertia groups.
 fn from_geoms(
     r: &mut Reader,
+    body: usize,
     class: usize,
     geoms: &[El],
     has_inertial: bool,
 ) -> Option<(f64, [f64; 3], MassFrom)> {
     let mut parts = Vec::new();
     let mut ok = true;
+    let why = if has_inertial {
+        "`compiler inertiafromgeom=\"true\"` takes its mass from its geoms".to_string()
+    } else {
+        format!(
+            "body `{}` has no <inertial>, so its mass comes from its geoms",
+            r.desc.bodies[body].name
+        )
+    };
     for &g in geoms {
-        match geom(r, g, class, has_inertial) {
+        match geom(r, g, class, &why) {
             Some(Some(part)) => parts.push(part),
             Some(None) => {}
             None => ok = false,
@@ -461,13 +470,9 @@ fn from_geoms(
     ))
 }
 
-/// One geom's `(mass, centre)`; `Some(None)` for a geom outside the inertia groups.
-fn geom(
-    r: &mut Reader,
-    el: El,
-    class: usize,
-    has_inertial: bool,
-) -> Option<Option<(f64, [f64; 3])>> {
+/// One geom's `(mass, centre)`; `Some(None)` for a geom outside the inertia groups. `why`
+/// says why its mass is needed (for a shape without a volume).
+fn geom(r: &mut Reader, el: El, class: usize, why: &str) -> Option<Option<(f64, [f64; 3])>> {
     let class = class_of(&mut r.doc, el, "class", class)?;
     let group = get::<1>(r, el, class, "group", "0")?.map_or(0.0, |[g]| g) as i64;
     if group < r.compiler.groups.0 || group > r.compiler.groups.1 {
@@ -476,12 +481,7 @@ fn geom(
     let (type_at, type_name) = value(&r.doc, el, class, "type").unwrap_or((el, "sphere"));
     let Some(shape) = Shape::of(type_name) else {
         let p = r.doc.value_pos(type_at, "type");
-        let why = if has_inertial {
-            "`compiler inertiafromgeom=\"true\"` asks for the mass of every geom"
-        } else {
-            "its body has no <inertial>, so MuJoCo would infer the body's mass from its geoms"
-        };
-        let m = format!("a `{type_name}` geom's volume is not computed here, and {why}: add <inertial pos=\"...\" mass=\"...\"/> to the body (or give the geom a `group` outside `compiler inertiagrouprange`)");
+        let m = format!("{why}, and the volume of a `{type_name}` geom is not computed here: add <inertial pos=\"...\" mass=\"...\"/> to the body (or give the geom a `group` outside `compiler inertiagrouprange`)");
         r.doc.error(p, m);
         return None;
     };

@@ -58,10 +58,9 @@ pub fn tracking(paths: &[PathBuf]) -> TokenStream {
     out
 }
 
-/// Reads the main file and, recursively, the files it includes (relative to the including
-/// file). `files.resolved` lists every file tried, also after an error, for tracking.
+/// Reads the main file and, recursively, the files it includes (see [`include_path`]). `files.resolved` lists every file tried, also after an error, for tracking.
 pub fn load(written: &str, resolved: PathBuf, files: &mut Files) -> Result<(), Vec<String>> {
-    let main = read(&resolved, written).map_err(|e| vec![e])?;
+    let main = read(&resolved, written, MAIN_HINT).map_err(|e| vec![e])?;
     files.written.push(written.to_string());
     files.resolved.push(resolved);
     files.texts.push(main);
@@ -99,13 +98,7 @@ fn scan(files: &mut Files, index: usize, chain: &mut Vec<usize>, diag: &mut Diag
             diag.error(at(node), "<include> is missing the required attribute `file`: write <include file=\"other.xml\"/>");
             continue;
         };
-        let dir = files.resolved[index].parent().map(Path::to_path_buf);
-        let path = resolve(name, dir.as_deref());
-        let shown = Path::new(&files.written[index])
-            .parent()
-            .map_or_else(|| PathBuf::from(name), |d| d.join(name))
-            .display()
-            .to_string();
+        let (path, shown) = include_path(files, index, name);
         if let Some(&seen) = chain.iter().find(|&&i| files.resolved[i] == path) {
             let m = format!("<include file=\"{name}\"> includes `{}` again, which is already being included: remove the include cycle", files.written[seen]);
             diag.error(at(node), m);
@@ -115,10 +108,10 @@ fn scan(files: &mut Files, index: usize, chain: &mut Vec<usize>, diag: &mut Diag
             diag.error(at(node), format!("includes nest too deep or too many files are included (at most {MAX_DEPTH} levels, {MAX_FILES} files)"));
             continue;
         }
-        let text = match read(&path, name) {
+        let text = match read(&path, name, "") {
             Ok(t) => t,
             Err(e) => {
-                diag.error(at(node), format!("<include file=\"{name}\">: {e}; the path is relative to the directory of the including file"));
+                diag.error(at(node), format!("<include file=\"{name}\">: {e}; an include is looked for in the main file's directory, then in the including file's"));
                 // Tracked all the same (creating the file must rebuild), but never walked.
                 files.resolved.push(path);
                 files.written.push(shown);
@@ -138,14 +131,42 @@ fn scan(files: &mut Files, index: usize, chain: &mut Vec<usize>, diag: &mut Diag
     }
 }
 
-/// The text of one file, or a message naming it and what to do.
-fn read(path: &Path, written: &str) -> Result<String, String> {
+/// Where `<include file="name">` of file `index` is, and how messages name it. MuJoCo 3
+/// looks in the main file's directory first, then in the including file's (the same for
+/// the main file's own includes).
+fn include_path(files: &Files, index: usize, name: &str) -> (PathBuf, String) {
+    let candidate = |i: usize| {
+        let dir = files.resolved[i].parent().map(Path::to_path_buf);
+        let shown = Path::new(&files.written[i])
+            .parent()
+            .map_or_else(|| PathBuf::from(name), |d| d.join(name));
+        (resolve(name, dir.as_deref()), shown.display().to_string())
+    };
+    let main = candidate(0);
+    if index == 0 || main.0.is_file() {
+        return main;
+    }
+    let own = candidate(index);
+    if own.0.is_file() {
+        own
+    } else {
+        main
+    }
+}
+
+/// Where a relative main file is looked for.
+const MAIN_HINT: &str =
+    " (a relative `mjcf` path is resolved against the directory of the crate's Cargo.toml)";
+
+/// The text of one file, or a message naming it and what to do (`hint` for a relative
+/// path that does not exist).
+fn read(path: &Path, written: &str, hint: &str) -> Result<String, String> {
     let shown = path.display();
     let meta = std::fs::metadata(path).map_err(|e| {
         let hint = if Path::new(written).is_absolute() {
             ""
         } else {
-            " (a relative `mjcf` path is resolved against the directory of the crate's Cargo.toml)"
+            hint
         };
         format!("cannot read the MJCF file `{shown}`: {e}{hint}")
     })?;

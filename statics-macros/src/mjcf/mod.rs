@@ -15,7 +15,7 @@
 //! the geoms (`compiler inertiafromgeom`, `inertiagrouprange`, geom `mass`/`density`,
 //! `size`/`fromto` of spheres, capsules, cylinders, ellipsoids and boxes); `settotalmass`,
 //! `boundmass`; `option gravity`; `default` classes with `class`/`childclass`; `include`
-//! (relative to the including file); `equality` connect, weld and linear joint couplings.
+//! (looked for in the main file's directory, then the including file's, as MuJoCo 3 does); `equality` connect, weld and linear joint couplings.
 //! Refused with a positioned message: ball and free joints, meshes (and other shapes
 //! without a closed-form volume) that would give a body its mass, `frame`/`replicate`/
 //! `attach`/`composite`/`flexcomp`, other equality kinds. Everything else (visual

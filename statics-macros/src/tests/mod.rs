@@ -1,6 +1,7 @@
 //! Unit tests of the macro's internals (they can call `expand` and the symbolic engine).
 
 mod expressions;
+mod mjcf;
 mod snapshots;
 mod urdf;
 

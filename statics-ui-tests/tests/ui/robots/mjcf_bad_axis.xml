@@ -1,0 +1,8 @@
+<mujoco model="arm">
+  <worldbody>
+    <body name="arm" pos="0 0 0.5">
+      <joint name="shoulder" axis="0 0"/>
+      <geom type="sphere" size="0.05"/>
+    </body>
+  </worldbody>
+</mujoco>
