@@ -320,11 +320,15 @@ fn equalities(desc: &Description, b: &Built, diag: &mut Diag) -> Vec<Constraint>
         let before = rows.len();
         match eq {
             Equality::Connect { ends, .. } => {
-                weld_rows(desc, b, diag, &name, ends, None, false, &mut rows)
+                if let Some(p) = pair(desc, b, diag, ends, None, false) {
+                    weld_rows(&name, &p, false, &mut rows);
+                }
             }
             Equality::Weld { ends, relpose, .. } => {
                 let rel = relpose.map(|(p, q)| (p, quat_matrix(q)));
-                weld_rows(desc, b, diag, &name, ends, rel, true, &mut rows)
+                if let Some(p) = pair(desc, b, diag, ends, rel, true) {
+                    weld_rows(&name, &p, true, &mut rows);
+                }
             }
             Equality::Joint {
                 joint1,
@@ -391,83 +395,81 @@ fn point(f: usize, local: [f64; 3]) -> [Expr; 3] {
     })
 }
 
-/// The rows of a connect (positions) or weld (positions and orientations) between two
-/// frames: `(frame, point on it, rotation to compare)` for each end.
-#[allow(clippy::too_many_arguments)]
-fn weld_rows(
+/// The two ends of a connect or weld: each end's frame and the point on it, and the
+/// constant rotation `C` of body 2 in body 1's frame (identity between sites).
+struct Pair {
+    fa: usize,
+    fb: usize,
+    pa: [f64; 3],
+    pb: [f64; 3],
+    c: Rot,
+}
+
+/// The ends of `ends` as frames (`weld`: the anchor is on body 2 and `relpose` or `qpos0`
+/// places body 2 in body 1; `connect`: the anchor is on body 1 and body 2's point is where
+/// it is at `qpos0`).
+fn pair(
     desc: &Description,
     b: &Built,
     diag: &mut Diag,
-    name: &str,
     ends: &Ends,
     relpose: Option<([f64; 3], Rot)>,
-    orient: bool,
-    rows: &mut Vec<Constraint>,
-) {
-    let (fa, fb, pa, pb, c) = match ends {
+    weld: bool,
+) -> Option<Pair> {
+    let (body1, body2, anchor) = match ends {
         Ends::Sites { site1, site2 } => {
-            let (Some(s1), Some(s2)) = (site_of(desc, diag, site1), site_of(desc, diag, site2))
-            else {
-                return;
-            };
-            (
-                b.site_link[s1],
-                b.site_link[s2],
-                [0.0; 3],
-                [0.0; 3],
-                desc::IDENTITY,
-            )
+            let s1 = site_of(desc, diag, site1);
+            let s2 = site_of(desc, diag, site2);
+            let (fa, fb) = (b.site_link[s1?], b.site_link[s2?]);
+            let (pa, pb, c) = ([0.0; 3], [0.0; 3], desc::IDENTITY);
+            return Some(Pair { fa, fb, pa, pb, c });
         }
         Ends::Bodies {
             body1,
             body2,
             anchor,
-        } => {
-            let b1 = body_of(desc, diag, body1);
-            let b2 = body2.as_ref().map_or(Some(0), |n| body_of(desc, diag, n));
-            let (Some(b1), Some(b2)) = (b1, b2) else {
-                return;
-            };
-            let (p1, r1) = pose0(desc, b1);
-            let (p2, r2) = pose0(desc, b2);
-            // Body 2 in body 1's frame: `relpose`, or where qpos0 puts it.
-            let (p12, r12) = relpose.unwrap_or_else(|| {
-                let d = [0, 1, 2].map(|k| p2[k] - p1[k]);
-                (apply(&transpose(&r1), d), mat_mul(&transpose(&r1), &r2))
-            });
-            let (a1, a2) = if orient {
-                // A weld's anchor is on body 2.
-                let a = apply(&r12, *anchor);
-                ([0, 1, 2].map(|k| p12[k] + a[k]), *anchor)
-            } else {
-                // A connect's anchor is on body 1; body 2's point is where it is at qpos0.
-                let w = apply(&r1, *anchor);
-                let d = [0, 1, 2].map(|k| p1[k] + w[k] - p2[k]);
-                (*anchor, apply(&transpose(&r2), d))
-            };
-            (b.body_link[b1], b.body_link[b2], a1, a2, r12)
-        }
+        } => (body1, body2, *anchor),
     };
-    let (qa, qb) = (point(fa, pa), point(fb, pb));
+    let b1 = body_of(desc, diag, body1);
+    let b2 = body2.as_ref().map_or(Some(0), |n| body_of(desc, diag, n));
+    let (b1, b2) = (b1?, b2?);
+    let ((p1, r1), (p2, r2)) = (pose0(desc, b1), pose0(desc, b2));
+    let (p12, c) = relpose.unwrap_or_else(|| {
+        let d = [0, 1, 2].map(|k| p2[k] - p1[k]);
+        (apply(&transpose(&r1), d), mat_mul(&transpose(&r1), &r2))
+    });
+    let (pa, pb) = if weld {
+        let a = apply(&c, anchor);
+        ([0, 1, 2].map(|k| p12[k] + a[k]), anchor)
+    } else {
+        let w = apply(&r1, anchor);
+        let d = [0, 1, 2].map(|k| p1[k] + w[k] - p2[k]);
+        (anchor, apply(&transpose(&r2), d))
+    };
+    let (fa, fb) = (b.body_link[b1], b.body_link[b2]);
+    Some(Pair { fa, fb, pa, pb, c })
+}
+
+/// The rows of a connect (positions) or weld (positions and orientations).
+fn weld_rows(name: &str, p: &Pair, weld: bool, rows: &mut Vec<Constraint>) {
+    let (qa, qb) = (point(p.fa, p.pa), point(p.fb, p.pb));
     for (k, (x, y)) in qa.into_iter().zip(qb).enumerate() {
         rows.push(plain(format!("{name}_{}", ["x", "y", "z"][k]), sub(x, y)));
     }
-    if !orient {
+    if !weld {
         return;
     }
     // Ra = R_a·C (body 2's orientation as body 1 carries it), Rb = R_b; the rotation error
     // about world axis k is ½ vee(Ra Rbᵀ − Rb Raᵀ)ₖ, as `closure(..., align = ...)` forms it.
     let ra = |i: u8, l: u8| {
         (0..3).fold(Expr::Num(0.0), |acc, m| {
-            add(
-                acc,
-                mul(Expr::FrameRot(fa, i, m as u8), Expr::Num(c[m][l as usize])),
-            )
+            let c = Expr::Num(p.c[m][l as usize]);
+            add(acc, mul(Expr::FrameRot(p.fa, i, m as u8), c))
         })
     };
     let m = |i: u8, j: u8| {
         (0..3u8).fold(Expr::Num(0.0), |acc, l| {
-            add(acc, mul(ra(i, l), Expr::FrameRot(fb, j, l)))
+            add(acc, mul(ra(i, l), Expr::FrameRot(p.fb, j, l)))
         })
     };
     for (k, (i, j)) in [(2, 1), (0, 2), (1, 0)].into_iter().enumerate() {

@@ -6,7 +6,7 @@ use super::defaults::{class_of, value};
 use super::desc::{Body, Joint, JointType, MassFrom, Pos, Rot, Site, IDENTITY};
 use super::mass::{combine, Shape};
 use super::orient;
-use super::top::{FromGeom, Reader};
+use super::reader::{FromGeom, Reader};
 use super::xml::El;
 use std::collections::BTreeMap;
 
@@ -123,7 +123,7 @@ fn body<'a, 'i>(
         mass_from: MassFrom::Nothing,
         joints: Vec::new(),
     });
-    let Some(child_class) = class_of(&mut r.doc, el, "childclass", class) else {
+    let Some(child_class) = class_of(&mut r.doc, &r.classes, el, "childclass", class) else {
         return;
     };
     contents(r, el, index, child_class, names);
@@ -143,7 +143,7 @@ fn get<const N: usize>(
     name: &str,
     example: &str,
 ) -> Option<Option<[f64; N]>> {
-    match value(&r.doc, el, class, name) {
+    match value(&r.classes, el, class, name) {
         None => Some(None),
         Some((at, t)) => r.doc.exactly::<N>(at, name, t, example).map(Some),
     }
@@ -156,7 +156,7 @@ fn orientation(r: &mut Reader, el: El, class: Option<usize>) -> Option<Rot> {
     if let Some(c) = class {
         let mut c = Some(c);
         while let Some(i) = c {
-            let Some(k) = r.doc.classes.list.get(i) else {
+            let Some(k) = r.classes.list.get(i) else {
                 break;
             };
             levels.extend(k.elems.get(el.tag()).copied());
@@ -239,7 +239,7 @@ fn rotation(r: &mut Reader, el: El, form: &str) -> Option<Rot> {
 
 /// `<joint>`: a hinge or slide.
 fn joint(r: &mut Reader, el: El, body: usize, class: usize) {
-    let Some(class) = class_of(&mut r.doc, el, "class", class) else {
+    let Some(class) = class_of(&mut r.doc, &r.classes, el, "class", class) else {
         return;
     };
     let index = r.desc.joints.len();
@@ -247,7 +247,7 @@ fn joint(r: &mut Reader, el: El, body: usize, class: usize) {
     let name = el
         .attr("name")
         .map_or_else(|| format!("joint{index}"), str::to_string);
-    let kind = match value(&r.doc, el, class, "type") {
+    let kind = match value(&r.classes, el, class, "type") {
         None | Some((_, "hinge")) => Some(JointType::Hinge),
         Some((_, "slide")) => Some(JointType::Slide),
         Some((at, t @ ("ball" | "free"))) => {
@@ -306,7 +306,7 @@ fn unit_axis(r: &mut Reader, el: El, class: usize, a: Option<[f64; 3]>) -> Optio
     if n > 1e-14 {
         return Some(v.map(|x| x / n));
     }
-    let at = value(&r.doc, el, class, "axis").map_or(el, |(at, _)| at);
+    let at = value(&r.classes, el, class, "axis").map_or(el, |(at, _)| at);
     let p = r.doc.value_pos(at, "axis");
     r.doc.error(
         p,
@@ -320,8 +320,9 @@ fn unit_axis(r: &mut Reader, el: El, class: usize, a: Option<[f64; 3]>) -> Optio
 /// and `compiler autolimits` is on (and is an error when it is off).
 fn limits(r: &mut Reader, el: El, class: usize, name: &str) -> Option<Option<(f64, f64, Pos)>> {
     let range = get::<2>(r, el, class, "range", "-90 90")?;
-    let range_pos = value(&r.doc, el, class, "range").map(|(at, _)| r.doc.value_pos(at, "range"));
-    let limited = value(&r.doc, el, class, "limited");
+    let range_pos =
+        value(&r.classes, el, class, "range").map(|(at, _)| r.doc.value_pos(at, "range"));
+    let limited = value(&r.classes, el, class, "limited");
     let on = match (limited.map(|l| l.1), range) {
         (Some("false"), _) | (None | Some("auto"), None) => false,
         (Some("true"), Some(_)) => true,
@@ -360,7 +361,7 @@ fn free(r: &mut Reader, el: El) {
 
 /// `<site>`: a frame on its body.
 fn site(r: &mut Reader, el: El, body: usize, class: usize) {
-    let Some(class) = class_of(&mut r.doc, el, "class", class) else {
+    let Some(class) = class_of(&mut r.doc, &r.classes, el, "class", class) else {
         return;
     };
     let index = r.desc.sites.len();
@@ -473,12 +474,12 @@ fn from_geoms(
 /// One geom's `(mass, centre)`; `Some(None)` for a geom outside the inertia groups. `why`
 /// says why its mass is needed (for a shape without a volume).
 fn geom(r: &mut Reader, el: El, class: usize, why: &str) -> Option<Option<(f64, [f64; 3])>> {
-    let class = class_of(&mut r.doc, el, "class", class)?;
+    let class = class_of(&mut r.doc, &r.classes, el, "class", class)?;
     let group = get::<1>(r, el, class, "group", "0")?.map_or(0.0, |[g]| g) as i64;
     if group < r.compiler.groups.0 || group > r.compiler.groups.1 {
         return Some(None);
     }
-    let (type_at, type_name) = value(&r.doc, el, class, "type").unwrap_or((el, "sphere"));
+    let (type_at, type_name) = value(&r.classes, el, class, "type").unwrap_or((el, "sphere"));
     let Some(shape) = Shape::of(type_name) else {
         let p = r.doc.value_pos(type_at, "type");
         let m = format!("{why}, and the volume of a `{type_name}` geom is not computed here: add <inertial pos=\"...\" mass=\"...\"/> to the body (or give the geom a `group` outside `compiler inertiagrouprange`)");
@@ -486,7 +487,7 @@ fn geom(r: &mut Reader, el: El, class: usize, why: &str) -> Option<Option<(f64, 
         return None;
     };
     let fromto = get::<6>(r, el, class, "fromto", "0 0 0 0 0 1")?;
-    let size_at = value(&r.doc, el, class, "size");
+    let size_at = value(&r.classes, el, class, "size");
     let size = match size_at {
         Some((at, t)) => r.doc.numbers(at, "size", t)?,
         None => Vec::new(),

@@ -54,15 +54,20 @@ impl<'a, 'i> Classes<'a, 'i> {
 }
 
 /// Reads a top-level `<default>` (class `main`) and the classes nested in it.
-pub fn read<'a, 'i>(doc: &mut Doc<'a, 'i>, el: El<'a, 'i>) {
-    class_body(doc, el, 0);
+pub fn read<'a, 'i>(doc: &mut Doc<'a, 'i>, classes: &mut Classes<'a, 'i>, el: El<'a, 'i>) {
+    class_body(doc, classes, el, 0);
 }
 
 /// The children of the `<default>` of class `class`: its elements and nested classes.
-fn class_body<'a, 'i>(doc: &mut Doc<'a, 'i>, el: El<'a, 'i>, class: usize) {
+fn class_body<'a, 'i>(
+    doc: &mut Doc<'a, 'i>,
+    classes: &mut Classes<'a, 'i>,
+    el: El<'a, 'i>,
+    class: usize,
+) {
     for kid in doc.kids(el) {
         if kid.tag() != "default" {
-            doc.classes.list[class].elems.insert(kid.tag(), kid);
+            classes.list[class].elems.insert(kid.tag(), kid);
             continue;
         }
         let Some(name) = kid.attr("class") else {
@@ -73,7 +78,7 @@ fn class_body<'a, 'i>(doc: &mut Doc<'a, 'i>, el: El<'a, 'i>, class: usize) {
             );
             continue;
         };
-        if let Some(first) = doc.classes.index(name) {
+        if let Some(first) = classes.index(name) {
             let p = doc.value_pos(kid, "class");
             let what = if first == 0 {
                 " (the top-level class)"
@@ -88,27 +93,33 @@ fn class_body<'a, 'i>(doc: &mut Doc<'a, 'i>, el: El<'a, 'i>, class: usize) {
             );
             continue;
         }
-        doc.classes.list.push(Class {
+        classes.list.push(Class {
             name: name.to_string(),
             parent: Some(class),
             elems: BTreeMap::new(),
         });
-        let index = doc.classes.list.len() - 1;
-        class_body(doc, kid, index);
+        let index = classes.list.len() - 1;
+        class_body(doc, classes, kid, index);
     }
 }
 
 /// The class an element uses: its own `class` attribute (`attribute` is `class`, or
 /// `childclass` on a body), else `inherited`.
-pub fn class_of(doc: &mut Doc, el: El, attribute: &str, inherited: usize) -> Option<usize> {
+pub fn class_of(
+    doc: &mut Doc,
+    classes: &Classes,
+    el: El,
+    attribute: &str,
+    inherited: usize,
+) -> Option<usize> {
     let Some(name) = el.attr(attribute) else {
         return Some(inherited);
     };
-    match doc.classes.index(name) {
+    match classes.index(name) {
         Some(i) => Some(i),
         None => {
             let p = doc.value_pos(el, attribute);
-            let names: Vec<String> = doc.classes.list.iter().map(|c| c.name.clone()).collect();
+            let names: Vec<String> = classes.list.iter().map(|c| c.name.clone()).collect();
             let hint = suggestion(name, names.iter().map(String::as_str));
             let tag = el.tag();
             doc.error(p, format!("<{tag} {attribute}=\"{name}\">: there is no default class `{name}`: define it with <default class=\"{name}\"> inside <default>, or correct the name{hint}"));
@@ -119,13 +130,13 @@ pub fn class_of(doc: &mut Doc, el: El, attribute: &str, inherited: usize) -> Opt
 
 /// An attribute of `el`: written on it, or from its class chain.
 pub fn value<'a, 'i>(
-    doc: &Doc<'a, 'i>,
+    classes: &Classes<'a, 'i>,
     el: El<'a, 'i>,
     class: usize,
     name: &str,
 ) -> Option<(El<'a, 'i>, &'a str)> {
     match el.attr(name) {
         Some(v) => Some((el, v)),
-        None => doc.classes.get(class, el.tag(), name),
+        None => classes.get(class, el.tag(), name),
     }
 }

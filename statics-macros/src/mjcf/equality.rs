@@ -2,7 +2,7 @@
 //! other kinds (tendon, flex, distance) are refused, and inactive constraints are read past.
 
 use super::desc::{Ends, Equality, Named};
-use super::top::Reader;
+use super::reader::Reader;
 use super::xml::El;
 
 /// Reads every child of `<equality>`.

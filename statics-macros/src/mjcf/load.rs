@@ -3,7 +3,7 @@
 //! makes Cargo rebuild when any of the files changes.
 
 use super::desc::{Diag, Pos};
-use super::xml::{options, xml_error};
+use super::text::{options, xml_error};
 use proc_macro2::TokenStream;
 use quote::quote;
 use std::collections::BTreeMap;

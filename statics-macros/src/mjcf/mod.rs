@@ -6,7 +6,8 @@
 //! Parts: `load` (paths, size cap, `<include>`s, tracking) → `top` (`<mujoco>`,
 //! `<compiler>`, `<option>`, the sections read past) with `defaults` (classes), `body`
 //! (bodies, joints, sites, masses), `equality`, and the helpers `xml` (the document walk,
-//! numbers), `orient` (orientation forms) and `mass` (geom volumes).
+//! numbers), `text` (parsing options, XML errors), `reader` (the state the parts share),
+//! `orient` (orientation forms) and `mass` (geom volumes).
 //!
 //! What is read, as MuJoCo 3's compiler reads it: body `pos` and orientation (`quat`,
 //! `axisangle`, `euler` with `compiler eulerseq`, `xyaxes`, `zaxis`; angles in `compiler
@@ -29,6 +30,8 @@ mod equality;
 mod load;
 mod mass;
 pub mod orient;
+mod reader;
+mod text;
 mod top;
 mod xml;
 

@@ -3,59 +3,14 @@
 //! `<worldbody>` and `<equality>`; every other section is read past and counted.
 
 use super::body;
-use super::defaults;
+use super::defaults::{self, Classes};
 use super::desc::{Description, Diag};
 use super::equality;
 use super::load::Files;
-use super::xml::{options, xml_error, Doc, El};
+use super::reader::{Compiler, FromGeom, Reader};
+use super::text::{options, xml_error};
+use super::xml::{Doc, El};
 use roxmltree::Document;
-
-/// `inertiafromgeom`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FromGeom {
-    /// Only for a body without `<inertial>` (`auto`, the default).
-    Auto,
-    /// Always, `<inertial>` or not.
-    Always,
-    /// Never.
-    Never,
-}
-
-/// What `<compiler>` says that the reader uses.
-#[derive(Clone, Copy, Debug)]
-pub struct Compiler {
-    /// `angle="degree"` (the default) or `"radian"`.
-    pub degree: bool,
-    pub eulerseq: [u8; 3],
-    pub from_geom: FromGeom,
-    pub autolimits: bool,
-    /// `inertiagrouprange`: the geom groups that give mass.
-    pub groups: (i64, i64),
-    /// `boundmass`: a lower bound on every body's mass.
-    pub boundmass: f64,
-}
-
-impl Default for Compiler {
-    fn default() -> Self {
-        Compiler {
-            degree: true,
-            eulerseq: *b"xyz",
-            from_geom: FromGeom::Auto,
-            autolimits: true,
-            groups: (0, 5),
-            boundmass: 0.0,
-        }
-    }
-}
-
-/// The reader's state while walking the bodies.
-pub struct Reader<'a, 'i> {
-    pub doc: Doc<'a, 'i>,
-    pub compiler: Compiler,
-    pub desc: Description,
-    /// `<option><flag gravity="disable"/>`: MuJoCo then applies no gravity.
-    pub gravity_off: bool,
-}
 
 /// Reads the parsed files into a description; the messages when something is wrong.
 pub fn parse(files: &Files) -> Result<Description, Vec<String>> {
@@ -76,8 +31,8 @@ pub fn parse(files: &Files) -> Result<Description, Vec<String>> {
             files,
             diag,
             ignored: Default::default(),
-            classes: Default::default(),
         },
+        classes: Classes::default(),
         compiler: Compiler::default(),
         desc: Description {
             files: files.written.clone(),
@@ -122,7 +77,7 @@ fn model(r: &mut Reader) {
         r.desc.gravity = [0.0; 3];
     }
     for &el in kids.iter().filter(|e| e.tag() == "default") {
-        defaults::read(&mut r.doc, el);
+        defaults::read(&mut r.doc, &mut r.classes, el);
     }
     let mut world = None;
     for &el in &kids {

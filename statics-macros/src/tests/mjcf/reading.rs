@@ -284,10 +284,10 @@ fn sections_read_past_are_counted() {
 
 #[test]
 fn a_missing_main_file_names_the_resolved_path() {
-    let err = read("", &[]).err().expect("an empty file is not XML");
+    let err = read("", &[]).expect_err("an empty file is not XML");
     assert!(err[0].contains("robot.xml:1:1: invalid XML"), "{err:?}");
     let source = crate::mjcf::read("/nonexistent/dir/robot.xml", None);
-    let err = source.read.err().expect("missing");
+    let err = source.read.expect_err("missing");
     assert!(
         err[0].contains("cannot read the MJCF file `/nonexistent/dir/robot.xml`"),
         "{err:?}"
