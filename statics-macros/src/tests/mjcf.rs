@@ -2,6 +2,7 @@
 //! rotations, angle units, default classes, geom masses against hand formulas, limits), every
 //! refusal's message with its `file:line:col`, and XML-level fuzzing.
 
+mod corpus;
 mod errors;
 mod reading;
 mod xml_fuzz;
