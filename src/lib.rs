@@ -35,7 +35,7 @@
 //! | wrench `w = [f; m]` | **exerted by the robot** on its environment, at a frame origin, world axes; use [`Wrench::applied_to_robot`] for loads applied to it |
 //! | multiplier `λ` | the generalized reaction along `∇φ`: `J_φᵀ λ` is the torque the actuators supply against the constraint |
 //! | frame Jacobian | `6 × n`, rows 0–2 linear velocity of the origin, rows 3–5 angular velocity, world axes |
-//! | joint order | declaration order of the non-fixed joints (`JOINT_NAMES`); from URDF, depth-first from the root |
+//! | joint order | declaration order of the non-fixed joints (`JOINT_NAMES`); from URDF, depth-first from the root; from MJCF, MuJoCo's order (its `qpos`) |
 //! | rotations | `rpy = [r, p, y]` means `R = Rz(y)·Ry(p)·Rx(r)` (URDF) |
 //! | potential | `V(q) = V_weight(q) + V_springs(q)`; `g = ∂V/∂q` (`gravity_torque`) and `∇²V` (`gravity_stiffness`) include the springs; `weight_*` and `spring_*` give each part |
 //! | spring torque | `spring_torque = ∂V_springs/∂q`: what the actuators supply to hold the springs stretched (the springs push the other way) |
@@ -142,6 +142,63 @@
 //! - Gravity is `[0, 0, -9.81]` unless `gravity = [...]` is given.
 //! - A malformed file is a compile error on the path literal naming `file:line:col` and the
 //!   fix. Files over 16 MiB and files with a DTD (hence entity declarations) are rejected.
+//!
+//! ## MJCF (MuJoCo XML)
+//!
+//! `#[statics(mjcf = "path")]` reads a MuJoCo model (and the files it `<include>`s) at
+//! compile time, as MuJoCo 3's compiler reads it; `frame`, `wrench` and constraint items add
+//! to it (`link`, `joint`, `gravity` and the `urdf` items cannot):
+//!
+//! ```
+//! use constrained_statics::ConstrainedStatics;
+//! use constrained_statics::nalgebra::SVector;
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(mjcf = "tests/robots/mjcf/dm_control/acrobot.xml")]
+//! struct Acrobot;
+//!
+//! assert_eq!(Acrobot::JOINT_NAMES, ["shoulder", "elbow"]); // MuJoCo's joint order
+//! let tip = Acrobot::frame("tip").expect("a site is a frame");
+//! let upright = SVector::<f64, 2>::zeros(); // qpos = ref: the pose the file draws
+//! assert!((Acrobot.frame_position(tip, &upright).z - 4.0).abs() < 1e-12);
+//! ```
+//!
+//! - Coordinates are MuJoCo's `qpos` of the `hinge` and `slide` joints, in MuJoCo's order
+//!   (bodies depth-first in document order, each body's joints in document order): a hinge
+//!   turns its body by `q − ref` about its `axis` through its `pos`, a slide moves it by
+//!   `(q − ref)·axis`, both in the body frame as the joints before it left it. So `q = ref`
+//!   (MuJoCo's `qpos0`) is the pose the file draws, and `JOINT_LIMITS` are the `range` as
+//!   written (radians for hinges): `limited="true"`, or `"auto"` with a `range` under `compiler
+//!   autolimits` (the default); unlimited joints are unbounded; effort and velocity infinite.
+//! - Frames (`FRAME_NAMES`): `world`, every body by its name, every site by its name
+//!   (unnamed ones `body<id>`, `site<id>` with MuJoCo's ids), and for a body with several
+//!   joints a massless frame per joint but the last (named after the joint, at its anchor).
+//!   Bodies without joints are welded to their parent, their masses merged at compile time.
+//! - Orientations: `quat` (w x y z), `axisangle`, `euler` with `compiler eulerseq`
+//!   (lower case: axes that move with the frame), `xyaxes`, `zaxis`; angles in `compiler
+//!   angle` (degrees unless `radian`).
+//! - Masses: `<inertial mass pos>`, or, without one (or with `compiler inertiafromgeom="true"`),
+//!   the geoms' as MuJoCo infers them: `mass`, else `density` (default 1000) × volume of
+//!   spheres, capsules, cylinders, ellipsoids and boxes (`size` or `fromto`), at their centres,
+//!   for the geoms in `compiler inertiagrouprange`; then `boundmass` and `settotalmass`.
+//! - Gravity: `<option gravity>` (default `0 0 -9.81`), zero under `<flag gravity="disable"/>`.
+//! - `default` classes (nested, `class`, `childclass`); `include` (looked for in the main
+//!   file's directory, then the including file's).
+//! - `<equality>`: `connect` is three rows `NAME_x/_y/_z` (the anchor on body1 and the same
+//!   point of body2 at `qpos0` coincide, as MuJoCo's residual), `weld` those and three
+//!   orientation rows `NAME_rx/_ry/_rz` (formed as `closure(..., align = ...)` forms them; a
+//!   weld's position rows equal MuJoCo's residual), both also between sites; `joint` one row
+//!   `NAME = q1 − ref1 − (c0 + c1·(q2 − ref2))`. Unnamed constraints are `equality<id>`.
+//! - Refused with `file:line:col` and the fix: `ball` and `free` joints, a mesh (or plane,
+//!   hfield, sdf) geom that would give a body its mass (add `<inertial>`), `<frame>`,
+//!   `<replicate>`, `<attach>`, `<composite>`, `<flexcomp>`, other equality kinds, a nonlinear
+//!   `polycoef`, unknown classes, missing includes and include cycles, malformed values.
+//! - Read past and counted in `MODEL_REPORT`: assets, visual settings, actuators, sensors,
+//!   tendons, contacts, cameras, lights, the world's geoms, inactive equalities, and joint
+//!   `stiffness` (MuJoCo's joint springs are not in `V`; `qfrc_bias` leaves them out too).
+//! - Checked on 7 models as `gymnasium` 1.4.0 and `dm_control` 1.0.53 ship them and 2 of our
+//!   own (`tests/robots/mjcf/`): `g(q)` against MuJoCo 3.17's `qfrc_bias`, potential
+//!   differences, poses and `mj_jacBody`/`mj_jacSite` Jacobians, to 3e-14.
 //!
 //! ## What did it do with my file?
 //!

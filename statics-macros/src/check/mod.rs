@@ -3,11 +3,12 @@
 //! a hint, and as many problems as can be found are reported at once. The result is the
 //! validated [`Model`].
 //!
-//! One module per part: `tree` (the tree of `link`/`joint` items) or `urdf` (the tree of a
-//! URDF file's description, with `merge` for fixed-joint masses), `resolve` (names and
-//! expressions), `constraints` (one resolver per constraint kind), `springs` (one term of
-//! the potential per spring), `algebra` (the expressions both build); this module checks
-//! frames, gravity and wrench sites and puts the model together.
+//! One module per part: `tree` (the tree of `link`/`joint` items), `urdf` (the tree of a
+//! URDF file's description, with `merge` for fixed-joint masses) or `mjcf` (an MJCF file's,
+//! with its gravity and equality rows), `resolve` (names and expressions), `constraints`
+//! (one resolver per constraint kind), `springs` (one term of the potential per spring),
+//! `algebra` (the expressions both build); this module checks frames, gravity and wrench
+//! sites and puts the model together.
 
 mod algebra;
 mod constraints;
