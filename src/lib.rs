@@ -194,8 +194,10 @@
 //!   `<replicate>`, `<attach>`, `<composite>`, `<flexcomp>`, other equality kinds, a nonlinear
 //!   `polycoef`, unknown classes, missing includes and include cycles, malformed values.
 //! - Read past and counted in `MODEL_REPORT`: assets, visual settings, actuators, sensors,
-//!   tendons, contacts, cameras, lights, the world's geoms, inactive equalities, and joint
-//!   `stiffness` (MuJoCo's joint springs are not in `V`; `qfrc_bias` leaves them out too).
+//!   tendons, contacts, cameras, lights, the world's geoms, inactive equalities, joint
+//!   `stiffness` and body `gravcomp` (MuJoCo's passive forces, `qfrc_passive`: not in `V`;
+//!   `qfrc_bias` leaves them out too). Several `<worldbody>` elements are one world, as in
+//!   MuJoCo.
 //! - Checked on 7 models as `gymnasium` 1.4.0 and `dm_control` 1.0.53 ship them and 2 of our
 //!   own (`tests/robots/mjcf/`): `g(q)` against MuJoCo 3.17's `qfrc_bias`, potential
 //!   differences, poses and `mj_jacBody`/`mj_jacSite` Jacobians, to 3e-14.

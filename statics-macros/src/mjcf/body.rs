@@ -24,9 +24,12 @@ const REFUSED: [&str; 6] = [
     "plugin",
 ];
 
-/// `<worldbody>`: body 0, named `world`.
-pub fn world<'a, 'i>(r: &mut Reader<'a, 'i>, el: El<'a, 'i>) {
-    let pos = r.doc.pos(el);
+/// The `<worldbody>` elements, in document order: body 0, named `world`.
+pub fn world<'a, 'i>(r: &mut Reader<'a, 'i>, worlds: &[El<'a, 'i>]) {
+    let Some(&first) = worlds.first() else {
+        return;
+    };
+    let pos = r.doc.pos(first);
     r.desc.bodies.push(Body {
         name: "world".to_string(),
         pos,
@@ -40,7 +43,9 @@ pub fn world<'a, 'i>(r: &mut Reader<'a, 'i>, el: El<'a, 'i>) {
     });
     let mut names = BTreeMap::new();
     names.insert("world".to_string(), pos);
-    contents(r, el, 0, 0, &mut names);
+    for &el in worlds {
+        contents(r, el, 0, 0, &mut names);
+    }
 }
 
 /// The children of body `index` (class `class` inherited): joints, sites and the mass
@@ -112,6 +117,14 @@ fn body<'a, 'i>(
     names.insert(name.clone(), pos);
     let xyz = vec3(r, el, "pos").unwrap_or([0.0; 3]);
     let rot = orientation(r, el, None).unwrap_or(IDENTITY);
+    if el
+        .attr("gravcomp")
+        .is_some_and(|g| g.trim().parse::<f64>() != Ok(0.0))
+    {
+        // A passive force in MuJoCo (`qfrc_passive`), like joint springs: not in V or g.
+        r.doc
+            .ignore("body `gravcomp` (MuJoCo's gravity compensation: not in V)".to_string());
+    }
     r.desc.bodies.push(Body {
         name,
         pos,

@@ -79,21 +79,21 @@ fn model(r: &mut Reader) {
     for &el in kids.iter().filter(|e| e.tag() == "default") {
         defaults::read(&mut r.doc, &mut r.classes, el);
     }
-    let mut world = None;
+    // MuJoCo merges every <worldbody> (an included file may bring its own) into one.
+    let worlds: Vec<El> = kids
+        .iter()
+        .copied()
+        .filter(|e| e.tag() == "worldbody")
+        .collect();
+    body::world(r, &worlds);
     for &el in &kids {
         match el.tag() {
-            "compiler" | "default" | "option" => {}
-            "worldbody" => {
-                if world.is_none() {
-                    body::world(r, el);
-                }
-                world = Some(el);
-            }
+            "compiler" | "default" | "option" | "worldbody" => {}
             "equality" => equality::read(r, el),
             other => r.doc.ignore(format!("<{other}> in <mujoco>")),
         }
     }
-    if world.is_none() && r.doc.diag.errors.is_empty() {
+    if worlds.is_empty() && r.doc.diag.errors.is_empty() {
         let p = r.doc.pos(root);
         r.doc.error(
             p,

@@ -293,3 +293,24 @@ fn a_missing_main_file_names_the_resolved_path() {
         "{err:?}"
     );
 }
+
+#[test]
+fn every_worldbody_is_read_and_gravcomp_is_reported() {
+    let text = r#"<mujoco>
+      <worldbody><body name="a" gravcomp="1"><joint/><geom size="0.1"/></body></worldbody>
+      <worldbody><body name="b" pos="1 0 0"><joint/><geom size="0.1"/></body><site name="s"/></worldbody>
+    </mujoco>"#;
+    let d = described(text);
+    let names: Vec<&str> = d.bodies.iter().map(|b| b.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["world", "a", "b"],
+        "MuJoCo merges them, in document order"
+    );
+    assert_eq!((d.sites.len(), d.sites[0].body), (1, 0));
+    assert!(
+        d.ignored.keys().any(|k| k.contains("gravcomp")),
+        "{:?}",
+        d.ignored
+    );
+}
