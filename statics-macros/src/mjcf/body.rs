@@ -24,6 +24,9 @@ const REFUSED: [&str; 6] = [
     "plugin",
 ];
 
+/// Bodies nest at most this deep (the reader walks them recursively; a robot has tens).
+const MAX_DEPTH: usize = 500;
+
 /// The `<worldbody>` elements, in document order: body 0, named `world`.
 pub fn world<'a, 'i>(r: &mut Reader<'a, 'i>, worlds: &[El<'a, 'i>]) {
     let Some(&first) = worlds.first() else {
@@ -44,7 +47,7 @@ pub fn world<'a, 'i>(r: &mut Reader<'a, 'i>, worlds: &[El<'a, 'i>]) {
     let mut names = BTreeMap::new();
     names.insert("world".to_string(), pos);
     for &el in worlds {
-        contents(r, el, 0, 0, &mut names);
+        contents(r, el, (0, 0), 0, &mut names);
     }
 }
 
@@ -53,7 +56,7 @@ pub fn world<'a, 'i>(r: &mut Reader<'a, 'i>, worlds: &[El<'a, 'i>]) {
 fn contents<'a, 'i>(
     r: &mut Reader<'a, 'i>,
     el: El<'a, 'i>,
-    index: usize,
+    (index, depth): (usize, usize),
     class: usize,
     names: &mut BTreeMap<String, Pos>,
 ) {
@@ -93,7 +96,12 @@ fn contents<'a, 'i>(
         }
     }
     for &kid in kids.iter().filter(|k| k.tag() == "body") {
-        body(r, kid, index, class, names);
+        if depth >= MAX_DEPTH {
+            let p = r.doc.pos(kid);
+            r.doc.error(p, format!("bodies nest more than {MAX_DEPTH} deep: a robot description has far fewer levels"));
+            return;
+        }
+        body(r, kid, (index, depth + 1), class, names);
     }
 }
 
@@ -101,7 +109,7 @@ fn contents<'a, 'i>(
 fn body<'a, 'i>(
     r: &mut Reader<'a, 'i>,
     el: El<'a, 'i>,
-    parent: usize,
+    (parent, depth): (usize, usize),
     class: usize,
     names: &mut BTreeMap<String, Pos>,
 ) {
@@ -139,7 +147,7 @@ fn body<'a, 'i>(
     let Some(child_class) = class_of(&mut r.doc, &r.classes, el, "childclass", class) else {
         return;
     };
-    contents(r, el, index, child_class, names);
+    contents(r, el, (index, depth), child_class, names);
 }
 
 /// A vector attribute written on `el` itself (bodies have no defaults).

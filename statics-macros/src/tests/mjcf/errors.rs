@@ -406,3 +406,20 @@ fn items_that_describe_the_robot_twice() {
         "{errors:#?}"
     );
 }
+
+#[test]
+fn bodies_nested_too_deep_are_refused_not_a_stack_overflow() {
+    let n = 100_000;
+    let text = format!(
+        "<mujoco><worldbody>{}<joint/>{}</worldbody></mujoco>",
+        "<body>".repeat(n),
+        "</body>".repeat(n)
+    );
+    let errors = derive_errors(&text, &[], "");
+    assert_error(
+        &errors,
+        "robot.xml",
+        "1:3020",
+        &["bodies nest more than 500 deep"],
+    );
+}
