@@ -173,6 +173,8 @@
 //! - Frames (`FRAME_NAMES`): `world`, every body by its name, every site by its name
 //!   (unnamed ones `body<id>`, `site<id>` with MuJoCo's ids), and for a body with several
 //!   joints a massless frame per joint but the last (named after the joint, at its anchor).
+//!   A site placed by `fromto` sits at the middle with its z axis along `from − to`, as in
+//!   MuJoCo.
 //!   Bodies without joints are welded to their parent, their masses merged at compile time.
 //! - Orientations: `quat` (w x y z), `axisangle`, `euler` with `compiler eulerseq`
 //!   (lower case: axes that move with the frame), `xyaxes`, `zaxis`; angles in `compiler

@@ -390,18 +390,42 @@ fn site(r: &mut Reader, el: El, body: usize, class: usize) {
     let name = el
         .attr("name")
         .map_or_else(|| format!("site{index}"), str::to_string);
-    let xyz = get::<3>(r, el, class, "pos", "0 0 0");
-    let rot = orientation(r, el, Some(class));
-    let (Some(xyz), Some(rot)) = (xyz, rot) else {
-        return;
+    let placed = match get::<6>(r, el, class, "fromto", "0 0 0 0 0 1") {
+        None => None,
+        Some(Some(f)) => site_fromto(r, el, class, f),
+        Some(None) => {
+            let xyz = get::<3>(r, el, class, "pos", "0 0 0");
+            let rot = orientation(r, el, Some(class));
+            xyz.zip(rot).map(|(p, r)| (p.unwrap_or([0.0; 3]), r))
+        }
     };
+    let Some((xyz, rot)) = placed else { return };
     r.desc.sites.push(Site {
         name,
         pos,
         body,
-        xyz: xyz.unwrap_or([0.0; 3]),
+        xyz,
         rot,
     });
+}
+
+/// A site placed by `fromto`, as MuJoCo places it (`pos` and the orientation are then not
+/// read): at the middle, its z axis along `from − to`.
+fn site_fromto(r: &mut Reader, el: El, class: usize, f: [f64; 6]) -> Option<([f64; 3], Rot)> {
+    let kind = value(&r.classes, el, class, "type").map_or("sphere", |(_, t)| t);
+    let at = value(&r.classes, el, class, "fromto").map_or(el, |(at, _)| at);
+    let p = r.doc.value_pos(at, "fromto");
+    if !["capsule", "cylinder", "box", "ellipsoid"].contains(&kind) {
+        r.doc.error(p, format!("a `{kind}` site cannot be placed by `fromto`: give it type=\"capsule\" (or cylinder, box, ellipsoid), or use `pos`"));
+        return None;
+    }
+    let z = [f[0] - f[3], f[1] - f[4], f[2] - f[5]];
+    let Some(q) = orient::zaxis_quat(z) else {
+        r.doc.error(p, "the site's `fromto` has zero length");
+        return None;
+    };
+    let mid = [0, 1, 2].map(|k| (f[k] + f[k + 3]) / 2.0);
+    Some((mid, orient::quat_matrix(q)))
 }
 
 /// The body's mass and centre of mass: `<inertial>` or the geoms, per `inertiafromgeom`;

@@ -212,6 +212,19 @@ fn masses() {
 }
 
 #[test]
+fn sites_placed_by_fromto() {
+    let site = r#"<site fromto="0 0 0 0 0 1"/>"#;
+    refused(
+        &format!("{JOINT}{site}"),
+        "",
+        "4:50",
+        &["a `sphere` site cannot be placed by `fromto`"],
+    );
+    let site = r#"<site type="capsule" size="0.1" fromto="1 0 0 1 0 0"/>"#;
+    refused(&format!("{JOINT}{site}"), "", "4:76", &["zero length"]);
+}
+
+#[test]
 fn structure() {
     refused(
         &format!(r#"<body name="b">{JOINT}</body>"#),

@@ -24,6 +24,8 @@
       <geom type="box" fromto="0 0 0 0 0.2 0.1" size="0.02 0.03"/>
       <geom type="sphere" size="0.05" pos="0.2 0 0" group="3"/>
       <site name="base_tip" pos="0.3 0.1 0.05"/>
+      <site name="base_rod" type="capsule" size="0.01" fromto="0.1 0.2 0.3 0.4 -0.1 0.5"/>
+      <site name="base_down" type="box" size="0.01 0.01" fromto="0 0 0 0 0 1" quat="0 0 1 0"/>
       <body name="elbow" pos="0.3 0.1 0.05" axisangle="1 1 0 35">
         <joint name="j_elbow_a" pos="0.01 0 0" ref="-20"/>
         <joint name="j_elbow_b" class="slider" pos="0 0.02 0" ref="0.1"/>
