@@ -532,6 +532,12 @@ fn geom(r: &mut Reader, el: El, class: usize, why: &str) -> Option<Option<(f64, 
         return None;
     };
     let fromto = get::<6>(r, el, class, "fromto", "0 0 0 0 0 1")?;
+    if fromto.is_some() && shape == Shape::Sphere {
+        let at = value(&r.classes, el, class, "fromto").map_or(el, |(at, _)| at);
+        let p = r.doc.value_pos(at, "fromto");
+        r.doc.error(p, "a sphere geom cannot be placed by `fromto` (MuJoCo refuses it): use `pos`, or a capsule");
+        return None;
+    }
     let size_at = value(&r.classes, el, class, "size");
     let size = match size_at {
         Some((at, t)) => r.doc.numbers(at, "size", t)?,

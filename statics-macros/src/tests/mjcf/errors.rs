@@ -188,6 +188,12 @@ fn masses() {
         &["mass is negative"],
     );
     refused(
+        r#"<joint/><geom fromto="0 0 0 0 0 1" size="0.1"/>"#,
+        "",
+        "4:23",
+        &["a sphere geom cannot be placed by `fromto`"],
+    );
+    refused(
         r#"<joint/><inertial mass="1"/>"#,
         "",
         "4:9",
