@@ -3,6 +3,7 @@
 mod deep;
 mod docs_figures;
 mod expressions;
+mod mjcf;
 mod snapshots;
 mod urdf;
 
