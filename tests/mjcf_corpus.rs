@@ -3,7 +3,7 @@
 //! `#[statics(mjcf = "...")]` and checked against MuJoCo 3.17 (`mujoco.json`, written by
 //! `mujoco_oracle.py` outside CI): `g(q)` against `qfrc_bias` at zero velocity and `V(q) −
 //! V(q₀)` on 50 configurations, every body's and site's pose and Jacobian (`mj_jacBody`,
-//! `mj_jacSite`) on the first 5, and the limited joints' ranges. Our coordinates are
+//! `mj_jacSite`) on the same 50, and the limited joints' ranges. Our coordinates are
 //! MuJoCo's `qpos` in MuJoCo's joint order. Relative tolerance 1e-9; `--nocapture` prints
 //! the worst error of each model.
 
@@ -118,6 +118,12 @@ where
         );
     }
     let mut v0 = None;
+    let with_frames = configs.iter().filter(|c| c.get("frames").is_some()).count();
+    assert!(
+        configs.len() >= 50 && with_frames == configs.len(),
+        "{file}: {} configurations, {with_frames} with frames (50 of each expected)",
+        configs.len()
+    );
     for (i, c) in configs.iter().enumerate() {
         let q = SVector::<f64, N>::from_column_slice(&floats(&c["q"]));
         let v = robot.potential(&q);

@@ -20,7 +20,7 @@ ref +- 0.5), this script records:
   compiled masses and centres of mass (mj_energyPos would add joint springs);
 * for a model with <equality> constraints, their residuals (efc_pos of the equality rows,
   in MuJoCo's order: 3 per connect, 6 per weld, 1 per joint coupling);
-* for the first FRAME_CONFIGS configurations, every body's (but the world's) and site's
+* at every one of the FRAME_CONFIGS (all 50) configurations, every body's (but the world's) and site's
   world position, rotation (row-major) and 6 x nv Jacobian in world axes at its origin
   (mj_jacBody / mj_jacSite: rows 0-2 linear, 3-5 angular velocity); unnamed bodies and
   sites are named `body<id>` and `site<id>` as the derive names them.
@@ -39,7 +39,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CONFIGS = 50
-FRAME_CONFIGS = 5
+FRAME_CONFIGS = 50
 SEED = 20261216
 FILES = [
     "gymnasium/reacher.xml",
