@@ -50,6 +50,7 @@ corpus! {
     TalosLeftArm = "tests/robots/corpus/talos_left_arm.urdf",
     DoublePendulum = "tests/robots/corpus/double_pendulum_continuous.urdf",
     TwoDofs = "tests/robots/corpus/TwoDofs.urdf",
+    TiagoNoHand = "tests/robots/corpus/tiago_no_hand.urdf",
 }
 
 fn corpus_file(name: &str) -> String {
@@ -273,4 +274,9 @@ fn double_pendulum_continuous() {
 #[test]
 fn two_dofs() {
     check(&TwoDofs, "TwoDofs.urdf", 113);
+}
+
+#[test]
+fn tiago_no_hand() {
+    check(&TiagoNoHand, "tiago_no_hand.urdf", 114);
 }
