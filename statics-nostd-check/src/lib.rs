@@ -340,6 +340,7 @@ pub fn run() -> Result<Summary, SolveError> {
         None,
     )?;
     checksum += dq.sum() + dl.sum();
+    checksum += contacts()?;
 
     Ok(Summary {
         tau,
@@ -350,6 +351,59 @@ pub fn run() -> Result<Summary, SolveError> {
         checksum,
         sizes,
     })
+}
+
+/// Contact force distribution and the centre-of-mass region on a stack workspace: two soles
+/// holding 60 kg, then the region of four feet. Returns the sum of the figures.
+fn contacts() -> Result<f64, SolveError> {
+    use constrained_statics::contact::{
+        com_region, distribute, Contact, ContactProblem, Load, Objective, PointContact,
+        RegionOptions, SoleContact, Workspace,
+    };
+    use constrained_statics::nalgebra::Rotation3;
+    let sole = |y: f64| {
+        SoleContact::new(
+            Vector3::new(0.0, y, 0.0),
+            Rotation3::identity(),
+            0.1,
+            0.05,
+            0.7,
+        )
+        .map(Contact::Sole)
+    };
+    let soles = [sole(0.1)?, sole(-0.1)?];
+    let load = Load::gravity(
+        60.0,
+        Vector3::new(0.02, 0.0, 0.9),
+        Vector3::new(0.0, 0.0, -9.81),
+    )?;
+    let problem = ContactProblem::new(&soles, load);
+    let (mut cells, mut index) = ([0.0; 6144], [0usize; 32]);
+    let mut out = [Wrench::zero(); 2];
+    let objective = Objective::MaxMargin {
+        normal_force_limit: 600.0,
+    };
+    let d = distribute(
+        &problem,
+        objective,
+        &mut Workspace::new(&mut cells, &mut index),
+        &mut out,
+    )?;
+    let foot = |x: f64, y: f64| {
+        PointContact::new(Vector3::new(x, y, 0.0), Vector3::z(), 0.6).map(Contact::Point)
+    };
+    let feet = [
+        foot(0.3, 0.2)?,
+        foot(0.3, -0.2)?,
+        foot(-0.3, 0.2)?,
+        foot(-0.3, -0.2)?,
+    ];
+    let region = com_region(
+        &feet,
+        RegionOptions::default(),
+        &mut Workspace::new(&mut cells, &mut index),
+    )?;
+    Ok(d.objective + d.residual + out[0].force.z + region.area())
 }
 
 /// With the `prove-no-std` feature this library defines the panic handler, which `std` also

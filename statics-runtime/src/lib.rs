@@ -31,6 +31,7 @@ pub use nalgebra;
 
 pub mod balance;
 pub mod capacity;
+pub mod contact;
 mod evaluation;
 mod frame;
 pub mod identify;

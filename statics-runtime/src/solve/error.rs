@@ -96,6 +96,21 @@ pub enum SolveError {
         /// Which option.
         what: &'static str,
     },
+    /// No contact wrenches inside their friction cones (and within the joints' effort limits)
+    /// balance the load: the `cause`, the contact, joint or balance row it concerns (`index`),
+    /// and a figure (see [`Infeasibility`]).
+    ContactsInfeasible {
+        /// Why.
+        cause: Infeasibility,
+        /// The contact (for [`Infeasibility::Slipping`]), joint ([`Infeasibility::JointLimit`])
+        /// or balance row `0..6` = force x, y, z, moment x, y, z about the world origin
+        /// ([`Infeasibility::Unsupported`]).
+        index: usize,
+        /// [`Infeasibility::Slipping`]: the friction the contact would need, as a multiple of
+        /// its `μ` (> 1). Otherwise the least violation of that row (N·m for a joint; N or N·m
+        /// for a balance row).
+        violation: f64,
+    },
     /// A slice argument has the wrong number of entries (e.g. internal-force coordinates `η`
     /// of a length other than the nullity).
     WrongLength {
@@ -106,6 +121,30 @@ pub enum SolveError {
         /// The number it has.
         found: usize,
     },
+}
+
+/// Why no contact wrenches balance a load (in [`SolveError::ContactsInfeasible`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Infeasibility {
+    /// Pushes alone could balance the load, but a contact would need more friction: it slips.
+    Slipping,
+    /// The contacts could balance the load, but not without a joint beyond its effort limit.
+    JointLimit,
+    /// No pushes at all balance the load, whatever the friction: the load's line of action
+    /// misses the support (a centre of mass outside the support region, a centre of pressure
+    /// beyond a sole's edge, a pull needed).
+    Unsupported,
+}
+
+impl fmt::Display for Infeasibility {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Infeasibility::Slipping => "contact slips",
+            Infeasibility::JointLimit => "joint at its effort limit",
+            Infeasibility::Unsupported => "load outside the support",
+        })
+    }
 }
 
 impl fmt::Display for SolveError {
@@ -173,6 +212,14 @@ impl fmt::Display for SolveError {
                 "no internal force with |eta| <= {bound:e} keeps the unilateral multipliers >= 0 (best margin {best_margin:e})"
             ),
             SolveError::InvalidOption { what } => write!(f, "invalid option: {what}"),
+            SolveError::ContactsInfeasible {
+                cause,
+                index,
+                violation,
+            } => write!(
+                f,
+                "no contact wrenches balance the load: {cause} (index {index}, figure {violation:e})"
+            ),
             SolveError::WrongLength {
                 what,
                 expected,

@@ -54,7 +54,7 @@ pub mod unilateral;
 pub use admissible::{admissible_motions, AdmissibleMotions};
 pub use driven::{driven_torques, driven_torques_with_options, DrivenSolution};
 pub use equilibrium::{equilibrium, EquilibriumOptions, EquilibriumReport};
-pub use error::SolveError;
+pub use error::{Infeasibility, SolveError};
 pub use kkt::{damped_kkt_step, kkt_step, kkt_step_min_norm};
 pub use multipliers::{
     multipliers, multipliers_least_squares, multipliers_with_options, multipliers_with_tolerance,

@@ -1,0 +1,335 @@
+//! A dense two-phase simplex on a caller's workspace: no heap, `no_std`.
+//!
+//! The problem is `minimise cᵀx` over `x ≥ 0` with rows `aᵣᵀx (≤ | = | ≥) bᵣ`. Each row owns one
+//! slack column (unused by an equality) and one artificial column, so the tableau is
+//! `(m + 2) × (n + 2m + 1)`: `m` rows, the phase-2 and phase-1 objective rows, and the
+//! right-hand side. Phase 1 minimises the sum of the artificials (their optimal values say
+//! which rows cannot be met: the diagnosis of an infeasible problem); phase 2 the cost. Pivoting
+//! follows Bland's rule, which cannot cycle, so both phases end in a finite number of pivots.
+//! A new cost on a solved tableau re-enters phase 2 from the optimal basis (a warm start: the
+//! centre-of-mass region asks one LP per direction of the same polytope).
+//!
+//! Why a simplex and not an interior point here: the problems are small (tens of rows), the
+//! answer is a vertex (exact active set, so balance residuals are at rounding level), and the
+//! method needs nothing but the tableau.
+
+use super::num::abs;
+use crate::solve::SolveError;
+
+/// Pivot threshold and reduced-cost tolerance (the rows are scaled to unit size).
+const EPS: f64 = 1e-10;
+
+/// The sense of a row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Sense {
+    /// `aᵀx ≤ b`.
+    Le,
+    /// `aᵀx = b`.
+    Eq,
+    /// `aᵀx ≥ b`.
+    Ge,
+}
+
+/// How a solve ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Outcome {
+    /// An optimal vertex; the objective `cᵀx`.
+    Optimal(f64),
+    /// No `x ≥ 0` meets the rows; the least total violation (of the scaled rows).
+    Infeasible(f64),
+    /// The cost decreases without bound along a feasible ray.
+    Unbounded,
+}
+
+/// The tableau of one LP, borrowed from the caller's workspace.
+pub(crate) struct Simplex<'a> {
+    t: &'a mut [f64],
+    basis: &'a mut [usize],
+    scale: &'a mut [f64],
+    m: usize,
+    n: usize,
+    /// Pivots of the last solve.
+    pub pivots: usize,
+}
+
+/// Workspace cells for `m` rows and `n` variables: the tableau and one scale per row.
+pub(crate) const fn cells(m: usize, n: usize) -> usize {
+    (m + 2) * (n + 2 * m + 1) + m
+}
+
+impl<'a> Simplex<'a> {
+    /// An all-zero problem with `m` rows (all `=` until [`Simplex::row`] says otherwise) and
+    /// `n` variables, in `cells_ws` (≥ [`cells`]`(m, n)` entries) and `index` (≥ `m`).
+    pub(crate) fn new(
+        cells_ws: &'a mut [f64],
+        index: &'a mut [usize],
+        m: usize,
+        n: usize,
+    ) -> Result<Self, SolveError> {
+        let need = cells(m, n);
+        if cells_ws.len() < need {
+            return Err(SolveError::WrongLength {
+                what: "contact workspace cells",
+                expected: need,
+                found: cells_ws.len(),
+            });
+        }
+        if index.len() < m {
+            return Err(SolveError::WrongLength {
+                what: "contact workspace index",
+                expected: m,
+                found: index.len(),
+            });
+        }
+        let basis = &mut index[..m];
+        let t = &mut cells_ws[..need];
+        t.fill(0.0);
+        let (t, scale) = t.split_at_mut(need - m);
+        Ok(Simplex {
+            t,
+            basis,
+            scale,
+            m,
+            n,
+            pivots: 0,
+        })
+    }
+
+    fn width(&self) -> usize {
+        self.n + 2 * self.m + 1
+    }
+
+    fn at(&self, r: usize, c: usize) -> f64 {
+        self.t[r * self.width() + c]
+    }
+
+    fn put(&mut self, r: usize, c: usize, v: f64) {
+        let w = self.width();
+        self.t[r * w + c] = v;
+    }
+
+    /// Sets `a[r][j]`.
+    pub(crate) fn set(&mut self, r: usize, j: usize, v: f64) {
+        self.put(r, j, v);
+    }
+
+    /// Sets the sense and right-hand side of row `r`.
+    pub(crate) fn row(&mut self, r: usize, sense: Sense, rhs: f64) {
+        let slack = self.n + r;
+        let s = match sense {
+            Sense::Le => 1.0,
+            Sense::Eq => 0.0,
+            Sense::Ge => -1.0,
+        };
+        self.put(r, slack, s);
+        let w = self.width();
+        self.put(r, w - 1, rhs);
+    }
+
+    /// Sets the cost of variable `j` (before [`Simplex::solve`], or before [`Simplex::resolve`]).
+    pub(crate) fn cost(&mut self, j: usize, c: f64) {
+        let m = self.m;
+        self.put(m, j, c);
+    }
+
+    /// Value of variable `j` at the current basis.
+    pub(crate) fn value(&self, j: usize) -> f64 {
+        let w = self.width();
+        (0..self.m)
+            .find(|&r| self.basis[r] == j)
+            .map_or(0.0, |r| self.at(r, w - 1))
+    }
+
+    /// Phase-1 violation of row `r` (in the row's units), 0 when it is met.
+    pub(crate) fn violation(&self, r: usize) -> f64 {
+        let art = self.n + self.m + r;
+        self.value(art) * self.scale_of(r)
+    }
+
+    fn scale_of(&self, r: usize) -> f64 {
+        self.scale[r]
+    }
+
+    /// Solves from scratch: phase 1 then phase 2.
+    pub(crate) fn solve(&mut self) -> Outcome {
+        self.pivots = 0;
+        self.normalise_rows();
+        let (m, w) = (self.m, self.width());
+        // Phase-1 row: minimise the artificials of rows whose slack cannot start the basis.
+        for c in 0..w {
+            let sum: f64 = (0..m)
+                .filter(|&r| self.basis[r] >= self.n + m)
+                .map(|r| self.at(r, c))
+                .sum();
+            let art = c >= self.n + m && c < self.n + 2 * m;
+            self.put(m + 1, c, if art { 0.0 } else { -sum });
+        }
+        if let Err(o) = self.run(m + 1, w - 1) {
+            return o;
+        }
+        let violation = -self.at(m + 1, w - 1);
+        if violation > 1e-9 * (1.0 + self.rhs_scale()) {
+            return Outcome::Infeasible(violation);
+        }
+        self.drive_out_artificials();
+        self.phase2()
+    }
+
+    /// Re-optimises for a new cost (set with [`Simplex::cost`] after
+    /// [`Simplex::clear_cost`]) from the last feasible basis.
+    pub(crate) fn resolve(&mut self) -> Outcome {
+        self.pivots = 0;
+        let (m, w) = (self.m, self.width());
+        // Reduced costs d_j = c_j − Σ_r c_{basis r} t[r][j].
+        for c in 0..(self.n + m) {
+            let mut d = self.cost_of(c);
+            for r in 0..m {
+                d -= self.cost_of(self.basis[r]) * self.at(r, c);
+            }
+            self.put(m, c, d);
+        }
+        let mut z = 0.0;
+        for r in 0..m {
+            z -= self.cost_of(self.basis[r]) * self.at(r, w - 1);
+        }
+        self.put(m, w - 1, z);
+        self.phase2()
+    }
+
+    fn cost_of(&self, j: usize) -> f64 {
+        // Costs for `resolve` are kept in the phase-1 row (free after phase 1).
+        if j < self.n {
+            self.at(self.m + 1, j)
+        } else {
+            0.0
+        }
+    }
+
+    /// Clears the cost for [`Simplex::resolve`]; then set it with [`Simplex::resolve_cost`].
+    pub(crate) fn clear_cost(&mut self) {
+        let m = self.m;
+        for j in 0..self.width() {
+            self.put(m + 1, j, 0.0);
+        }
+    }
+
+    /// Sets the cost of variable `j` for [`Simplex::resolve`].
+    pub(crate) fn resolve_cost(&mut self, j: usize, c: f64) {
+        let m = self.m;
+        self.put(m + 1, j, c);
+    }
+
+    fn phase2(&mut self) -> Outcome {
+        let (m, w) = (self.m, self.width());
+        if let Err(o) = self.run(m, self.n + m) {
+            return o;
+        }
+        Outcome::Optimal(-self.at(m, w - 1))
+    }
+
+    fn rhs_scale(&self) -> f64 {
+        let w = self.width();
+        (0..self.m).fold(0.0, |a: f64, r| a.max(abs(self.at(r, w - 1))))
+    }
+
+    /// Scales each row to unit largest coefficient, makes its right-hand side non-negative and
+    /// picks its starting basic variable (its slack when that has coefficient +1).
+    fn normalise_rows(&mut self) {
+        let (m, n, w) = (self.m, self.n, self.width());
+        for r in 0..m {
+            let big = (0..n + m).fold(0.0, |a: f64, c| a.max(abs(self.at(r, c))));
+            let s = if big > 0.0 { big } else { 1.0 };
+            let sign = if self.at(r, w - 1) < 0.0 { -1.0 } else { 1.0 };
+            for c in 0..w {
+                let v = self.at(r, c);
+                self.put(r, c, v * sign / s);
+            }
+            let art = n + m + r;
+            self.put(r, art, 1.0);
+            self.scale[r] = s;
+            let slack = n + r;
+            self.basis[r] = if self.at(r, slack) > 0.0 { slack } else { art };
+            if self.basis[r] == slack {
+                // The slack starts basic: divide the row by its coefficient so the basis column
+                // is a unit vector (the scale absorbs the factor), and drop the artificial.
+                let p = self.at(r, slack);
+                for c in 0..w {
+                    let v = self.at(r, c);
+                    self.put(r, c, v / p);
+                }
+                self.put(r, art, 0.0);
+                self.scale[r] = s * p;
+            }
+        }
+    }
+
+    /// Bland's rule on objective row `obj`, entering columns `0..enter_end`.
+    fn run(&mut self, obj: usize, enter_end: usize) -> Result<(), Outcome> {
+        let (m, w) = (self.m, self.width());
+        let budget = 50 * (m + w) + 100;
+        while let Some(enter) = (0..enter_end).find(|&c| self.at(obj, c) < -EPS) {
+            let mut leave: Option<(usize, f64)> = None;
+            for r in 0..m {
+                let a = self.at(r, enter);
+                if a > EPS {
+                    let ratio = self.at(r, w - 1) / a;
+                    let better = match leave {
+                        None => true,
+                        Some((lr, lratio)) => {
+                            ratio < lratio - 1e-12
+                                || (ratio <= lratio + 1e-12 && self.basis[r] < self.basis[lr])
+                        }
+                    };
+                    if better {
+                        leave = Some((r, ratio));
+                    }
+                }
+            }
+            let Some((pr, _)) = leave else {
+                return Err(Outcome::Unbounded);
+            };
+            self.pivot(pr, enter);
+            if self.pivots >= budget {
+                return Err(Outcome::Unbounded);
+            }
+        }
+        Ok(())
+    }
+
+    /// Pivots every artificial still basic (at zero) out on a real column, when one exists.
+    fn drive_out_artificials(&mut self) {
+        let (m, n) = (self.m, self.n);
+        for r in 0..m {
+            if self.basis[r] >= n + m {
+                if let Some(c) = (0..n + m).find(|&c| abs(self.at(r, c)) > 1e-9) {
+                    self.pivot(r, c);
+                }
+            }
+        }
+    }
+
+    fn pivot(&mut self, pr: usize, pc: usize) {
+        let w = self.width();
+        let rows = self.m + 2;
+        let p = self.at(pr, pc);
+        for c in 0..w {
+            let v = self.at(pr, c) / p;
+            self.put(pr, c, v);
+        }
+        for r in 0..rows {
+            if r == pr {
+                continue;
+            }
+            let f = self.at(r, pc);
+            if f != 0.0 {
+                for c in 0..w {
+                    let v = self.at(r, c) - f * self.at(pr, c);
+                    self.put(r, c, v);
+                }
+                self.put(r, pc, 0.0);
+            }
+        }
+        self.basis[pr] = pc;
+        self.pivots += 1;
+    }
+}
