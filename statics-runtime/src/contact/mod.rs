@@ -53,6 +53,8 @@ mod point;
 mod pyramid;
 mod region;
 mod simplex;
+#[cfg(feature = "socp")]
+pub mod socp;
 mod sole;
 
 pub use grasp::Grasp;
