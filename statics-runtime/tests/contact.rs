@@ -41,7 +41,12 @@ fn check_solution(problem: &ContactProblem<'_>, d: &Distribution, out: &[Wrench]
     assert!(d.residual <= 1e-12, "residual {:e}", d.residual);
     let scale = problem.load.scale();
     for (c, w) in problem.contacts.iter().zip(out) {
-        assert!(c.contains(w, 1e-9 * scale), "{c:?} does not hold {w:?}");
+        // The pyramid solver's soles satisfy the closed-form face matrix itself.
+        let inside = match c {
+            Contact::Sole(s) => s.contains(w, 1e-12),
+            Contact::Point(p) => p.contains(w, 1e-9 * scale),
+        };
+        assert!(inside, "{c:?} does not hold {w:?}");
     }
 }
 
@@ -525,6 +530,51 @@ fn bad_problems_are_errors() {
     };
     let r = solve(&problem.with_joints(rows), Objective::MinNormalForce);
     assert!(matches!(r, Err(SolveError::NonFiniteInput { .. })));
+}
+
+/// A control loop: the centre of mass sways over four feet; each tick starts from the last
+/// tick's basis. Same optima as cold solves, fewer pivots.
+#[test]
+fn warm_start_follows_a_swaying_load() {
+    let feet = [(0.3, 0.2), (0.3, -0.2), (-0.3, 0.2), (-0.3, -0.2)]
+        .map(|(x, y)| point([x, y, 0.0], [0.1 * x, -0.1 * y, 1.0], 0.6));
+    let objective = Objective::MaxMargin {
+        normal_force_limit: 150.0,
+    };
+    let probe = ContactProblem::new(
+        &feet,
+        Load::gravity(12.0, Vector3::zeros(), gravity()).unwrap(),
+    );
+    let mut cells = vec![0.0; Workspace::cells_needed(&probe, objective)];
+    let mut index = vec![0; Workspace::index_needed(&probe, objective)];
+    let mut ws = Workspace::new(&mut cells, &mut index);
+    let (mut warm_pivots, mut cold_pivots, mut warm_ticks) = (0, 0, 0);
+    for tick in 0..60 {
+        let s = tick as f64 * 0.1;
+        let com = Vector3::new(0.1 * s.sin(), 0.08 * (0.7 * s).cos(), 0.4);
+        let problem = ContactProblem::new(&feet, Load::gravity(12.0, com, gravity()).unwrap());
+        let mut out = [Wrench::zero(); 4];
+        let d = distribute(&problem, objective, &mut ws, &mut out).unwrap();
+        check_solution(&problem, &d, &out);
+        let (cold, cold_out) = solve(&problem, objective).unwrap();
+        assert!(!cold.warm_started);
+        assert!(
+            (d.objective - cold.objective).abs() < 1e-9 * 12.0 * G,
+            "tick {tick}"
+        );
+        check_solution(&problem, &cold, &cold_out);
+        if d.warm_started {
+            warm_ticks += 1;
+            warm_pivots += d.iterations;
+            cold_pivots += cold.iterations;
+        }
+    }
+    assert!(warm_ticks >= 30, "{warm_ticks} warm ticks");
+    assert!(
+        warm_pivots < cold_pivots,
+        "{warm_pivots} warm vs {cold_pivots} cold pivots"
+    );
+    println!("{warm_ticks} warm ticks: {warm_pivots} pivots, cold {cold_pivots}");
 }
 
 // ---------------------------------------------------------------- centre-of-mass region

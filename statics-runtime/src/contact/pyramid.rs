@@ -41,15 +41,31 @@ const RELAXED_MU: f64 = 1e3;
 /// let mut index = [0usize; 64];
 /// let ws = Workspace::new(&mut cells, &mut index);
 /// ```
+///
+/// Kept from one call of [`distribute`] to the next (a control loop's ticks), it remembers the
+/// optimal basis: when the next problem has the same shape, the solve starts from it (one
+/// pivot per row, then only the pivots the change needs), and falls back to a cold start
+/// when that basis no longer fits ([`Distribution::warm_started`] says which happened).
 pub struct Workspace<'a> {
     cells: &'a mut [f64],
     index: &'a mut [usize],
+    /// `(rows, variables)` of the problem whose optimal basis `index` holds.
+    warm: Option<(usize, usize)>,
 }
 
 impl<'a> Workspace<'a> {
     /// Borrows the two buffers.
     pub fn new(cells: &'a mut [f64], index: &'a mut [usize]) -> Self {
-        Workspace { cells, index }
+        Workspace {
+            cells,
+            index,
+            warm: None,
+        }
+    }
+
+    /// Forgets the remembered basis (the next solve starts cold).
+    pub fn forget_basis(&mut self) {
+        self.warm = None;
     }
 
     /// Floats the problem needs: `(m + 2)(n + 2m + 1) + m` for `m` rows and `n` variables.
@@ -58,12 +74,13 @@ impl<'a> Workspace<'a> {
         cells(m, n)
     }
 
-    /// Integers the problem needs (one per row).
+    /// Integers the problem needs (two per row).
     pub fn index_needed(problem: &ContactProblem<'_>, objective: Objective) -> usize {
-        Layout::new(problem, objective, true).size().0
+        2 * Layout::new(problem, objective, true).size().0
     }
 
     pub(crate) fn split(&mut self) -> (&mut [f64], &mut [usize]) {
+        self.warm = None;
         (self.cells, self.index)
     }
 }
@@ -85,6 +102,8 @@ pub struct Distribution {
     pub residual: f64,
     /// Simplex pivots.
     pub iterations: usize,
+    /// The solve started from the previous call's basis ([`Workspace`]).
+    pub warm_started: bool,
 }
 
 /// Contact wrenches within the inscribed friction pyramids that balance the load (and keep the
@@ -134,26 +153,48 @@ pub fn distribute(
         }
     }
     let layout = Layout::new(problem, objective, true);
-    let (cells_ws, index) = ws.split();
-    let mut lp = layout.build(problem, None, cells_ws, index)?;
-    match lp.solve() {
-        Outcome::Optimal(z) => {
-            let iterations = lp.pivots;
+    let size = layout.size();
+    let warm = if ws.warm == Some(size) {
+        let (cells_ws, index) = ws.split();
+        let mut lp = layout.build(problem, None, cells_ws, index)?;
+        let solved = lp.solve_warm();
+        solved.map(|z| {
             Layout::wrenches(problem, &lp, out);
-            let objective = match objective {
-                Objective::MaxMargin { .. } => -z,
-                _ => z,
-            };
-            Ok(report(problem, out, objective, iterations))
+            (z, lp.pivots, true)
+        })
+    } else {
+        None
+    };
+    let (z, iterations, warm_started) = match warm {
+        Some(done) => done,
+        None => {
+            let (cells_ws, index) = ws.split();
+            let mut lp = layout.build(problem, None, cells_ws, index)?;
+            match lp.solve() {
+                Outcome::Optimal(z) => {
+                    Layout::wrenches(problem, &lp, out);
+                    (z, lp.pivots, false)
+                }
+                Outcome::Unbounded => {
+                    return Err(SolveError::InvalidOption {
+                        what: "the margin is unbounded (internal forces): give a finite normal_force_limit",
+                    })
+                }
+                Outcome::Infeasible(_) => {
+                    let joint = layout.worst_joint(problem, &lp);
+                    return Err(diagnose(problem, joint, ws));
+                }
+            }
         }
-        Outcome::Unbounded => Err(SolveError::InvalidOption {
-            what: "the margin is unbounded (internal forces): give a finite normal_force_limit",
-        }),
-        Outcome::Infeasible(_) => {
-            let joint = layout.worst_joint(problem, &lp);
-            Err(diagnose(problem, joint, ws))
-        }
-    }
+    };
+    ws.warm = Some(size);
+    let objective = match objective {
+        Objective::MaxMargin { .. } => -z,
+        _ => z,
+    };
+    let mut d = report(problem, out, objective, iterations);
+    d.warm_started = warm_started;
+    Ok(d)
 }
 
 /// Tells a joint limit, a slip and a missing support apart (see the module docs).
@@ -458,5 +499,6 @@ pub(crate) fn report(
         joint_nearest_limit,
         residual: problem.balance_residual(wrenches) / problem.load.scale(),
         iterations,
+        warm_started: false,
     }
 }

@@ -178,7 +178,7 @@ pub fn com_region(
 /// Cells and index entries [`com_region`] needs for these contacts.
 pub fn com_region_cells(contacts: &[Contact]) -> (usize, usize) {
     let n: usize = contacts.iter().map(Contact::edge_count).sum::<usize>() + 4;
-    (cells(10, n), 10)
+    (cells(10, n), 20)
 }
 
 /// The LP: edges β, then `cₓ⁺, cₓ⁻, c_y⁺, c_y⁻`; rows: the six balance rows per unit weight,

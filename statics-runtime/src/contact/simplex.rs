@@ -45,6 +45,7 @@ pub(crate) enum Outcome {
 pub(crate) struct Simplex<'a> {
     t: &'a mut [f64],
     basis: &'a mut [usize],
+    spare: &'a mut [usize],
     scale: &'a mut [f64],
     m: usize,
     n: usize,
@@ -59,7 +60,8 @@ pub(crate) const fn cells(m: usize, n: usize) -> usize {
 
 impl<'a> Simplex<'a> {
     /// An all-zero problem with `m` rows (all `=` until [`Simplex::row`] says otherwise) and
-    /// `n` variables, in `cells_ws` (≥ [`cells`]`(m, n)` entries) and `index` (≥ `m`).
+    /// `n` variables, in `cells_ws` (≥ [`cells`]`(m, n)` entries) and `index` (≥ `2m`: the
+    /// basis, and room to copy it for a warm start).
     pub(crate) fn new(
         cells_ws: &'a mut [f64],
         index: &'a mut [usize],
@@ -74,20 +76,21 @@ impl<'a> Simplex<'a> {
                 found: cells_ws.len(),
             });
         }
-        if index.len() < m {
+        if index.len() < 2 * m {
             return Err(SolveError::WrongLength {
                 what: "contact workspace index",
-                expected: m,
+                expected: 2 * m,
                 found: index.len(),
             });
         }
-        let basis = &mut index[..m];
+        let (basis, spare) = index[..2 * m].split_at_mut(m);
         let t = &mut cells_ws[..need];
         t.fill(0.0);
         let (t, scale) = t.split_at_mut(need - m);
         Ok(Simplex {
             t,
             basis,
+            spare,
             scale,
             m,
             n,
@@ -153,7 +156,7 @@ impl<'a> Simplex<'a> {
     /// Solves from scratch: phase 1 then phase 2.
     pub(crate) fn solve(&mut self) -> Outcome {
         self.pivots = 0;
-        self.normalise_rows();
+        self.normalise_rows(true);
         let (m, w) = (self.m, self.width());
         // Phase-1 row: minimise the artificials of rows whose slack cannot start the basis.
         for c in 0..w {
@@ -173,6 +176,43 @@ impl<'a> Simplex<'a> {
         }
         self.drive_out_artificials();
         self.phase2()
+    }
+
+    /// Solves from the basis left in the index by the last optimal solve of a problem of the
+    /// same shape (the previous control tick): one pivot per row to factorise it, then phase 2.
+    /// The optimal objective, or `None` when that basis is singular or infeasible for the new
+    /// data (the tableau is then spoiled: rebuild it and [`Simplex::solve`]).
+    pub(crate) fn solve_warm(&mut self) -> Option<f64> {
+        self.pivots = 0;
+        self.normalise_rows(false);
+        let (m, n, w) = (self.m, self.n, self.width());
+        self.spare.copy_from_slice(self.basis);
+        self.basis.fill(usize::MAX);
+        for k in 0..m {
+            let c = self.spare[k];
+            if c >= n + m {
+                return None;
+            }
+            // Partial pivoting among the rows not yet given a basic variable.
+            let mut best: Option<(usize, f64)> = None;
+            for r in (0..m).filter(|&r| self.basis[r] == usize::MAX) {
+                let a = abs(self.at(r, c));
+                if best.is_none_or(|(_, b)| a > b) {
+                    best = Some((r, a));
+                }
+            }
+            match best {
+                Some((r, a)) if a > 1e-9 => self.pivot(r, c),
+                _ => return None,
+            }
+        }
+        if (0..m).any(|r| self.at(r, w - 1) < -1e-12) {
+            return None;
+        }
+        match self.phase2() {
+            Outcome::Optimal(z) => Some(z),
+            _ => None,
+        }
     }
 
     /// Re-optimises for a new cost (set with [`Simplex::cost`] after
@@ -232,9 +272,10 @@ impl<'a> Simplex<'a> {
         (0..self.m).fold(0.0, |a: f64, r| a.max(abs(self.at(r, w - 1))))
     }
 
-    /// Scales each row to unit largest coefficient, makes its right-hand side non-negative and
-    /// picks its starting basic variable (its slack when that has coefficient +1).
-    fn normalise_rows(&mut self) {
+    /// Scales each row to unit largest coefficient, makes its right-hand side non-negative and,
+    /// with `pick_basis`, picks its starting basic variable (its slack when that has
+    /// coefficient +1, else its artificial).
+    fn normalise_rows(&mut self, pick_basis: bool) {
         let (m, n, w) = (self.m, self.n, self.width());
         for r in 0..m {
             let big = (0..n + m).fold(0.0, |a: f64, c| a.max(abs(self.at(r, c))));
@@ -247,6 +288,9 @@ impl<'a> Simplex<'a> {
             let art = n + m + r;
             self.put(r, art, 1.0);
             self.scale[r] = s;
+            if !pick_basis {
+                continue;
+            }
             let slack = n + r;
             self.basis[r] = if self.at(r, slack) > 0.0 { slack } else { art };
             if self.basis[r] == slack {
