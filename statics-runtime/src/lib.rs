@@ -21,7 +21,12 @@
 //! Frame Jacobians are `6 × n`: rows 0–2 the linear velocity of the frame origin, rows 3–5 the
 //! angular velocity, both in world axes.
 //!
-//! This crate is `no_std` when its default `std` feature is off (enable `libm` then).
+//! Friction contacts ([`contact`]) keep this convention: a contact wrench is the one the robot
+//! exerts, and a contact's normal is the environment's outward normal.
+//!
+//! This crate is `no_std` when its default `std` feature is off (enable `libm` then). The
+//! `socp` feature (with `std`) adds exact friction cones on the Clarabel solver
+//! (`contact::socp`).
 //!
 //! [constrained-statics]: https://docs.rs/constrained-statics
 #![cfg_attr(not(feature = "std"), no_std)]

@@ -89,16 +89,15 @@ impl Contact {
         }
     }
 
-    /// `true` when the wrench is inside the contact's exact cone (a sole: its inscribed
-    /// pyramid cone [`SoleContact::contains`] or, looser, the circular cone at the resultant
-    /// together with the centre of pressure inside), within `tol`.
+    /// `true` when the wrench passes the contact's cone test within `tol`: a point contact's
+    /// exact cone ([`PointContact::contains`]); for a sole, the necessary conditions of its
+    /// exact cone, the resultant inside the friction cone (`tol` in N) and the centre of
+    /// pressure inside the sole (`tol` in m). The yaw torque is not tested here: use
+    /// [`SoleContact::contains`] for the inscribed-pyramid cone with its yaw bounds.
     pub fn contains(&self, wrench: &Wrench, tol: f64) -> bool {
         match self {
             Contact::Point(p) => p.contains(wrench, tol),
-            Contact::Sole(s) => {
-                s.contains(wrench, tol)
-                    || (s.slip_margin(wrench) >= -tol && s.cop_margin(wrench) >= -tol)
-            }
+            Contact::Sole(s) => s.slip_margin(wrench) >= -tol && s.cop_margin(wrench) >= -tol,
         }
     }
 

@@ -88,7 +88,9 @@ impl<'a> Workspace<'a> {
 /// What [`distribute`] found (the wrenches are written to its `out`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Distribution {
-    /// The objective's value (`−t` is not used: for [`Objective::MaxMargin`] this is `t`, N).
+    /// The optimum: the weighted total pressing force (N) for [`Objective::MinNormalForce`],
+    /// the margin `t` (N) for [`Objective::MaxMargin`]; with `socp`, the quadratic objectives'
+    /// values (N², N²·m²).
     pub objective: f64,
     /// The smallest exact slip margin `μ f_n − ‖f_t‖` over the contacts, N.
     pub slip_margin: f64,

@@ -153,18 +153,18 @@ fn diagnose(problem: &ContactProblem<'_>) -> SolveError {
             violation: worst.1,
         };
     }
-    // Which balance row the least-squares pushes miss most: least squares of the balance
-    // over non-negative normal forces is the pyramid solver's job; report the load's rows.
+    // No pushes balance the load even with μ = 10³: which balance row is missed is the
+    // pyramid solver's phase 1 answer (a phase 1 is what an LP has and a conic solver lacks).
+    let (index, violation) = unsupported_row(problem);
     SolveError::ContactsInfeasible {
         cause: Infeasibility::Unsupported,
-        index: unsupported_row(problem),
-        violation: f64::NAN,
+        index,
+        violation,
     }
 }
 
-/// The balance row the pyramid solver's phase 1 blames (its diagnosis is exact for
-/// polyhedral cones and only needs a workspace).
-fn unsupported_row(problem: &ContactProblem<'_>) -> usize {
+/// The balance row the pyramid solver's phase 1 blames, and its violation.
+fn unsupported_row(problem: &ContactProblem<'_>) -> (usize, f64) {
     let objective = Objective::MinNormalForce;
     let mut cells = vec![0.0; super::Workspace::cells_needed(problem, objective)];
     let mut index = vec![0; super::Workspace::index_needed(problem, objective)];
@@ -175,8 +175,12 @@ fn unsupported_row(problem: &ContactProblem<'_>) -> usize {
     };
     let mut ws = super::Workspace::new(&mut cells, &mut index);
     match super::distribute(&plain, objective, &mut ws, &mut out) {
-        Err(SolveError::ContactsInfeasible { index, .. }) => index,
-        _ => 0,
+        Err(SolveError::ContactsInfeasible {
+            index, violation, ..
+        }) => (index, violation),
+        // The exact cones and the pyramids disagree only near a cone's boundary: no row to
+        // blame beyond the solver's tolerance.
+        _ => (0, 0.0),
     }
 }
 
@@ -212,7 +216,7 @@ struct Program {
     a: DMatrix<f64>,
     b: DVector<f64>,
     cones: Vec<SupportedConeT<f64>>,
-    /// Rows of `A` that are the balance (the first six).
+    /// The load: the right-hand side of the balance rows (the first six of `A`).
     load: DVector<f64>,
 }
 

@@ -201,7 +201,8 @@ impl SoleContact {
         SVector::<f64, 6>::new(f.x, f.y, f.z, m.x, m.y, m.z)
     }
 
-    /// `true` when `U (−w) ≤ tol · ‖w‖` for the inscribed-pyramid face matrix.
+    /// `true` when `U (−w) ≤ tol (1 + ‖w‖)` for the inscribed-pyramid face matrix (the yaw
+    /// bounds included).
     pub fn contains(&self, wrench: &Wrench, tol: f64) -> bool {
         let v = self.reaction_in_sole_axes(wrench);
         let worst = (self.face_matrix() * v).max();
