@@ -186,6 +186,12 @@ pub fn distribute(
                     let joint = layout.worst_joint(problem, &lp);
                     return Err(diagnose(problem, joint, ws));
                 }
+                Outcome::Budget(iterations) => {
+                    return Err(SolveError::NotConverged {
+                        iterations,
+                        residual: f64::INFINITY,
+                    })
+                }
             }
         }
     };

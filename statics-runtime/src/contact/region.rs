@@ -250,8 +250,9 @@ fn support(
             index: 2,
             violation: v,
         }),
-        // The box bounds c and the weight bounds β: unreachable, reported rather than looped.
-        Outcome::Unbounded => Err(SolveError::NotConverged {
+        // The box bounds c and the weight bounds β, so `Unbounded` cannot happen: reported
+        // rather than looped, like a spent pivot budget.
+        Outcome::Unbounded | Outcome::Budget(_) => Err(SolveError::NotConverged {
             iterations: lp.pivots,
             residual: f64::INFINITY,
         }),

@@ -39,6 +39,9 @@ pub(crate) enum Outcome {
     Infeasible(f64),
     /// The cost decreases without bound along a feasible ray.
     Unbounded,
+    /// The pivot budget ran out (Bland's rule cannot cycle, so this means a problem far larger
+    /// than these solvers are for); the pivots taken.
+    Budget(usize),
 }
 
 /// The tableau of one LP, borrowed from the caller's workspace.
@@ -334,7 +337,7 @@ impl<'a> Simplex<'a> {
             };
             self.pivot(pr, enter);
             if self.pivots >= budget {
-                return Err(Outcome::Unbounded);
+                return Err(Outcome::Budget(self.pivots));
             }
         }
         Ok(())
