@@ -127,7 +127,7 @@ impl Load {
     /// let load = Load::gravity(10.0, Vector3::new(0.1, 0.0, 0.8), Vector3::new(0.0, 0.0, -9.81))
     ///     .unwrap();
     /// let w = load.wrench();
-    /// assert_eq!(w[2], -98.1); // the robot pushes down with its weight
+    /// assert!((w[2] + 98.1).abs() < 1e-12); // the robot pushes down with its weight
     /// assert!((w[4] - 9.81).abs() < 1e-12); // about +y: weight 0.1 m ahead of the origin
     /// ```
     ///

@@ -1,26 +1,4 @@
 //! Force distribution on linearised friction cones: one LP, no heap, `no_std`.
-//!
-//! Each contact's force is a non-negative combination `Σₖ βₖ eₖ` of its inscribed pyramid's
-//! edges ([`Contact::edge`]: 4 for a point, 16 for a sole, the corners' edges), so the cones
-//! hold by construction and the problem is the LP
-//!
-//! ```text
-//! minimise   cost(β, t)
-//! subject to Σₖ βₖ eₖ (about the origin) = load             (6 rows)
-//!            −limitⱼ ≤ τ₀ⱼ + Σₖ βₖ (J_qᵀ eₖ)ⱼ ≤ limitⱼ         (2 rows per limited joint)
-//!            μ' f_n,i ± f·tᵢ,ₗ − t/√2 ≥ 0, f_n,i ≤ cap           ([`Objective::MaxMargin`] only)
-//!            β, t ≥ 0
-//! ```
-//!
-//! solved by a two-phase simplex (`simplex.rs`). A simplex, not an interior point: the
-//! problems are small, the answer is a vertex, so the balance holds to rounding (no polishing
-//! needed), and the tableau lives in the caller's [`Workspace`]. Why not a QP: the exact
-//! quadratic objectives are the `socp` path's job; the `no_std` path answers the questions an
-//! embedded controller asks every tick (can it stand? with which margin? with the least
-//! pressing force?) and a vertex answer is what an LP gives exactly.
-//!
-//! When the LP is infeasible the same tableau diagnoses why, with at most two more solves
-//! (without the joint rows; then with friction `μ = 10³`), see [`Infeasibility`].
 
 use super::load::{Contact, ContactProblem, Objective};
 use super::point::INSCRIBED;
@@ -135,6 +113,30 @@ pub struct Distribution {
 /// [`SolveError::ContactsInfeasible`] with the cause; [`SolveError::WrongLength`] for a short
 /// workspace or mismatched slices; [`SolveError::InvalidOption`] for bad weights, a
 /// `socp`-only objective, or an unbounded margin (give a finite `normal_force_limit`).
+///
+/// # Method
+///
+/// Each contact's force is a non-negative combination `Σₖ βₖ eₖ` of its inscribed pyramid's
+/// edges ([`Contact::edge`]: 4 for a point, 16 for a sole, the corners' edges), so the cones
+/// hold by construction and the problem is the LP
+///
+/// ```text
+/// minimise   cost(β, t)
+/// subject to Σₖ βₖ eₖ (about the origin) = load             (6 rows)
+///            −limitⱼ ≤ τ₀ⱼ + Σₖ βₖ (J_qᵀ eₖ)ⱼ ≤ limitⱼ         (2 rows per limited joint)
+///            μ' f_n,i ± f·tᵢ,ₗ − t/√2 ≥ 0, f_n,i ≤ cap           ([`Objective::MaxMargin`] only)
+///            β, t ≥ 0
+/// ```
+///
+/// solved by a two-phase simplex (`simplex.rs`). A simplex, not an interior point: the
+/// problems are small, the answer is a vertex, so the balance holds to rounding (no polishing
+/// needed), and the tableau lives in the caller's [`Workspace`]. Why not a QP: the exact
+/// quadratic objectives are the `socp` path's job; the `no_std` path answers the questions an
+/// embedded controller asks every tick (can it stand? with which margin? with the least
+/// pressing force?) and a vertex answer is what an LP gives exactly.
+///
+/// When the LP is infeasible the same tableau diagnoses why, with at most two more solves
+/// (without the joint rows; then with friction `μ = 10³`), see [`Infeasibility`].
 pub fn distribute(
     problem: &ContactProblem<'_>,
     objective: Objective,

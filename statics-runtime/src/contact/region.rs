@@ -1,17 +1,4 @@
-//! The static-equilibrium region of the centre of mass, by iterative projection (Bretl & Lall,
-//! "Testing static equilibrium for legged robots", IEEE T-RO 24(4), 2008).
-//!
-//! Under gravity along `−z`, the robot can stand still with its centre of mass at `c` when the
-//! contacts can exert its weight `[w⃗; c × w⃗]` (`w⃗ = (0, 0, −1)` per unit weight). That is linear
-//! in `(β, cₓ, c_y)` and independent of the height `c_z`, so the set of feasible `(cₓ, c_y)` is
-//! the projection of a polytope onto the plane: a convex polygon. Iterative projection builds it
-//! from LPs `max d·c`: an inner polygon (the optimal points found) and an outer one (their
-//! supporting lines); each step asks the direction normal to the inner edge whose gap to the
-//! outer polygon has the largest area, and an edge closes when the LP finds nothing beyond it.
-//! With linearised (polyhedral) cones the polygon is exact once every edge is closed.
-//!
-//! Every LP is the same polytope with a new cost, so each re-enters phase 2 of the simplex from
-//! the last optimal basis (a warm start).
+//! The static-equilibrium region of the centre of mass, by iterative projection.
 
 use super::load::Contact;
 use super::num::abs;
@@ -114,6 +101,22 @@ impl ComRegion {
 /// [`SolveError::ContactsInfeasible`] (`Unsupported`) when no position works;
 /// [`SolveError::WrongLength`] for a short workspace ([`com_region_cells`]);
 /// [`SolveError::InvalidOption`] for bad options.
+///
+/// # Method
+///
+/// Bretl & Lall, "Testing static equilibrium for legged robots", IEEE T-RO 24(4), 2008.
+///
+/// Under gravity along `−z`, the robot can stand still with its centre of mass at `c` when the
+/// contacts can exert its weight `[w⃗; c × w⃗]` (`w⃗ = (0, 0, −1)` per unit weight). That is linear
+/// in `(β, cₓ, c_y)` and independent of the height `c_z`, so the set of feasible `(cₓ, c_y)` is
+/// the projection of a polytope onto the plane: a convex polygon. Iterative projection builds it
+/// from LPs `max d·c`: an inner polygon (the optimal points found) and an outer one (their
+/// supporting lines); each step asks the direction normal to the inner edge whose gap to the
+/// outer polygon has the largest area, and an edge closes when the LP finds nothing beyond it.
+/// With linearised (polyhedral) cones the polygon is exact once every edge is closed.
+///
+/// Every LP is the same polytope with a new cost, so each re-enters phase 2 of the simplex from
+/// the last optimal basis (a warm start).
 pub fn com_region(
     contacts: &[Contact],
     options: RegionOptions,

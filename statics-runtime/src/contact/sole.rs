@@ -1,22 +1,4 @@
 //! A rectangular sole: the contact wrench cone of Caron, Pham and Nakamura (RSS 2015).
-//!
-//! A flat rectangle of half-lengths `X` (along the sole's `x` axis) and `Y` (along `y`) with
-//! Coulomb friction at every point transmits exactly the wrenches of four point contacts at its
-//! corners (a point of the rectangle is a convex combination of the corners, and so is its
-//! force's moment). With square friction pyramids `|f_x|, |f_y| ≤ μ_p f_z` at the corners, the
-//! cone has the closed-form halfspace representation `U w ≤ 0` of Caron et al., with `w` the
-//! wrench **on the robot** at the sole centre in sole axes:
-//!
-//! ```text
-//! |f_x| ≤ μ_p f_z,  |f_y| ≤ μ_p f_z                      (sliding, 4 rows)
-//! |τ_x| ≤ Y f_z,    |τ_y| ≤ X f_z                        (centre of pressure inside, 4 rows)
-//! τ_min ≤ τ_z ≤ τ_max                                     (yaw, 8 rows)
-//! τ_min = −μ_p(X+Y) f_z + |Y f_x − μ_p τ_x| + |X f_y − μ_p τ_y|
-//! τ_max = +μ_p(X+Y) f_z − |Y f_x + μ_p τ_x| − |X f_y + μ_p τ_y|
-//! ```
-//!
-//! The solvers use the inscribed pyramid `μ_p = μ/√2`, so every wrench they return is inside the
-//! exact (circular-cone) sole cone; [`SoleContact::face_matrix_with`] takes any `μ_p`.
 
 use super::num::{abs, sqrt};
 use super::point::{pyramid_edges, INSCRIBED};
@@ -42,6 +24,26 @@ use nalgebra::{Rotation3, SMatrix, SVector, Vector2, Vector3};
 /// assert!((cop.x - 0.04).abs() < 1e-12 && cop.y.abs() < 1e-12);
 /// assert!(sole.contains(&w, 1e-9));
 /// ```
+///
+/// # Method
+///
+/// A flat rectangle of half-lengths `X` (along the sole's `x` axis) and `Y` (along `y`) with
+/// Coulomb friction at every point transmits exactly the wrenches of four point contacts at its
+/// corners (a point of the rectangle is a convex combination of the corners, and so is its
+/// force's moment). With square friction pyramids `|f_x|, |f_y| ≤ μ_p f_z` at the corners, the
+/// cone has the closed-form halfspace representation `U w ≤ 0` of Caron et al., with `w` the
+/// wrench **on the robot** at the sole centre in sole axes:
+///
+/// ```text
+/// |f_x| ≤ μ_p f_z,  |f_y| ≤ μ_p f_z                      (sliding, 4 rows)
+/// |τ_x| ≤ Y f_z,    |τ_y| ≤ X f_z                        (centre of pressure inside, 4 rows)
+/// τ_min ≤ τ_z ≤ τ_max                                     (yaw, 8 rows)
+/// τ_min = −μ_p(X+Y) f_z + |Y f_x − μ_p τ_x| + |X f_y − μ_p τ_y|
+/// τ_max = +μ_p(X+Y) f_z − |Y f_x + μ_p τ_x| − |X f_y + μ_p τ_y|
+/// ```
+///
+/// The solvers use the inscribed pyramid `μ_p = μ/√2`, so every wrench they return is inside the
+/// exact (circular-cone) sole cone; [`SoleContact::face_matrix_with`] takes any `μ_p`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SoleContact {
     center: Vector3<f64>,
@@ -162,7 +164,7 @@ impl SoleContact {
     }
 
     /// The face matrix `U` (16 × 6) for corner pyramids `|f_x|, |f_y| ≤ mu_p f_z` (the
-    /// [module docs](self) give its rows).
+    /// [`SoleContact`] docs give its rows).
     pub fn face_matrix_with(&self, mu_p: f64) -> SMatrix<f64, 16, 6> {
         let (x, y, m) = (self.half_length, self.half_width, mu_p);
         let mut u = SMatrix::<f64, 16, 6>::zeros();
