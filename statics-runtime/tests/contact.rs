@@ -577,6 +577,63 @@ fn warm_start_follows_a_swaying_load() {
     println!("{warm_ticks} warm ticks: {warm_pivots} pivots, cold {cold_pivots}");
 }
 
+/// 400 random stances (four point feet on uneven ground, or two tilted soles), two objectives:
+/// every answer balances to rounding and lies in its linearised cones. (Seed 3's 25th stance
+/// once ruined the tableau through a 6e-9 pivot: the ratio test now prefers large pivots.)
+#[test]
+fn random_stances_balance_to_rounding() {
+    let mut rng = Lcg(3);
+    let (mut solved, mut worst) = (0, 0.0f64);
+    for k in 0..400 {
+        let contacts: Vec<Contact> = if k % 2 == 0 {
+            [(0.3, 0.2), (0.3, -0.2), (-0.3, 0.2), (-0.3, -0.2)]
+                .iter()
+                .map(|&(x, y)| {
+                    let p = [x, y, 0.05 * rng.next()];
+                    point(
+                        p,
+                        [0.4 * rng.next(), 0.4 * rng.next(), 1.0],
+                        0.5 + 0.2 * rng.next(),
+                    )
+                })
+                .collect()
+        } else {
+            [0.1, -0.1]
+                .iter()
+                .map(|&y| {
+                    let c = Vector3::new(0.02 * rng.next(), y, 0.02 * rng.next());
+                    let r = Rotation3::from_euler_angles(
+                        0.1 * rng.next(),
+                        0.1 * rng.next(),
+                        0.3 * rng.next(),
+                    );
+                    Contact::Sole(SoleContact::new(c, r, 0.11, 0.06, 0.7).unwrap())
+                })
+                .collect()
+        };
+        let com = Vector3::new(0.03 * rng.next(), 0.03 * rng.next(), 0.6);
+        let problem = ContactProblem::new(&contacts, Load::gravity(30.0, com, gravity()).unwrap());
+        for objective in [
+            Objective::MinNormalForce,
+            Objective::MaxMargin {
+                normal_force_limit: 400.0,
+            },
+        ] {
+            match solve(&problem, objective) {
+                Ok((d, out)) => {
+                    check_solution(&problem, &d, &out);
+                    worst = worst.max(d.residual);
+                    solved += 1;
+                }
+                Err(SolveError::ContactsInfeasible { .. }) => {}
+                Err(e) => panic!("stance {k}: {e}"),
+            }
+        }
+    }
+    assert!(solved >= 600, "{solved} solved");
+    println!("{solved} solved, worst balance residual {worst:.1e} of the load");
+}
+
 // ---------------------------------------------------------------- centre-of-mass region
 
 fn region(contacts: &[Contact]) -> statics_runtime::contact::ComRegion {

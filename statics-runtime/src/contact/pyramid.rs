@@ -162,9 +162,10 @@ pub fn distribute(
         let (cells_ws, index) = ws.split();
         let mut lp = layout.build(problem, None, cells_ws, index)?;
         let solved = lp.solve_warm();
-        solved.map(|z| {
+        // A warm answer that fails the check falls back to a cold start.
+        solved.and_then(|z| {
             Layout::wrenches(problem, &lp, out);
-            (z, lp.pivots, true)
+            verified(problem, out).then_some((z, lp.pivots, true))
         })
     } else {
         None
@@ -177,6 +178,12 @@ pub fn distribute(
             match lp.solve() {
                 Outcome::Optimal(z) => {
                     Layout::wrenches(problem, &lp, out);
+                    if !verified(problem, out) {
+                        return Err(SolveError::NotConverged {
+                            iterations: lp.pivots,
+                            residual: problem.balance_residual(out) / problem.load.scale(),
+                        });
+                    }
                     (z, lp.pivots, false)
                 }
                 Outcome::Unbounded => {
@@ -456,6 +463,17 @@ impl Layout {
             *w = Layout::wrench_of(problem, i, lp, None);
         }
     }
+}
+
+/// The answer balances the load (to `1e-9` of it) and every wrench is inside its linearised
+/// cone (to `1e-9` of the load): the check that no rounding accident is returned as a result.
+fn verified(problem: &ContactProblem<'_>, out: &[Wrench]) -> bool {
+    let scale = problem.load.scale();
+    let inside = problem.contacts.iter().zip(out).all(|(c, w)| match c {
+        Contact::Point(p) => p.contains(w, 1e-9 * scale),
+        Contact::Sole(s) => s.contains(w, 1e-9),
+    });
+    inside && problem.balance_residual(out) <= 1e-9 * scale
 }
 
 /// The contact with friction `mu` instead of its own (the relaxed problem of the diagnosis).

@@ -4,8 +4,11 @@
 //! slack column (unused by an equality) and one artificial column, so the tableau is
 //! `(m + 2) × (n + 2m + 1)`: `m` rows, the phase-2 and phase-1 objective rows, and the
 //! right-hand side. Phase 1 minimises the sum of the artificials (their optimal values say
-//! which rows cannot be met: the diagnosis of an infeasible problem); phase 2 the cost. Pivoting
-//! follows Bland's rule, which cannot cycle, so both phases end in a finite number of pivots.
+//! which rows cannot be met: the diagnosis of an infeasible problem); phase 2 the cost. The
+//! entering column follows Bland's rule (the lowest index that improves); the leaving row is
+//! the least ratio, ties to the largest pivot element (for stability: a tiny pivot on a
+//! degenerate row ruins the tableau), then to the lowest index. The pivot budget bounds the
+//! rare cycling that this tie rule allows; callers verify the answer (balance and cones).
 //! A new cost on a solved tableau re-enters phase 2 from the optimal basis (a warm start: the
 //! centre-of-mass region asks one LP per direction of the same polytope).
 //!
@@ -315,24 +318,7 @@ impl<'a> Simplex<'a> {
         let (m, w) = (self.m, self.width());
         let budget = 50 * (m + w) + 100;
         while let Some(enter) = (0..enter_end).find(|&c| self.at(obj, c) < -EPS) {
-            let mut leave: Option<(usize, f64)> = None;
-            for r in 0..m {
-                let a = self.at(r, enter);
-                if a > EPS {
-                    let ratio = self.at(r, w - 1) / a;
-                    let better = match leave {
-                        None => true,
-                        Some((lr, lratio)) => {
-                            ratio < lratio - 1e-12
-                                || (ratio <= lratio + 1e-12 && self.basis[r] < self.basis[lr])
-                        }
-                    };
-                    if better {
-                        leave = Some((r, ratio));
-                    }
-                }
-            }
-            let Some((pr, _)) = leave else {
+            let Some(pr) = self.leaving_row(enter) else {
                 return Err(Outcome::Unbounded);
             };
             self.pivot(pr, enter);
@@ -341,6 +327,36 @@ impl<'a> Simplex<'a> {
             }
         }
         Ok(())
+    }
+
+    /// The ratio test: among the rows within rounding of the least ratio, the one with the
+    /// largest pivot element (a tiny pivot on a degenerate row amplifies rounding without
+    /// bound), then the lowest basic index.
+    fn leaving_row(&self, enter: usize) -> Option<usize> {
+        let (m, w) = (self.m, self.width());
+        let ratio = |r: usize| self.at(r, w - 1).max(0.0) / self.at(r, enter);
+        let least = (0..m)
+            .filter(|&r| self.at(r, enter) > EPS)
+            .map(ratio)
+            .fold(f64::INFINITY, f64::min);
+        if least == f64::INFINITY {
+            return None;
+        }
+        let within = least + 1e-9 * (1.0 + least);
+        let mut best: Option<usize> = None;
+        for r in (0..m).filter(|&r| self.at(r, enter) > EPS && ratio(r) <= within) {
+            let better = match best {
+                None => true,
+                Some(b) => {
+                    let (a, ab) = (self.at(r, enter), self.at(b, enter));
+                    a > ab * (1.0 + 1e-12) || (a >= ab && self.basis[r] < self.basis[b])
+                }
+            };
+            if better {
+                best = Some(r);
+            }
+        }
+        best
     }
 
     /// Pivots every artificial still basic (at zero) out on a real column, when one exists.
