@@ -197,6 +197,12 @@ fn links_in_the_docs_resolve_in_the_repository() {
     let mut checked = 0;
     for file in &files {
         let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{file:?}: {e}"));
+        if file.ends_with("README.md") {
+            assert!(
+                !text.contains("<http"),
+                "README.md has an autolink outside the repository"
+            );
+        }
         // `[text](target)`: the target up to the closing parenthesis, anchors dropped.
         for (i, _) in text.match_indices("](") {
             let rest = &text[i + 2..];
