@@ -771,3 +771,40 @@ fn no_support_region_is_an_error() {
         })
     ));
 }
+
+/// Four feet on a slope (gravity tilted by θ in the feet's axes) with too little friction: the
+/// diagnosis names the friction needed, the least one that balances on the pyramids over μ,
+/// between tan θ / μ (what exact cones need) and √2 tan θ / μ — not the 10³ / μ of the
+/// relaxed problem's answer, which may lean on any one foot.
+#[test]
+fn slipping_feet_report_the_friction_they_need() {
+    let (theta, mu) = (20f64.to_radians(), 0.3);
+    let contacts = [
+        point([0.2, 0.15, 0.0], [0.0, 0.0, 1.0], mu),
+        point([0.2, -0.15, 0.0], [0.0, 0.0, 1.0], mu),
+        point([-0.2, 0.15, 0.0], [0.0, 0.0, 1.0], mu),
+        point([-0.2, -0.15, 0.0], [0.0, 0.0, 1.0], mu),
+    ];
+    let tilted = G * Vector3::new(-theta.sin(), 0.0, -theta.cos());
+    let load = Load::gravity(12.0, Vector3::new(0.0, 0.0, 0.3), tilted).unwrap();
+    let problem = ContactProblem::new(&contacts, load);
+    let result = solve(
+        &problem,
+        Objective::MaxMargin {
+            normal_force_limit: 500.0,
+        },
+    );
+    let Err(SolveError::ContactsInfeasible {
+        cause: Infeasibility::Slipping,
+        violation,
+        ..
+    }) = result
+    else {
+        panic!("{result:?}")
+    };
+    let needed = theta.tan() / mu;
+    assert!(
+        violation >= needed * (1.0 - 1e-6) && violation <= 2f64.sqrt() * needed * (1.0 + 1e-6),
+        "{violation} not in [{needed}, √2·{needed}]"
+    );
+}

@@ -265,13 +265,38 @@ fn diagnose(
     };
     match lp.solve() {
         Outcome::Optimal(_) => {
-            // Which contact relies most on the relaxed friction.
+            // The answer at μ = 10³ may lean on any contact, so its usage says little. The least
+            // friction, the same for every contact, that balances the load (bisection on the
+            // LP's feasibility; pyramids, so at most √2 above what the exact cones need), and
+            // the contact that uses its own μ most at that friction.
+            let (mut lo, mut hi) = (0.0, RELAXED_MU);
+            for _ in 0..80 {
+                if hi - lo <= 1e-9 * hi {
+                    break;
+                }
+                let mid = 0.5 * (lo + hi);
+                let feasible = match layout.build(problem, Some(mid), cells_ws, index) {
+                    Ok(mut lp) => matches!(lp.solve(), Outcome::Optimal(_)),
+                    Err(e) => return e,
+                };
+                if feasible {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            let mut lp = match layout.build(problem, Some(hi), cells_ws, index) {
+                Ok(lp) => lp,
+                Err(e) => return e,
+            };
             let mut worst = (0, 0.0);
-            for (i, c) in problem.contacts.iter().enumerate() {
-                let w = Layout::wrench_of(problem, i, &lp, Some(RELAXED_MU));
-                let usage = c.friction_usage(&w);
-                if usage > worst.1 {
-                    worst = (i, usage);
+            if let Outcome::Optimal(_) = lp.solve() {
+                for (i, c) in problem.contacts.iter().enumerate() {
+                    let w = Layout::wrench_of(problem, i, &lp, Some(hi));
+                    let usage = c.friction_usage(&w);
+                    if usage > worst.1 {
+                        worst = (i, usage);
+                    }
                 }
             }
             SolveError::ContactsInfeasible {

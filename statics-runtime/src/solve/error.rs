@@ -107,8 +107,10 @@ pub enum SolveError {
         /// ([`Infeasibility::Unsupported`]).
         index: usize,
         /// [`Infeasibility::Slipping`]: the friction the contact would need, as a multiple of
-        /// its `μ` (> 1). Otherwise the least violation of that row (N·m for a joint; N or N·m
-        /// for a balance row).
+        /// its `μ` (> 1): the least friction, the same for every contact, with which the
+        /// linearised cones balance the load (at most √2 times what the exact cones need), as
+        /// this contact uses it. Otherwise the least violation of that row (N·m for a joint; N
+        /// or N·m for a balance row).
         violation: f64,
     },
     /// A slice argument has the wrong number of entries (e.g. internal-force coordinates `η`
