@@ -257,8 +257,8 @@ pub fn check_robot<R, const N: usize, const K: usize, const W: usize>(
             fd_springs.as_slice(),
             FD_TOLERANCE,
         );
-        check_rows(robot, reference, &q, expected);
         let jphi = robot.constraint_jacobian(&q);
+        check_rows(robot, reference, &q, &jphi, expected);
         let fd_jphi = fd_columns(&q, |q| robot.constraints(q));
         assert_close(
             "constraint_jacobian vs FD",
@@ -366,6 +366,7 @@ fn check_rows<R, const N: usize, const K: usize, const W: usize>(
     robot: &R,
     reference: &RefRobot,
     q: &SVector<f64, N>,
+    jphi: &SMatrix<f64, K, N>,
     expected: &dyn Fn(&RefRobot, &[f64]) -> Vec<Row>,
 ) where
     R: ConstrainedStatics<N, K, W>,
@@ -392,7 +393,7 @@ fn check_rows<R, const N: usize, const K: usize, const W: usize>(
     });
     assert_close(
         "constraint_jacobian vs FD of the formulas",
-        robot.constraint_jacobian(q).as_slice(),
+        jphi.as_slice(),
         fd.as_slice(),
         FD_TOLERANCE,
     );

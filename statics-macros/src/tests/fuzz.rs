@@ -274,10 +274,7 @@ fn fuzz(cases: u64, seed: u64) -> Stats {
         stats.attempts += 1;
         let w = m.rng.next_f64() * weights[weights.len() - 1];
         let mut toks = seeds[weights.iter().position(|&c| c > w).unwrap_or(0)].clone();
-        let edits = 1 + (m.rng.next_u64().trailing_ones() as usize).min(3);
-        for _ in 0..edits {
-            m.mutate(&mut toks);
-        }
+        m.edit(&mut toks);
         let ts = stream(&toks);
         let Ok(input) = syn::parse2::<syn::DeriveInput>(ts.clone()) else {
             stats.unparseable += 1;
@@ -459,10 +456,7 @@ fn accepted_mutants(count: usize, seed: u64) -> Vec<String> {
         attempts += 1;
         let pick = (m.rng.next_u64() % seeds.len() as u64) as usize;
         let mut toks = seeds[pick].clone();
-        let edits = 1 + (m.rng.next_u64().trailing_ones() as usize).min(3);
-        for _ in 0..edits {
-            m.mutate(&mut toks);
-        }
+        m.edit(&mut toks);
         let Ok(mut input) = syn::parse2::<syn::DeriveInput>(stream(&toks)) else {
             continue;
         };

@@ -211,6 +211,14 @@ impl Mutator<'_> {
     }
 
     /// One edit somewhere in `toks`.
+    /// One fuzz case's worth of edits: 1 to 4 mutations, more rarely the more of them.
+    pub fn edit(&mut self, toks: &mut Vec<Tok>) {
+        let edits = 1 + (self.rng.next_u64().trailing_ones() as usize).min(3);
+        for _ in 0..edits {
+            self.mutate(toks);
+        }
+    }
+
     pub fn mutate(&mut self, toks: &mut Vec<Tok>) {
         let op = self.pick(16);
         // A splice from elsewhere: a random subtree of this or another input.
