@@ -67,6 +67,8 @@
 //! | `spring(NAME, joint = J, stiffness = k, rest = θ0)` | a torsion (revolute) or linear (prismatic) spring on joint `J`: `V = ½ k (θ − θ0)²`, `θ` the joint's value (a mimic joint's `a·q + b`) |
 //! | `spring(NAME, between = [A, B], stiffness = k, rest_length = L0)` | a spring between two frame origins: `V = ½ k (‖p_A − p_B‖ − L0)²`; with the literal `rest_length = 0.0` a zero-length spring, `V = ½ k ‖p_A − p_B‖²` (no square root: smooth where the frames meet) |
 //! | `spring(NAME, between = [A, B], force = F)` | a constant-force (gas) spring: `V = F ‖p_A − p_B‖`; `F > 0` pulls the frames together, `F < 0` pushes them apart. Its gradient is undefined where the frames meet (so is that of a spring with `L0 > 0`) |
+//! | `base = floating` | the root link is free: the robot also implements [`FloatingBase`], whose `floating_*` functions take the base pose (see [Floating base](#floating-base)); works with `urdf = ...` too (`base = fixed` is the default) |
+//! | `joint(NAME, floating, child = ROOT)` | the same, naming the joint; `ROOT` must be the first link declared, and the joint has no parent, axis, origin or limits |
 //! | `crate = "path"` | where the facade is when it is renamed in `Cargo.toml` (`crate = "statics"`) |
 //!
 //! Every value is an expression of struct fields and numbers, with `+ - * /`, `sin`, `cos`,
@@ -255,6 +257,48 @@
 //!   own (`tests/robots/mjcf/`): `g(q)` against MuJoCo 3.17's `qfrc_bias`, potential
 //!   differences, poses and `mj_jacBody`/`mj_jacSite` Jacobians, to 3e-14.
 //!
+//! ## Floating base
+//!
+//! A legged robot, a humanoid, a satellite: the root link is free in space. Write
+//! `base = floating` (or `joint(NAME, floating, child = ROOT)` with attributes; a URDF file may
+//! say it with a `floating` joint whose parent is a massless root link, the world). Every
+//! function of [`ConstrainedStatics`] is still generated, for the robot with its base held at
+//! the world origin (the base frame is the world); besides, the robot implements
+//! [`FloatingBase`] with `V = 6 + N` velocities:
+//!
+//! | quantity | convention |
+//! |---|---|
+//! | base pose `X_b` | an [`Isometry3`](nalgebra::Isometry3): the base link's frame in world coordinates (world ← base); a rotation, never Euler angles |
+//! | velocities `ν` | `[v_b; ω_b; q̇]`: the base twist in **base axes** at the base origin (`ṗ_b = R_b v_b`, `Ṙ_b = R_b [ω_b]×`, Pinocchio's free-flyer convention), then the joint rates; [`floating::base_twist_to_world`] converts |
+//! | frame Jacobian | `6 × V`: rows 0–2 linear velocity of the origin, rows 3–5 angular velocity, **world axes** (as for a fixed base); columns in the order of `ν` |
+//! | gravity torque | `g = ∂V/∂ν`: rows 0–2 the force the supports must supply (`−M R_bᵀ g⃗`, base axes), rows 3–5 the moment about the base origin (base axes), then the joints |
+//! | balance | `τ = g + Σ Jᵢᵀ wᵢ + J_φᵀ λ` (`floating_actuator_torque`): rows 0–5 are what is left unbalanced at the base (zero in equilibrium), then the joint torques |
+//! | contacts with the world | `floating_constraints` and `floating_constraint_jacobian` read the base pose (`K × V`) |
+//!
+//! Not generated for a floating base: the stiffness matrices with base rows (`∇²V` in `ν`)
+//! and the regressors with base rows (the fixed-base ones are there).
+//!
+//! ```
+//! use constrained_statics::nalgebra::{Isometry3, SVector, Vector3};
+//! use constrained_statics::{ConstrainedStatics, FloatingBase};
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(base = floating)]
+//! #[statics(link(torso, mass = 10.0, com = [0.0, 0.0, 0.1]), link(leg, mass = 2.0, com = [0.0, 0.0, -0.2]))]
+//! #[statics(joint(hip, revolute, parent = torso, child = leg, axis = y), frame(foot, link = leg, xyz = [0.0, 0.0, -0.4]))]
+//! struct Hopper;
+//!
+//! let base = Isometry3::new(Vector3::new(0.0, 0.0, 0.5), Vector3::new(0.0, 0.3, 0.0));
+//! let q = SVector::<f64, 1>::new(-0.3);
+//! let g: SVector<f64, 7> = Hopper.floating_gravity_torque(&base, &q);
+//! // The supports carry the weight: in world axes, 12 kg · 9.81 m/s² upwards.
+//! let up = base.rotation * Vector3::new(g[0], g[1], g[2]);
+//! assert!((up - Vector3::new(0.0, 0.0, 12.0 * 9.81)).norm() < 1e-12);
+//! let foot = Hopper::frame("foot").unwrap();
+//! let j = Hopper.floating_frame_jacobian(foot, &base, &q); // 6 × 7, world axes
+//! assert_eq!((j.nrows(), j.ncols()), (6, 7));
+//! ```
+//!
 //! ## What did it do with my file?
 //!
 //! Every derived robot has `MODEL_REPORT`, a text saying what the derive made of its
@@ -320,8 +364,8 @@ pub mod __private {
     pub use statics_runtime::nalgebra;
     pub use statics_runtime::regressor;
     pub use statics_runtime::{
-        ConstrainedStatics, Evaluation, FrameId, JointLimits, Notation, OperationCount, Real,
-        Wrench,
+        ConstrainedStatics, Evaluation, FloatingBase, FrameId, JointLimits, Notation,
+        OperationCount, Real, Wrench,
     };
 
     /// An entry of the generated `OPERATION_COUNTS` from the counts in the field order of

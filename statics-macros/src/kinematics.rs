@@ -17,13 +17,16 @@ pub type V3 = [Id; 3];
 pub type M3 = [[Id; 3]; 3];
 
 /// Variable numbering shared by every stage: parameters, then joint coordinates, then
-/// multipliers, then wrench components (six per site).
+/// multipliers, then wrench components (six per site), then, on a floating base, the base
+/// pose (its rotation row by row, then its translation).
 #[derive(Clone, Debug)]
 pub struct Vars {
     pub params: usize,
     pub coords: usize,
     pub constraints: usize,
     pub wrench_sites: usize,
+    /// Whether the base floats (twelve base-pose variables).
+    pub base: bool,
 }
 
 impl Vars {
@@ -42,8 +45,19 @@ impl Vars {
     pub fn coord_vars(&self) -> Vec<VarId> {
         (0..self.coords).map(|i| self.coord(i)).collect()
     }
-    pub fn count(&self) -> usize {
+    /// Entry `(i, j)` of the base rotation `R_b` (world ← base).
+    pub fn base_rotation(&self, i: usize, j: usize) -> VarId {
+        VarId((self.before_base() + 3 * i + j) as u32)
+    }
+    /// Coordinate `k` of the base origin `p_b` in world coordinates.
+    pub fn base_translation(&self, k: usize) -> VarId {
+        VarId((self.before_base() + 9 + k) as u32)
+    }
+    fn before_base(&self) -> usize {
         self.params + self.coords + self.constraints + 6 * self.wrench_sites
+    }
+    pub fn count(&self) -> usize {
+        self.before_base() + if self.base { 12 } else { 0 }
     }
 }
 

@@ -159,6 +159,14 @@ impl Limits {
     };
 }
 
+/// A floating base: the root link is free in space.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Floating {
+    /// How the description says it, for `MODEL_REPORT` (`joint `free` (attributes)`,
+    /// `base = floating`, `the file's floating joint `root_joint``).
+    pub said_by: String,
+}
+
 /// A rigid body.
 #[derive(Clone, Debug)]
 pub struct Link {
@@ -270,6 +278,9 @@ pub struct Model {
     /// The root link, the base fixed to the world (`MODEL_REPORT` names it; every pose starts
     /// at the world origin; a floating base will be attached here).
     pub root: usize,
+    /// `Some` when the root link is a floating base: its pose is an argument at run time and
+    /// the generated `floating_*` functions have six base rows or columns first.
+    pub floating: Option<Floating>,
     /// Declared frames (frame index `links.len() + i`).
     pub frames: Vec<Frame>,
     pub gravity: [Expr; 3],

@@ -38,6 +38,7 @@ pub mod balance;
 pub mod capacity;
 pub mod contact;
 mod evaluation;
+pub mod floating;
 mod frame;
 pub mod identify;
 mod limits;
@@ -51,6 +52,7 @@ pub mod solve;
 mod wrench;
 
 pub use evaluation::{Evaluation, OperationCount};
+pub use floating::FloatingBase;
 pub use frame::FrameId;
 pub use limits::JointLimits;
 pub use math::Real;

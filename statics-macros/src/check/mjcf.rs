@@ -59,14 +59,19 @@ pub fn tree(
         }
     };
     let mut diag = Diag::new(desc.files.clone());
-    let built = build(desc, &mut diag);
+    let mut built = build(desc, &mut diag);
+    let file_base = desc.free.as_ref().map(|f| {
+        float_free_body(desc, &mut built, f, &mut diag);
+        format!("the file's free joint `{}`", f.name)
+    });
     rows.extend(equalities(desc, &built, &mut diag));
     let limits = limits(desc, &mut diag);
     if built.coords.is_empty() && diag.errors.is_empty() {
-        diag.error(
-            desc.model,
-            "the robot has no moving joint: a robot needs a hinge or slide joint in a <body>",
-        );
+        let m = match &desc.free {
+            Some(f) => format!("the robot floats (free joint `{}`) but has no hinge or slide joint: a floating robot needs at least one joint coordinate (a lone rigid body is not supported yet)", f.name),
+            None => "the robot has no moving joint: a robot needs a hinge or slide joint in a <body>".to_string(),
+        };
+        diag.error(desc.model, m);
     }
     for e in &diag.errors {
         cx.error(span, e);
@@ -79,10 +84,11 @@ pub fn tree(
     let tree = Tree {
         links: built.links,
         joints: built.joints,
-        root: 0,
+        root: built.root,
         coords: built.coords,
         limits,
         report,
+        file_base,
     };
     Some((tree, desc.gravity))
 }
@@ -112,6 +118,8 @@ struct Built {
     site_link: Vec<usize>,
     coords: Vec<String>,
     merged: Vec<merge::Merged>,
+    /// The root link: the world, or a free body.
+    root: usize,
 }
 
 /// Bodies (with their joint chains), masses merged across welds, then sites.
@@ -127,16 +135,21 @@ fn build(desc: &Description, diag: &mut Diag) -> Built {
         site_link: Vec::new(),
         coords: Vec::new(),
         merged: Vec::new(),
+        root: 0,
     };
     let scale = total_mass_scale(desc);
     for (i, body) in desc.bodies.iter().enumerate() {
         let link = push_link(&mut b.links, &body.name, body.mass * scale, body.com);
         b.body_link.push(link);
-        if i > 0 {
+        // A free body is not welded to the world: it is the root (`float_free_body`).
+        let free = desc.free.as_ref().is_some_and(|f| f.body == i);
+        if free {
+            b.root = link;
+        } else if i > 0 {
             body_joints(desc, i, link, &mut b, &mut taken);
         }
     }
-    b.merged = merge::merge_fixed(&mut b.links, &b.joints, 0);
+    b.merged = merge::merge_fixed(&mut b.links, &b.joints, b.root);
     for s in &desc.sites {
         if let Some(first) = taken.get(&s.name) {
             let m = format!("site `{}` has the name of a body or joint frame (line {}): bodies and sites are frames of one namespace here, rename the site", s.name, first.row);
@@ -149,6 +162,52 @@ fn build(desc: &Description, diag: &mut Diag) -> Built {
         b.joints.push(fixed(&s.name, parent, link, s.xyz, &s.rot));
     }
     b
+}
+
+/// Makes the free body the root: the world link and the weld from the world to it are taken
+/// out (the body's pose is the base pose). Everything else must hang from the free body.
+fn float_free_body(desc: &Description, b: &mut Built, free: &desc::Free, diag: &mut Diag) {
+    let body = &desc.bodies[free.body];
+    for (i, other) in desc.bodies.iter().enumerate().skip(1) {
+        if other.parent == 0 && i != free.body {
+            diag.error(other.pos, format!("body `{}` is fixed to the world, but `{}` floats (free joint `{}`): a floating robot is the one tree of bodies under its free body; move `{}` into it or out of the file", other.name, body.name, free.name, other.name));
+        }
+    }
+    if let Some(&j) = body.joints.first() {
+        let j = &desc.joints[j];
+        diag.error(j.pos, format!("joint `{}` is in body `{}` with the free joint `{}`: put the body's other joints in a child body", j.name, body.name, free.name));
+    }
+    for s in desc.sites.iter().filter(|s| s.body == 0) {
+        diag.error(s.pos, format!("site `{}` is on the world, but the robot floats (free joint `{}`): the world is no frame of a floating robot; put the site on a body", s.name, free.name));
+    }
+    if let Some(eq) = desc.equalities.first() {
+        let pos = match eq {
+            Equality::Connect { pos, .. }
+            | Equality::Weld { pos, .. }
+            | Equality::Joint { pos, .. } => *pos,
+        };
+        diag.error(pos, format!("equality constraints are not supported on a floating base yet (free joint `{}`): remove them or fix the base", free.name));
+    }
+    if !diag.errors.is_empty() {
+        return;
+    }
+    let link = b.body_link[free.body];
+    b.links.remove(0);
+    let shift = |l: usize| l - 1;
+    for j in &mut b.joints {
+        (j.parent, j.child) = (shift(j.parent), shift(j.child));
+    }
+    for l in b.body_link.iter_mut().skip(1).chain(&mut b.site_link) {
+        *l = shift(*l);
+    }
+    // (The world was in no rigid group: the groups grow from the free body.)
+    for m in &mut b.merged {
+        m.carrier = shift(m.carrier);
+        for l in &mut m.members {
+            *l = shift(*l);
+        }
+    }
+    b.root = shift(link);
 }
 
 /// `settotalmass`: the factor that brings the bodies' total mass to it.

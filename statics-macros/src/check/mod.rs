@@ -11,6 +11,7 @@
 //! sites and puts the model together.
 
 mod algebra;
+mod base;
 mod constraints;
 mod merge;
 mod mjcf;
@@ -18,6 +19,7 @@ mod resolve;
 mod springs;
 mod tree;
 mod urdf;
+mod urdf_base;
 
 use crate::ctxt::{suggestion, Ctxt};
 use crate::model::{Expr, Frame, Link, Model};
@@ -67,7 +69,9 @@ pub fn check_files(
         coords,
         limits,
         report,
+        file_base,
     } = tree;
+    let floating = base::base(cx, raw, file_base);
     let frames = frames(cx, raw, &links, &mut names);
     let gravity = match (&raw.gravity, file_gravity) {
         (_, Some(g)) => g,
@@ -79,9 +83,12 @@ pub fn check_files(
     let wrenches = wrench_sites(cx, raw, &names);
     // Which frames move, for the rows that would constrain nothing: known only for a tree
     // without errors and with a coordinate (without one, that is the error that matters).
-    let moving = (!cx.has_errors() && !coords.is_empty()).then(|| constraints::Moving {
-        frames: moving_frames(&links, &joints, &frames),
-        base: links[root].name.clone(),
+    // (On a floating base every frame moves.)
+    let moving = (!cx.has_errors() && !coords.is_empty() && floating.is_none()).then(|| {
+        constraints::Moving {
+            frames: moving_frames(&links, &joints, &frames),
+            base: links[root].name.clone(),
+        }
     });
     let mut constraints = constraints::resolve(cx, &raw.constraints, &names, moving.as_ref());
     urdf::append_rows(cx, raw, &mut constraints, urdf_rows);
@@ -100,6 +107,7 @@ pub fn check_files(
         links,
         joints,
         root,
+        floating,
         frames,
         gravity,
         wrenches,

@@ -22,6 +22,8 @@ pub struct Tree {
     pub limits: Vec<Limits>,
     /// What `MODEL_REPORT` says of the tree.
     pub report: Report,
+    /// What a robot file says of its base (`Some`: it floats, and how the file says it).
+    pub file_base: Option<String>,
 }
 
 /// Checks the attribute-described tree; registers link and joint names in `names`.
@@ -86,6 +88,7 @@ pub fn attribute_tree(
             coords,
             limits,
             report,
+            file_base: None,
         });
     }
     Some(Tree {
@@ -95,6 +98,7 @@ pub fn attribute_tree(
         coords,
         limits,
         report,
+        file_base: None,
     })
 }
 

@@ -63,11 +63,17 @@ pub fn tree(
         }
     };
     let mut diag = Diag::new(source.written.clone());
-    let built = build(desc, &mut diag, u.mimic.map(|m| m.0).unwrap_or_default());
+    let stripped = super::urdf_base::strip_floating(desc, &mut diag);
+    let built = stripped
+        .as_ref()
+        .and_then(|(desc, _)| build(desc, &mut diag, u.mimic.map(|m| m.0).unwrap_or_default()));
     for e in &diag.errors {
         cx.error(lit_span, e);
     }
-    finish(cx, raw, names, desc, built?, lit_span, rows)
+    let (desc, file_base) = stripped?;
+    let mut tree = finish(cx, raw, names, &desc, built?, lit_span, rows)?;
+    tree.file_base = file_base;
+    Some(tree)
 }
 
 /// `urdf_mass` or `urdf_mimic` without `urdf = "..."`.
@@ -355,7 +361,8 @@ fn finish(
                 kind: match j.kind {
                     JointType::Revolute | JointType::Continuous => JointKind::Revolute,
                     JointType::Prismatic => JointKind::Prismatic,
-                    JointType::Fixed => JointKind::Fixed,
+                    // (A floating joint was taken out before.)
+                    JointType::Fixed | JointType::Floating => JointKind::Fixed,
                 },
                 parent: b.ends[ji].0,
                 child: b.ends[ji].1,
@@ -380,6 +387,7 @@ fn finish(
         coords: b.coords.into_iter().map(|(n, _)| n).collect(),
         limits,
         report,
+        file_base: None,
     })
 }
 

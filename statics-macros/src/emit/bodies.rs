@@ -3,8 +3,8 @@
 //! then the per-frame functions.
 
 use super::codegen::{matrix_tokens, Codegen, Inputs};
-use super::frames::{FrameFunctions, Signature};
-use super::methods::{Dim, Method, Output, Value, METHODS};
+use super::frames::{FrameFunctions, Poses, Signature};
+use super::methods::{Dim, Method, Output, Value, FLOATING_METHODS, METHODS};
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -29,12 +29,44 @@ pub fn bodies(code: &mut Codegen, method_generics: &TokenStream) -> Bodies {
         }
     }
     let scalar = code.scalar.clone();
-    let frames: FrameFunctions = code.frame_functions(&Signature {
-        method_generics,
-        scalar: &scalar,
-    });
+    let frames: FrameFunctions = code.frame_functions(
+        &Signature {
+            method_generics,
+            scalar: &scalar,
+        },
+        Poses::Fixed,
+    );
     for (m, body) in METHODS.iter().zip(&mut out) {
         if let Value::Frame(part) = m.value {
+            *body = frames.body(part).clone();
+        }
+    }
+    Bodies {
+        methods: out,
+        frame_methods: frames.methods,
+    }
+}
+
+/// One body per entry of [`FLOATING_METHODS`] and their per-frame methods, written after
+/// every other body (a fixed base's code does not change).
+pub fn floating_bodies(code: &mut Codegen, method_generics: &TokenStream) -> Bodies {
+    let mut out = vec![TokenStream::new(); FLOATING_METHODS.len()];
+    for (m, body) in FLOATING_METHODS.iter().zip(&mut out) {
+        if let Value::Expressions(roots) = m.value {
+            let roots = roots(code.sym);
+            *body = expressions(code, m, roots);
+        }
+    }
+    let scalar = code.scalar.clone();
+    let frames: FrameFunctions = code.frame_functions(
+        &Signature {
+            method_generics,
+            scalar: &scalar,
+        },
+        Poses::Floating,
+    );
+    for (m, body) in FLOATING_METHODS.iter().zip(&mut out) {
+        if let Value::FloatingFrame(part) = m.value {
             *body = frames.body(part).clone();
         }
     }
@@ -48,6 +80,7 @@ fn inputs(m: &Method) -> Inputs {
     Inputs {
         multipliers: m.reads_multipliers(),
         wrenches: m.reads_wrenches(),
+        base: m.reads_base(),
     }
 }
 
@@ -58,6 +91,7 @@ fn expressions(code: &mut Codegen, m: &Method, roots: Vec<crate::sym::Id>) -> To
         Dim::K => code.sym.vars.constraints,
         Dim::P => code.sym.regressor.names.len(),
         Dim::B => code.sym.regressor.base.len(),
+        Dim::V => 6 + code.sym.vars.coords,
         Dim::Fixed(v) => v,
     };
     match m.output {

@@ -16,6 +16,8 @@ use quote::quote;
 pub struct Inputs {
     pub multipliers: bool,
     pub wrenches: bool,
+    /// A floating base's pose, `base: &Isometry3<T>`.
+    pub base: bool,
 }
 
 impl Inputs {
@@ -23,6 +25,7 @@ impl Inputs {
     pub const NONE: Inputs = Inputs {
         multipliers: false,
         wrenches: false,
+        base: false,
     };
 }
 
@@ -130,6 +133,31 @@ impl Codegen<'_> {
             });
             pats.push(quote!([#(#names),*]));
             vals.push(quote!(wrenches));
+        }
+        if inputs.base && v.base {
+            let rotation_used = (0..9).any(|e| used(v.base_rotation(e / 3, e % 3)));
+            if rotation_used {
+                // Column-major storage: `data.0[c][r]` is entry (r, c).
+                let columns = (0..3).map(|c| {
+                    let entries = (0..3).map(|r| {
+                        let id = &l.base_rotation[3 * r + c];
+                        if used(v.base_rotation(r, c)) {
+                            quote!(#id)
+                        } else {
+                            quote!(_)
+                        }
+                    });
+                    quote!([#(#entries),*])
+                });
+                pats.push(quote!([#(#columns),*]));
+                vals.push(quote!(
+                    base.rotation.to_rotation_matrix().into_inner().data.0
+                ));
+            }
+            if (0..3).any(|k| used(v.base_translation(k))) {
+                pats.push(names(3, &|k| v.base_translation(k), &l.base_translation));
+                vals.push(quote!(base.translation.vector.data.0));
+            }
         }
         match pats.len() {
             0 => quote!(),

@@ -30,6 +30,7 @@ pub fn dummy(input: &syn::DeriveInput) -> TokenStream {
         w: quote!(__W),
         p: quote!(0),
         b: quote!(0),
+        v: quote!(__N),
     };
     let methods = METHODS.iter().map(|m| {
         let (method, generics, sig) = (

@@ -40,14 +40,33 @@ pub struct Signature<'a> {
     pub scalar: &'a proc_macro2::Ident,
 }
 
+/// Which poses the frame functions compute: the fixed base's, or a floating base's world
+/// poses with `6 + n` Jacobian columns (functions named `floating_...`, reading `base`).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Poses {
+    Fixed,
+    Floating,
+}
+
 /// Short private names for the per-frame methods' types (items of the derive's `const _`
-/// block, so invisible outside it), which keep each signature on one line.
-pub fn aliases(dof: &proc_macro2::Literal) -> TokenStream {
+/// block, so invisible outside it), which keep each signature on one line; a floating base's
+/// (`__B`, its pose, and `__JV`, a `6 × (6 + n)` Jacobian) only when the base floats.
+pub fn aliases(
+    dof: &proc_macro2::Literal,
+    velocities: Option<&proc_macro2::Literal>,
+) -> TokenStream {
+    let floating = velocities.map(|v| {
+        quote! {
+            type __B<T> = __cs::nalgebra::Isometry3<T>;
+            type __JV<T> = __cs::nalgebra::SMatrix<T, 6, #v>;
+        }
+    });
     quote! {
         type __Q<T> = __cs::nalgebra::SVector<T, #dof>;
         type __P<T> = __cs::nalgebra::Vector3<T>;
         type __R<T> = __cs::nalgebra::Matrix3<T>;
         type __J<T> = __cs::nalgebra::SMatrix<T, 6, #dof>;
+        #floating
     }
 }
 
@@ -72,21 +91,30 @@ impl Codegen<'_> {
     }
 
     /// The frame functions of every frame (links, then declared frames).
-    pub fn frame_functions(&mut self, sig: &Signature) -> FrameFunctions {
+    pub fn frame_functions(&mut self, sig: &Signature, which: Poses) -> FrameFunctions {
         let sym = self.sym;
         let frame_names = self.model.frame_names();
-        let none = Inputs::NONE;
+        let floating = which == Poses::Floating;
+        let none = Inputs {
+            base: floating,
+            ..Inputs::NONE
+        };
         let (generics, t) = (sig.method_generics, sig.scalar);
-        let n = sym.vars.coords;
+        let frames = match (&sym.floating, which) {
+            (Some(f), Poses::Floating) => &f.frames,
+            _ => &sym.frames,
+        };
+        let prefix = if floating { "floating_" } else { "" };
+        let n = sym.vars.coords + if floating { 6 } else { 0 };
         let count = frame_names.len();
         // Poses of every frame, then Jacobians (the order of OPERATION_COUNTS).
         let mut poses = Vec::with_capacity(count);
         for (f, name) in frame_names.iter().enumerate() {
-            let frame = &sym.frames[f];
+            let frame = &frames[f];
             let mut roots: Vec<Id> = frame.rotation.iter().flatten().copied().collect();
             roots.extend(frame.position);
             poses.push(
-                self.body(&format!("frame_pose({name})"), &roots, none, |r| {
+                self.body(&format!("{prefix}frame_pose({name})"), &roots, none, |r| {
                     let rows = r[..9].chunks(3).map(|row| quote!([#(#row),*]));
                     let p = &r[9..];
                     quote!((__cs::math::matrix([#(#rows),*]), __cs::math::vector([#(#p),*])))
@@ -95,22 +123,28 @@ impl Codegen<'_> {
         }
         let mut jacobians = Vec::with_capacity(count);
         for (f, name) in frame_names.iter().enumerate() {
-            let jacobian = sym.frames[f].jacobian.concat();
-            jacobians.push(self.matrix(&format!("frame_jacobian({name})"), jacobian, 6, n, none));
+            let jacobian = frames[f].jacobian.concat();
+            let fname = format!("{prefix}frame_jacobian({name})");
+            jacobians.push(self.matrix(&fname, jacobian, 6, n, none));
         }
         let mut methods = TokenStream::new();
         let mut arms: [Vec<TokenStream>; 3] = Default::default();
         for (f, (pose, jacobian)) in poses.iter().zip(&jacobians).enumerate() {
-            let pose_fn = format_ident!("__frame_pose_{}", f);
-            let jacobian_fn = format_ident!("__frame_jacobian_{}", f);
+            let pose_fn = format_ident!("__{}frame_pose_{}", prefix, f);
+            let jacobian_fn = format_ident!("__{}frame_jacobian_{}", prefix, f);
             let name = &frame_names[f];
-            let pose_inline = self.inline_hint(&format!("frame_pose({name})"));
-            let jacobian_inline = self.inline_hint(&format!("frame_jacobian({name})"));
+            let pose_inline = self.inline_hint(&format!("{prefix}frame_pose({name})"));
+            let jacobian_inline = self.inline_hint(&format!("{prefix}frame_jacobian({name})"));
+            let (base_arg, base, jacobian_type) = if floating {
+                (quote!(base: &__B<#t>,), quote!(base,), quote!(__JV<#t>))
+            } else {
+                (quote!(), quote!(), quote!(__J<#t>))
+            };
             methods.extend(quote! {
                 #pose_inline
-                fn #pose_fn #generics(&self, q: &__Q<#t>) -> (__R<#t>, __P<#t>) { #pose }
+                fn #pose_fn #generics(&self, #base_arg q: &__Q<#t>) -> (__R<#t>, __P<#t>) { #pose }
                 #jacobian_inline
-                fn #jacobian_fn #generics(&self, q: &__Q<#t>) -> __J<#t> { #jacobian }
+                fn #jacobian_fn #generics(&self, #base_arg q: &__Q<#t>) -> #jacobian_type { #jacobian }
             });
             // The last frame is the `_` arm: there is no unreachable default.
             let pattern = if f + 1 == count {
@@ -119,9 +153,9 @@ impl Codegen<'_> {
                 let i = usize_lit(f);
                 quote!(#i)
             };
-            arms[0].push(quote!(#pattern => self.#pose_fn(q).1,));
-            arms[1].push(quote!(#pattern => self.#pose_fn(q).0,));
-            arms[2].push(quote!(#pattern => self.#jacobian_fn(q),));
+            arms[0].push(quote!(#pattern => self.#pose_fn(#base q).1,));
+            arms[1].push(quote!(#pattern => self.#pose_fn(#base q).0,));
+            arms[2].push(quote!(#pattern => self.#jacobian_fn(#base q),));
         }
         let [position, rotation, jacobian] = arms.map(|a| quote!(match f.index() { #(#a)* }));
         FrameFunctions {

@@ -24,6 +24,9 @@ pub struct Locals {
     pub coords: Vec<Ident>,
     /// The local of zero, for results with several zero entries.
     pub zero: Ident,
+    /// The locals of a floating base's rotation entries (row by row) and origin.
+    pub base_rotation: Vec<Ident>,
+    pub base_translation: Vec<Ident>,
 }
 
 impl Locals {
@@ -34,6 +37,9 @@ impl Locals {
             .iter()
             .map(|s| s.to_string())
             .collect();
+        if sym.vars.base {
+            reserved.insert("base".to_string());
+        }
         reserved.extend(model.params.iter().cloned());
         reserved.extend(model.coords.iter().cloned());
         let multipliers: Vec<Ident> = model
@@ -62,7 +68,31 @@ impl Locals {
                 }
             })
             .collect();
+        // Only a floating base has them, so that a fixed base's names stay as they were.
+        let (base_rotation, base_translation) = if sym.vars.base {
+            let r = (0..9)
+                .map(|e| fresh_ident(&mut reserved, &format!("r_b{}{}", e / 3, e % 3)))
+                .collect();
+            let p = ["x", "y", "z"]
+                .iter()
+                .map(|k| fresh_ident(&mut reserved, &format!("p_b{k}")))
+                .collect();
+            (r, p)
+        } else {
+            (Vec::new(), Vec::new())
+        };
         let vars = var_names(model, sym, &coords, &multipliers, &wrenches, num);
+        let mut vars = vars;
+        for (e, id) in base_rotation.iter().enumerate() {
+            let var = sym.vars.base_rotation(e / 3, e % 3).index();
+            vars.tokens[var] = quote!(#id);
+            vars.short[var] = id.to_string();
+        }
+        for (k, id) in base_translation.iter().enumerate() {
+            let var = sym.vars.base_translation(k).index();
+            vars.tokens[var] = quote!(#id);
+            vars.short[var] = id.to_string();
+        }
         Locals {
             vars,
             reserved,
@@ -70,6 +100,8 @@ impl Locals {
             wrenches,
             coords,
             zero,
+            base_rotation,
+            base_translation,
         }
     }
 }

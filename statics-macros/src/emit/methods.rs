@@ -19,6 +19,8 @@ pub enum Arg {
     Wrenches,
     /// `lambda: &SVector<T, K>`.
     Lambda,
+    /// `base: &Isometry3<T>`, the pose of a floating base.
+    Base,
 }
 
 /// A dimension of an output.
@@ -32,6 +34,8 @@ pub enum Dim {
     P,
     /// The number of base parameters.
     B,
+    /// The number of generalized velocities of a floating base, `6 + N`.
+    V,
     /// A fixed number.
     Fixed(usize),
 }
@@ -69,6 +73,8 @@ pub enum Value {
     Evaluation,
     /// A `match` on the frame, calling that frame's own function.
     Frame(FramePart),
+    /// The same for the world pose and `6 × (6 + n)` Jacobian of a floating base's frame.
+    FloatingFrame(FramePart),
 }
 
 /// One generated method.
@@ -94,10 +100,15 @@ impl Method {
     pub fn reads_wrenches(&self) -> bool {
         self.args.contains(&Arg::Wrenches)
     }
+
+    /// Whether the method reads a floating base's pose.
+    pub fn reads_base(&self) -> bool {
+        self.args.contains(&Arg::Base)
+    }
 }
 
-use Arg::{Frame, Lambda, Wrenches, Q};
-use Dim::{Fixed, B, K, N, P};
+use Arg::{Base, Frame, Lambda, Wrenches, Q};
+use Dim::{Fixed, B, K, N, P, V};
 
 /// Every generated method, in the order the impls list them.
 pub const METHODS: [Method; 26] = [
@@ -323,6 +334,124 @@ pub const METHODS: [Method; 26] = [
     },
 ];
 
+/// The quantities of a floating base with its six base rows or columns first (generated, and
+/// in the `FloatingBase` trait, only for a robot whose base floats). The base pose is
+/// `base: &Isometry3<T>` (world ← base link); velocities are `ν = [v_b; ω_b; q̇]`, the base
+/// twist in base axes.
+pub const FLOATING_METHODS: [Method; 12] = [
+    Method {
+        name: "floating_potential",
+        doc: "Potential energy `V(X_b, q)` with the base at pose `base` (world ← base link), joules.",
+        args: &[Base, Q],
+        output: Output::Scalar,
+        value: Value::Expressions(|s| floating(s, |f| vec![f.potential])),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_gravity_torque",
+        doc: "Gravity torque `g = ∂V/∂ν` of the floating robot, `6 + n` rows: the force (rows 0–2) and the
+moment about the base origin (rows 3–5) the supports must supply, in base axes, then the
+joints' holding torques.",
+        args: &[Base, Q],
+        output: Output::Vector(V),
+        value: Value::Expressions(|s| floating(s, |f| f.gravity_torque.clone())),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_frame_position",
+        doc: "Origin of frame `f` in world coordinates, the base at pose `base`.",
+        args: &[Frame, Base, Q],
+        output: Output::Vector3,
+        value: Value::FloatingFrame(FramePart::Position),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_frame_rotation",
+        doc: "Orientation of frame `f` (columns are its axes in world coordinates), the base at pose `base`.",
+        args: &[Frame, Base, Q],
+        output: Output::Matrix3,
+        value: Value::FloatingFrame(FramePart::Rotation),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_frame_jacobian",
+        doc: "Geometric Jacobian of frame `f`, `6 × (6 + n)`: rows 0–2 linear, rows 3–5 angular velocity, world
+axes; columns the base twist `(v_b, ω_b)` in base axes, then the joints.",
+        args: &[Frame, Base, Q],
+        output: Output::Matrix(Fixed(6), V),
+        value: Value::FloatingFrame(FramePart::Jacobian),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_center_of_mass",
+        doc: "The whole robot's centre of mass in world coordinates, the base at pose `base`.",
+        args: &[Base, Q],
+        output: Output::Vector3,
+        value: Value::Expressions(|s| floating(s, |f| f.center_of_mass.clone())),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_center_of_mass_jacobian",
+        doc: "The Jacobian of the centre of mass, `3 × (6 + n)`, world axes, columns as `ν`.",
+        args: &[Base, Q],
+        output: Output::Matrix(Fixed(3), V),
+        value: Value::Expressions(|s| floating(s, |f| f.center_of_mass_jacobian.concat())),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_constraints",
+        doc: "Constraint values `φ(X_b, q)` (contacts with the world read the base pose).",
+        args: &[Base, Q],
+        output: Output::Vector(K),
+        value: Value::Expressions(|s| floating(s, |f| f.constraints.clone())),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_contact_normals",
+        doc: "Outward unit normal of each contact row in world axes (columns; zero for other rows).",
+        args: &[Base, Q],
+        output: Output::Matrix(Fixed(3), K),
+        value: Value::Expressions(|s| {
+            floating(s, |f| {
+                (0..3)
+                    .flat_map(|r| f.contact_normals.iter().map(move |n| n[r]))
+                    .collect()
+            })
+        }),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_constraint_jacobian",
+        doc: "Constraint Jacobian `J_φ = ∂φ/∂ν`, `K × (6 + n)`.",
+        args: &[Base, Q],
+        output: Output::Matrix(K, V),
+        value: Value::Expressions(|s| floating(s, |f| f.constraint_jacobian.concat())),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_wrench_torque",
+        doc: "`Σᵢ Jᵢᵀ wᵢ` over the declared wrench sites (wrenches exerted by the robot, world axes), `6 + n` rows.",
+        args: &[Base, Q, Wrenches],
+        output: Output::Vector(V),
+        value: Value::Expressions(|s| floating(s, |f| f.wrench_torque.clone())),
+        in_trait: true,
+    },
+    Method {
+        name: "floating_actuator_torque",
+        doc: "`τ = g + Σᵢ Jᵢᵀ wᵢ + J_φᵀ λ`, `6 + n` rows: rows 0–5 are what the contacts and wrenches leave
+unbalanced at the base (zero in equilibrium: the base has no actuator), then the joint torques.",
+        args: &[Base, Q, Wrenches, Lambda],
+        output: Output::Vector(V),
+        value: Value::Expressions(|s| floating(s, |f| f.actuator_torque.clone())),
+        in_trait: true,
+    },
+];
+
+/// A floating-base quantity's expressions (none for a fixed base, whose code never asks).
+fn floating(s: &Symbolic, f: impl Fn(&crate::statics::FloatingSym) -> Vec<Id>) -> Vec<Id> {
+    s.floating.as_ref().map(f).unwrap_or_default()
+}
+
 /// How the types of a signature are written: the path of the facade's private module, the
 /// scalar, and the three dimensions (numbers, or the dummy's const parameters).
 pub struct Types {
@@ -335,6 +464,8 @@ pub struct Types {
     /// The numbers of inertial and of base parameters.
     pub p: TokenStream,
     pub b: TokenStream,
+    /// `6 + N` (a floating base's velocities).
+    pub v: TokenStream,
 }
 
 impl Types {
@@ -344,6 +475,7 @@ impl Types {
             Dim::K => self.k.clone(),
             Dim::P => self.p.clone(),
             Dim::B => self.b.clone(),
+            Dim::V => self.v.clone(),
             Dim::Fixed(v) => {
                 let v = Literal::usize_unsuffixed(v);
                 quote!(#v)
@@ -381,6 +513,7 @@ impl Types {
             Arg::Q => quote!(q: &#p::nalgebra::SVector<#t, #n>),
             Arg::Wrenches => quote!(wrenches: &[#p::Wrench<#t>; #w]),
             Arg::Lambda => quote!(lambda: &#p::nalgebra::SVector<#t, #k>),
+            Arg::Base => quote!(base: &#p::nalgebra::Isometry3<#t>),
         }
     }
 
@@ -399,6 +532,7 @@ fn arg_name(a: Arg) -> TokenStream {
         Arg::Q => quote!(q),
         Arg::Wrenches => quote!(wrenches),
         Arg::Lambda => quote!(lambda),
+        Arg::Base => quote!(base),
     }
 }
 

@@ -17,12 +17,22 @@ pub fn report(name: &str, model: &Model) -> String {
         model.constraints.len(),
         model.wrenches.len()
     );
-    if let Some(base) = model.links.get(model.root) {
-        let _ = writeln!(
-            out,
-            "base link, fixed to the world: {} ({})",
-            base.name, r.root_rule
-        );
+    match (model.links.get(model.root), &model.floating) {
+        (Some(base), None) => {
+            let _ = writeln!(
+                out,
+                "base link, fixed to the world: {} ({})",
+                base.name, r.root_rule
+            );
+        }
+        (Some(base), Some(f)) => {
+            let _ = writeln!(
+                out,
+                "base link, floating (its pose is the `base` argument of the floating_* functions; {}): {} ({})",
+                f.said_by, base.name, r.root_rule
+            );
+        }
+        (None, _) => {}
     }
     let _ = writeln!(out, "\ncoordinates, in the order of q:");
     let width = model.coords.iter().map(String::len).max().unwrap_or(0);

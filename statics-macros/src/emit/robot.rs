@@ -2,12 +2,12 @@
 //! the `ConstrainedStatics` impl that forwards to them, both rendered from the table of
 //! [`METHODS`](super::methods::METHODS).
 
-use super::bodies::bodies;
+use super::bodies::{bodies, floating_bodies};
 use super::codegen::{usize_lit, Codegen};
 use super::counts::OpCount;
 use super::formulas::{document, Notation};
 use super::locals::Locals;
-use super::methods::{forward, inherent, Types, METHODS};
+use super::methods::{forward, inherent, Types, FLOATING_METHODS, METHODS};
 use crate::model::{Limits, Model};
 use crate::statics::Symbolic;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
@@ -60,6 +60,8 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
     );
     let r = &code.sym.regressor;
     let (pl, bl) = (usize_lit(r.names.len()), usize_lit(r.base.len()));
+    let vl = usize_lit(6 + v.coords);
+    let floating = v.base;
     let types = Types {
         private: quote!(__cs),
         scalar: quote!(#t),
@@ -68,6 +70,7 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         w: quote!(#wl),
         p: quote!(#pl),
         b: quote!(#bl),
+        v: quote!(#vl),
     };
     // An `f64` struct has generic methods; a generic struct a generic impl.
     let (impl_generics, self_ty, method_generics, path) = if code.generic_struct {
@@ -95,8 +98,31 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         .filter(|m| m.in_trait)
         .map(|m| forward(m, &types, &path));
     let constants = constants(code, name, formulas);
-    let frame_aliases = super::frames::aliases(&nl);
+    let frame_aliases = super::frames::aliases(&nl, floating.then_some(&vl));
     let frame_methods = bodies.frame_methods;
+    let floating_impls = floating.then(|| {
+        let bodies = floating_bodies(code, &method_generics);
+        let methods = FLOATING_METHODS
+            .iter()
+            .zip(&bodies.methods)
+            .map(|(m, body)| inherent(m, &types, &method_generics, body));
+        let forwards = FLOATING_METHODS.iter().map(|m| forward(m, &types, &path));
+        let frame_methods = bodies.frame_methods;
+        quote! {
+            #[automatically_derived]
+            #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
+            impl #impl_generics #self_ty {
+                #(#methods)*
+
+                #frame_methods
+            }
+
+            #[automatically_derived]
+            impl<#t: __cs::Real> __cs::FloatingBase<#nl, #vl, #kl, #wl, #t> for #self_ty {
+                #(#forwards)*
+            }
+        }
+    });
     let base_map = base_parameter_map(code, name);
     let reads = field_reads(code, name);
     quote! {
@@ -129,6 +155,8 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
             fn frame(name: &str) -> ::core::option::Option<__cs::FrameId<Self>> { #path::frame(name) }
             #(#forwards)*
         }
+
+        #floating_impls
     }
 }
 

@@ -74,7 +74,7 @@ fn contents<'a, 'i>(
                 );
             }
             "joint" => joint(r, kid, index, class),
-            "freejoint" => free(r, kid),
+            "freejoint" => free(r, kid, index),
             "geom" => geoms.push(kid),
             "site" => site(r, kid, index, class),
             "inertial" => inertial = Some(kid),
@@ -271,14 +271,14 @@ fn joint(r: &mut Reader, el: El, body: usize, class: usize) {
     let kind = match value(&r.classes, el, class, "type") {
         None | Some((_, "hinge")) => Some(JointType::Hinge),
         Some((_, "slide")) => Some(JointType::Slide),
-        Some((at, t @ ("ball" | "free"))) => {
+        Some((_, "free")) => {
+            record_free(r, name, pos, body);
+            return;
+        }
+        Some((at, "ball")) => {
             let p = r.doc.value_pos(at, "type");
-            let instead = if t == "ball" {
-                "a ball joint can be written as three hinge joints with axes 1 0 0, 0 1 0 and 0 0 1 in one body"
-            } else {
-                "a floating base is not supported yet; fix the body to its parent (remove the joint) or write slide and hinge joints"
-            };
-            r.doc.error(p, format!("joint `{name}`: `{t}` joints are not supported (hinge and slide are): {instead}"));
+            let instead = "a ball joint can be written as three hinge joints with axes 1 0 0, 0 1 0 and 0 0 1 in one body";
+            r.doc.error(p, format!("joint `{name}`: `ball` joints are not supported (hinge, slide and free are): {instead}"));
             None
         }
         Some((at, t)) => {
@@ -286,7 +286,9 @@ fn joint(r: &mut Reader, el: El, body: usize, class: usize) {
             let hint = crate::ctxt::suggestion(t, ["hinge", "slide", "ball", "free"]);
             r.doc.error(
                 p,
-                format!("joint `{name}`: unknown joint type `{t}`: expected hinge or slide{hint}"),
+                format!(
+                    "joint `{name}`: unknown joint type `{t}`: expected hinge, slide or free{hint}"
+                ),
             );
             None
         }
@@ -374,10 +376,28 @@ fn limits(r: &mut Reader, el: El, class: usize, name: &str) -> Option<Option<(f6
     })
 }
 
-/// `<freejoint>`: refused like `type="free"`.
-fn free(r: &mut Reader, el: El) {
-    let p = r.doc.pos(el);
-    r.doc.error(p, "<freejoint> is not supported: a floating base is not supported yet; fix the body to its parent (remove the joint) or write slide and hinge joints");
+/// `<freejoint>`: the body floats, as with `<joint type="free">`.
+fn free(r: &mut Reader, el: El, body: usize) {
+    let name = el
+        .attr("name")
+        .map_or_else(|| "free".to_string(), str::to_string);
+    let pos = r.doc.pos(el);
+    record_free(r, name, pos, body);
+}
+
+/// A free joint of `body`: one per file, in a body that is a child of the world.
+fn record_free(r: &mut Reader, name: String, pos: Pos, body: usize) {
+    if let Some(first) = &r.desc.free {
+        let m = format!("free joint `{name}` is a second floating base (`{}` is the first, line {}): a robot has one floating base", first.name, first.pos.row);
+        r.doc.error(pos, m);
+        return;
+    }
+    if r.desc.bodies[body].parent != 0 {
+        let b = &r.desc.bodies[body].name;
+        r.doc.error(pos, format!("free joint `{name}`: a floating base must be a body directly in <worldbody>, but `{b}` is inside another body; move the joint to the root body (or fix `{b}` to its parent)"));
+        return;
+    }
+    r.desc.free = Some(crate::mjcf::desc::Free { name, pos, body });
 }
 
 /// `<site>`: a frame on its body.

@@ -56,6 +56,14 @@ pub enum JointType {
     Slide,
 }
 
+/// A free joint: its body floats (the check requires it to be a child of the world).
+#[derive(Clone, Debug)]
+pub struct Free {
+    pub name: String,
+    pub pos: Pos,
+    pub body: usize,
+}
+
 /// A `<joint>` (hinge or slide).
 #[derive(Clone, Debug)]
 pub struct Joint {
@@ -151,6 +159,8 @@ pub struct Description {
     pub joints: Vec<Joint>,
     pub sites: Vec<Site>,
     pub equalities: Vec<Equality>,
+    /// The free joint (`<freejoint>` or `type="free"`), if any: the floating base.
+    pub free: Option<Free>,
     /// Elements (and joint springs) that were not read, with how many there are.
     pub ignored: BTreeMap<String, usize>,
 }

@@ -2,8 +2,9 @@
 //! these, and "expected one of ..." messages and did-you-mean suggestions are built from them.
 
 /// The items of a `#[statics(...)]` list, in the order messages list them.
-pub const ITEMS: [&str; 16] = [
+pub const ITEMS: [&str; 17] = [
     "gravity",
+    "base",
     "link",
     "joint",
     "frame",
@@ -53,7 +54,7 @@ pub const JOINT: [&str; 8] = [
 ];
 
 /// The joint kinds of the attribute grammar.
-pub const JOINT_KINDS: [&str; 3] = ["revolute", "prismatic", "fixed"];
+pub const JOINT_KINDS: [&str; 4] = ["revolute", "prismatic", "fixed", "floating"];
 
 /// Settings of `frame(NAME, ...)`.
 pub const FRAME: [&str; 3] = ["link", "xyz", "rpy"];

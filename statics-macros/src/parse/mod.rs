@@ -6,9 +6,11 @@
 //!
 //! ```text
 //! gravity = [gx, gy, gz]
+//! base = fixed | floating                                       see `base`
 //! link(NAME, mass = e, com = [x, y, z])
 //! joint(NAME, revolute | prismatic | fixed, parent = LINK, child = LINK,
 //!       axis = x | y | z | -x | -y | -z | [ax, ay, az], xyz = [x, y, z], rpy = [r, p, y])
+//! joint(NAME, floating, child = ROOT)                          see `base`
 //! frame(NAME, link = LINK, xyz = [x, y, z], rpy = [r, p, y])
 //! wrench(FRAME, ...)
 //! constraint(NAME = e, ...)
@@ -21,9 +23,11 @@
 //!
 //! One module per part: [`args`] (shared argument shapes), [`keys`] (the grammar's words),
 //! [`fields`] (the struct), [`tree`] (links, joints, frames, wrenches), [`constraint`],
-//! [`spring`], [`urdf`], and [`expr`] (the expression language of every value).
+//! [`spring`], [`urdf`], [`mjcf`], [`base`] (fixed or floating), and [`expr`] (the expression
+//! language of every value).
 
 pub mod args;
+pub mod base;
 pub mod constraint;
 pub mod expr;
 mod fields;
@@ -64,6 +68,8 @@ pub struct RawRobot {
     pub urdf: urdf::RawUrdf,
     /// `mjcf = "..."`: the robot read from an MJCF (MuJoCo XML) file.
     pub mjcf: mjcf::RawMjcf,
+    /// `base = ...` and `joint(NAME, floating, ...)`: whether the base is free.
+    pub base: base::RawBase,
 }
 
 /// Reads the struct's fields and every `#[statics(...)]` attribute.
@@ -107,7 +113,19 @@ fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
             raw.gravity = vec3(cx, &v);
         }
         ("link", None, Some(args)) => raw.links.extend(tree::link(cx, &item.key, args)),
-        ("joint", None, Some(args)) => raw.joints.extend(tree::joint(cx, &item.key, args)),
+        ("joint", None, Some(args)) => {
+            if let Some(j) = tree::joint(cx, &item.key, args) {
+                if j.kind.as_ref().is_some_and(|k| k == "floating") {
+                    raw.base.joints.push(j);
+                } else {
+                    raw.joints.push(j);
+                }
+            }
+        }
+        ("base", value, args) => {
+            let value = value.filter(|_| args.is_none());
+            base::item(cx, &item.key, value, &mut raw.base)
+        }
         ("frame", None, Some(args)) => raw.frames.extend(tree::frame(cx, &item.key, args)),
         ("wrench", None, Some(args)) => raw.wrenches.extend(tree::wrenches(cx, args)),
         ("constraint", None, Some(args)) => raw.constraints.extend(constraint::plain(cx, args)),

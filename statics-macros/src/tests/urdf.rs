@@ -245,15 +245,53 @@ fn joint_types() {
         "5:26",
         &["unknown joint type `revolte`", "did you mean `revolute`?"],
     );
-    for t in ["floating", "planar"] {
-        let j = format!("  <joint name=\"q1\" type=\"{t}\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n");
-        let e = errors_for(&arm(&j));
-        assert_error(
-            &e,
-            "5:26",
-            &[&format!("`{t}` joints are not supported yet")],
-        );
-    }
+    let j = "  <joint name=\"q1\" type=\"planar\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n";
+    let e = errors_for(&arm(j));
+    assert_error(&e, "5:26", &["`planar` joints are not supported yet"]);
+}
+
+/// A `floating` joint joins a massless root link (the world) to the base, once.
+#[test]
+fn floating_joints_at_the_root_only() {
+    let free = "  <joint name=\"free\" type=\"floating\"><parent link=\"base\"/><child link=\"upper\"/></joint>\n";
+    let q2 = "  <link name=\"fore\"><inertial><mass value=\"1.0\"/></inertial></link>\n  <joint name=\"q2\" type=\"revolute\"><parent link=\"upper\"/><child link=\"fore\"/></joint>\n";
+    assert_eq!(
+        errors_for(&arm(&format!("{free}{q2}"))),
+        Vec::<String>::new()
+    );
+    // Not at the root: its parent has a parent joint.
+    let q0 = "  <link name=\"top\"/>\n  <joint name=\"q0\" type=\"revolute\"><parent link=\"top\"/><child link=\"base\"/></joint>\n";
+    let e = errors_for(&arm(&format!("{q0}{free}{q2}")));
+    assert_error(
+        &e,
+        "7:3",
+        &[
+            "floating joint `free` must be at the root",
+            "the child of joint `q0` (line 6)",
+        ],
+    );
+    // Another joint hangs from the world.
+    let other = "  <link name=\"side\"/>\n  <joint name=\"bolt\" type=\"fixed\"><parent link=\"base\"/><child link=\"side\"/></joint>\n";
+    let e = errors_for(&arm(&format!("{free}{q2}{other}")));
+    assert_error(
+        &e,
+        "9:3",
+        &[
+            "joint `bolt` hangs from `base`",
+            "attach it to the base `upper`",
+        ],
+    );
+    // Two floating joints.
+    let second = "  <link name=\"pod\"/>\n  <joint name=\"free2\" type=\"floating\"><parent link=\"fore\"/><child link=\"pod\"/></joint>\n";
+    let e = errors_for(&arm(&format!("{free}{q2}{second}")));
+    assert_error(
+        &e,
+        "9:3",
+        &[
+            "joint `free2` is a second floating joint",
+            "(the first is `free`, line 5)",
+        ],
+    );
 }
 
 #[test]

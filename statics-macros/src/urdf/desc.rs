@@ -40,6 +40,8 @@ pub enum JointType {
     Continuous,
     Prismatic,
     Fixed,
+    /// The root link's free joint to the world (the floating base; it has no coordinate).
+    Floating,
 }
 
 /// `<mimic joint multiplier offset>`.

@@ -13,8 +13,8 @@
 //! (`type`, `<parent link>`, `<child link>`, `<origin xyz rpy>`, `<axis xyz>` — default
 //! `1 0 0`, normalised as Pinocchio does — and `<mimic joint multiplier offset>`, ignored on a
 //! fixed joint as urdfdom and Pinocchio do). Visuals, collisions, materials, inertia tensors,
-//! limits, transmissions and tool-specific tags are ignored. `floating` and `planar` joints
-//! are rejected ("not supported yet"). A file is xacro only when xacro markup is left outside
+//! limits, transmissions and tool-specific tags are ignored. A `floating` joint is read (the
+//! check makes its child a floating base); `planar` joints are rejected ("not supported yet"). A file is xacro only when xacro markup is left outside
 //! comments (an element or attribute in the xacro namespace, a `${…}`/`$(…)` substitution in
 //! a value): xacro's output keeps the namespace declaration and mentions itself in comments.
 //!

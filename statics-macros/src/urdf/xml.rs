@@ -421,20 +421,17 @@ impl Reader<'_, '_> {
             Some("continuous") => Some(JointType::Continuous),
             Some("prismatic") => Some(JointType::Prismatic),
             Some("fixed") => Some(JointType::Fixed),
-            Some(t @ ("floating" | "planar")) => {
+            Some("floating") => Some(JointType::Floating),
+            Some("planar") => {
                 let p = self.value_pos(node, "type");
-                let instead = if t == "planar" {
-                    "a planar joint can be modelled as two prismatic joints and a revolute joint in a chain, through massless links"
-                } else {
-                    "a floating joint can be modelled as a chain of three prismatic and three revolute joints, through massless links"
-                };
-                self.diag.error(p, format!("joint `{name}`: `{t}` joints are not supported yet (revolute, continuous, prismatic and fixed are); {instead}"));
+                let instead = "a planar joint can be modelled as two prismatic joints and a revolute joint in a chain, through massless links";
+                self.diag.error(p, format!("joint `{name}`: `planar` joints are not supported yet (revolute, continuous, prismatic, fixed and floating are); {instead}"));
                 None
             }
             Some(t) => {
                 let p = self.value_pos(node, "type");
                 let hint = suggestion(t, JOINT_TYPES);
-                self.diag.error(p, format!("joint `{name}`: unknown joint type `{t}`: expected revolute, continuous, prismatic or fixed{hint}"));
+                self.diag.error(p, format!("joint `{name}`: unknown joint type `{t}`: expected revolute, continuous, prismatic, fixed or floating{hint}"));
                 None
             }
         };
@@ -498,7 +495,7 @@ impl Reader<'_, '_> {
         kind: Option<JointType>,
     ) -> Option<[f64; 3]> {
         let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        if kind == Some(JointType::Fixed) {
+        if matches!(kind, Some(JointType::Fixed | JointType::Floating)) {
             return Some([1.0, 0.0, 0.0]);
         }
         if !(norm.is_finite() && norm > 1e-12) {
@@ -515,7 +512,7 @@ impl Reader<'_, '_> {
     /// `<mimic>`; on a fixed joint, which does not move, it is ignored (as urdfdom and
     /// Pinocchio do).
     fn mimic(&mut self, node: Node, kind: Option<JointType>) -> Option<Option<Mimic>> {
-        if kind == Some(JointType::Fixed) {
+        if matches!(kind, Some(JointType::Fixed | JointType::Floating)) {
             self.ignore("mimic", "fixed joint");
             return Some(None);
         }

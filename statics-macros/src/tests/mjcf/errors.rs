@@ -40,13 +40,28 @@ fn joints() {
         "4:23",
         &["`ball` joints are not supported", "three hinge joints"],
     );
+    // A free joint with another joint in its body, and one inside another body.
     refused(
-        r#"<joint name="j" type="free"/>"#,
+        r#"<freejoint/><joint name="j"/><geom size="0.1"/>"#,
         "",
-        "4:23",
-        &["`free` joints are not supported", "floating base"],
+        "4:13",
+        &[
+            "joint `j` is in body `b` with the free joint `free`",
+            "child body",
+        ],
     );
-    refused("<freejoint/>", "", "4:1", &["<freejoint> is not supported"]);
+    refused(
+        r#"<joint name="j"/><geom size="0.1"/><body name="c"><joint name="loose" type="free"/><geom size="0.1"/></body>"#,
+        "",
+        "4:51",
+        &["free joint `loose`: a floating base must be a body directly in <worldbody>"],
+    );
+    refused(
+        r#"<freejoint name="a"/><body name="c"><freejoint name="b"/></body>"#,
+        "",
+        "4:37",
+        &["free joint `b` is a second floating base (`a` is the first, line 4)"],
+    );
     refused(
         r#"<joint type="hinj"/>"#,
         "",

@@ -289,6 +289,7 @@ pub fn robot(rng: &mut SplitMix64, max_joints: usize) -> Robot {
         links,
         joints,
         root: 0,
+        floating: None,
         frames,
         gravity,
         wrenches,

@@ -1,4 +1,4 @@
-// A floating base is not supported yet.
+// A free body without joints: it floats, but a robot needs a joint coordinate.
 use constrained_statics::ConstrainedStatics;
 
 #[derive(ConstrainedStatics)]

@@ -1,8 +1,9 @@
-// `floating` joints are not supported yet; the message says how to model one.
+// A floating joint joins the world (the root link) to the base: one in the middle of the tree
+// is refused at its line.
 use constrained_statics::ConstrainedStatics;
 
 #[derive(ConstrainedStatics)]
-#[statics(urdf = "tests/ui/robots/floating.urdf")]
-struct DroneArm {}
+#[statics(urdf = "tests/ui/robots/floating_not_root.urdf")]
+struct ArmWithFreeTool {}
 
 fn main() {}

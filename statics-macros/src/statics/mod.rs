@@ -2,19 +2,23 @@
 //! springs), gravity torque and stiffness, frame poses and Jacobians, constraints, their
 //! Jacobian and curvature, wrench torques and the actuator torque.
 
-use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
-use crate::model::{ConstraintKind, JointKind, Model};
-use crate::regressor::Regressor;
-use crate::sym::{gradient, hessian, substitute, Graph, Id, VarId};
-use std::collections::BTreeMap;
+//!
+//! One module per part: `frames` (poses, geometric Jacobians, vector algebra), `rows` (the
+//! constraint rows by the chain rule), `floating` (the floating base's quantities).
 
-/// Pose and Jacobian of one frame.
-pub struct FrameSym {
-    pub position: V3,
-    pub rotation: M3,
-    /// `jacobian[row][column]`, rows 0–2 linear, 3–5 angular velocity.
-    pub jacobian: Vec<Vec<Id>>,
-}
+mod floating;
+mod frames;
+mod rows;
+
+pub use floating::FloatingSym;
+pub use frames::{frame_jacobian, FrameSym};
+
+use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
+use crate::model::Model;
+use crate::regressor::Regressor;
+use crate::sym::{gradient, hessian, Graph, Id, VarId};
+use frames::dot;
+use rows::{constraint_rows, ConstraintRows};
 
 /// Every generated quantity, sharing one graph.
 pub struct Symbolic {
@@ -52,69 +56,8 @@ pub struct Symbolic {
     pub center_of_mass: Vec<Id>,
     /// `∂c/∂q`, 3 × n, row by row.
     pub center_of_mass_jacobian: Vec<Vec<Id>>,
-}
-
-fn dot(g: &mut Graph, a: &V3, b: &V3) -> Id {
-    let mut acc = Graph::ZERO;
-    for k in 0..3 {
-        let t = g.mul(a[k], b[k]);
-        acc = g.add(acc, t);
-    }
-    acc
-}
-
-/// The geometric frame Jacobian, column by column from the joints between the root and the
-/// frame: a revolute joint with world axis `z` through `o` contributes `z × (p − o)` (linear) and
-/// `z` (angular), a prismatic joint `z` (linear), each scaled by the joint's multiplier of its
-/// coordinate. The lever arms `p − o` are accumulated from the frame back to the root out of
-/// the per-joint segments, so the axes and segments that the pose already computes are shared
-/// (cheaper than differentiating the position, which expands the same products again).
-pub fn frame_jacobian(
-    g: &mut Graph,
-    vars: &Vars,
-    model: &Model,
-    kin: &Kinematics,
-    f: usize,
-) -> Vec<Vec<Id>> {
-    let n = vars.coords;
-    let mut jac = vec![vec![Graph::ZERO; n]; 6];
-    // p − (origin of the frame's link), then of each joint's child link on the way down.
-    let mut lever = kin.frame_offset(f);
-    for &j in kin.ancestors(kin.link_of(model, f)).iter().rev() {
-        let joint = &model.joints[j];
-        if let Some(m) = &joint.motion {
-            let axis = kin.joint_axis(j);
-            let k = g.constant(m.multiplier);
-            let (linear, angular) = match joint.kind {
-                JointKind::Revolute => (cross(g, &axis, &lever), Some(axis)),
-                JointKind::Prismatic => (axis, None),
-                JointKind::Fixed => ([Graph::ZERO; 3], None),
-            };
-            for r in 0..3 {
-                let t = g.mul(k, linear[r]);
-                jac[r][m.coord] = g.add(jac[r][m.coord], t);
-                if let Some(a) = angular {
-                    let t = g.mul(k, a[r]);
-                    jac[3 + r][m.coord] = g.add(jac[3 + r][m.coord], t);
-                }
-            }
-        }
-        let segment = kin.joint_segment(j);
-        lever = [0, 1, 2].map(|k| g.add_grouped(segment[k], lever[k]));
-    }
-    jac
-}
-
-/// `a × b`.
-fn cross(g: &mut Graph, a: &V3, b: &V3) -> V3 {
-    let mut out = [Graph::ZERO; 3];
-    for (i, o) in out.iter_mut().enumerate() {
-        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-        let x = g.mul(a[j], b[k]);
-        let y = g.mul(a[k], b[j]);
-        *o = g.sub(x, y);
-    }
-    out
+    /// On a floating base, every quantity with the base pose (`None` for a fixed base).
+    pub floating: Option<FloatingSym>,
 }
 
 /// Builds every quantity for `model`.
@@ -125,6 +68,7 @@ pub fn build(model: &Model) -> Symbolic {
         coords: model.coords.len(),
         constraints: model.constraints.len(),
         wrench_sites: model.wrenches.len(),
+        base: model.floating.is_some(),
     };
     let coords = vars.coord_vars();
     // Variables first, so that they sort before derived terms in products (`l1 * s1`).
@@ -157,7 +101,7 @@ pub fn build(model: &Model) -> Symbolic {
         values: constraints,
         normals: contact_normals,
         jacobian: constraint_jacobian,
-    } = constraint_rows(&mut g, &vars, model, &frames);
+    } = constraint_rows(&mut g, &vars, model, &frames, 0);
     // Σ λᵢ φᵢ, whose Hessian is the curvature term of the equilibrium Jacobian.
     let mut weighted = Graph::ZERO;
     for (i, &c) in constraints.iter().enumerate() {
@@ -198,7 +142,7 @@ pub fn build(model: &Model) -> Symbolic {
     let regressor = crate::regressor::build(&mut g, &vars, model, &poses);
     let inertial = inertial_parameters(&mut g, &vars, model);
     let (total_mass, center_of_mass) = center_of_mass(&mut g, &vars, model, &kin);
-    let center_of_mass_jacobian = center_of_mass
+    let center_of_mass_jacobian: Vec<Vec<Id>> = center_of_mass
         .iter()
         .map(|&c| match g.as_const(c) {
             // No mass: no centre of mass, and no motion of it either.
@@ -206,6 +150,15 @@ pub fn build(model: &Model) -> Symbolic {
             _ => gradient(&mut g, c, &coords),
         })
         .collect();
+    let floating = model.floating.as_ref().map(|_| {
+        let fixed = floating::FixedBase {
+            kin: &kin,
+            frames: &frames,
+            center_of_mass: &center_of_mass,
+            center_of_mass_jacobian: &center_of_mass_jacobian,
+        };
+        floating::build(&mut g, &vars, model, &fixed)
+    });
 
     Symbolic {
         graph: g,
@@ -231,6 +184,7 @@ pub fn build(model: &Model) -> Symbolic {
         total_mass,
         center_of_mass,
         center_of_mass_jacobian,
+        floating,
     }
 }
 
@@ -339,183 +293,4 @@ fn spring_energy(g: &mut Graph, vars: &Vars, model: &Model, poses: &[(V3, M3)]) 
         energy = g.add(energy, e);
     }
     energy
-}
-
-/// The constraint rows: `φ`, the contact normals and `J_φ`.
-struct ConstraintRows {
-    values: Vec<Id>,
-    normals: Vec<V3>,
-    jacobian: Vec<Vec<Id>>,
-}
-
-/// Placeholder variables for the pose entries of every frame (12 per frame: position, then
-/// the rotation row by row), numbered after everything else.
-struct PosePlaceholders {
-    first: u32,
-}
-
-impl PosePlaceholders {
-    fn position(&self, f: usize, k: usize) -> VarId {
-        VarId(self.first + (12 * f + k) as u32)
-    }
-    fn rotation(&self, f: usize, i: usize, j: usize) -> VarId {
-        VarId(self.first + (12 * f + 3 + 3 * i + j) as u32)
-    }
-}
-
-/// `φ`, the contact normal and `J_φ` of every constraint row.
-///
-/// Each row is first built over placeholder variables standing for the frame poses it reads;
-/// `J_φ` is then the chain rule `∂φ/∂q + Σ ∂φ/∂p · J_p + Σ ∂φ/∂R · ∂R/∂q`, with the frames'
-/// geometric Jacobians (`∂R[:, m]/∂q_c = ω_c × R[:, m]`). This shares the lever arms and axes
-/// with the frame Jacobians instead of differentiating the poses again.
-fn constraint_rows(
-    g: &mut Graph,
-    vars: &Vars,
-    model: &Model,
-    frames: &[FrameSym],
-) -> ConstraintRows {
-    let surface_first = vars.count() as u32;
-    let holders = PosePlaceholders {
-        first: surface_first + 3,
-    };
-    let placeholder_poses: Vec<(V3, M3)> = (0..frames.len())
-        .map(|f| {
-            let p = [0, 1, 2].map(|k| g.var(holders.position(f, k)));
-            let r = [0, 1, 2].map(|i| [0, 1, 2].map(|j| g.var(holders.rotation(f, i, j))));
-            (p, r)
-        })
-        .collect();
-    let (rows, normals) = rows_over_placeholders(g, vars, model, &placeholder_poses, surface_first);
-    let n = vars.coords;
-    let mut wrt: Vec<VarId> = vars.coord_vars();
-    for f in 0..frames.len() {
-        wrt.extend((0..3).map(|k| holders.position(f, k)));
-        wrt.extend((0..9).map(|e| holders.rotation(f, e / 3, e % 3)));
-    }
-    let mut map: BTreeMap<VarId, Id> = BTreeMap::new();
-    for (f, frame) in frames.iter().enumerate() {
-        for k in 0..3 {
-            map.insert(holders.position(f, k), frame.position[k]);
-            for j in 0..3 {
-                map.insert(holders.rotation(f, k, j), frame.rotation[k][j]);
-            }
-        }
-    }
-    let mut jacobian = Vec::with_capacity(rows.len());
-    for &row in &rows {
-        let partial = gradient(g, row, &wrt);
-        let partial = substitute(g, &partial, &map);
-        let mut jrow: Vec<Id> = partial[..n].to_vec();
-        for (f, frame) in frames.iter().enumerate() {
-            let base = n + 12 * f;
-            let dp = &partial[base..base + 3];
-            let dr = &partial[base + 3..base + 12];
-            if dp.iter().chain(dr).all(|&d| d == Graph::ZERO) {
-                continue;
-            }
-            let jac = &frame.jacobian;
-            let reads_rotation = dr.iter().any(|&d| d != Graph::ZERO);
-            for (c, entry) in jrow.iter_mut().enumerate() {
-                for k in 0..3 {
-                    let t = g.mul(dp[k], jac[k][c]);
-                    *entry = g.add(*entry, t);
-                }
-                if !reads_rotation {
-                    continue;
-                }
-                let omega = [jac[3][c], jac[4][c], jac[5][c]];
-                for m in 0..3 {
-                    let column = [0, 1, 2].map(|i| frame.rotation[i][m]);
-                    let rate = cross(g, &omega, &column);
-                    for i in 0..3 {
-                        let t = g.mul(dr[3 * i + m], rate[i]);
-                        *entry = g.add(*entry, t);
-                    }
-                }
-            }
-        }
-        jacobian.push(jrow);
-    }
-    let everything = [rows.as_slice(), &normals.concat()].concat();
-    let resolved = substitute(g, &everything, &map);
-    let (values, flat_normals) = resolved.split_at(rows.len());
-    ConstraintRows {
-        values: values.to_vec(),
-        normals: flat_normals.chunks(3).map(|c| [c[0], c[1], c[2]]).collect(),
-        jacobian,
-    }
-}
-
-/// `φ` and the contact normal of every row over the placeholder poses (a general surface's
-/// `ψ` over placeholder point variables numbered from `surface_first`, its gradient there,
-/// then the point replaced by the frame's placeholder origin).
-fn rows_over_placeholders(
-    g: &mut Graph,
-    vars: &Vars,
-    model: &Model,
-    placeholder_poses: &[(V3, M3)],
-    surface_first: u32,
-) -> (Vec<Id>, Vec<V3>) {
-    let env = Env {
-        frames: placeholder_poses,
-        point: [Graph::ZERO; 3],
-    };
-    let mut rows = Vec::new();
-    let mut normals = Vec::new();
-    for c in &model.constraints {
-        match &c.kind {
-            ConstraintKind::Plain => {
-                rows.push(lower(g, vars, &c.expr, &env));
-                normals.push([Graph::ZERO; 3]);
-            }
-            ConstraintKind::Contact { normal } => {
-                rows.push(lower(g, vars, &c.expr, &env));
-                normals.push(normal.clone().map(|e| lower(g, vars, &e, &env)));
-            }
-            ConstraintKind::Surface { frame, psi } => {
-                let (phi, n) = surface_row(g, vars, placeholder_poses, surface_first, *frame, psi);
-                rows.push(phi);
-                normals.push(n);
-            }
-        }
-    }
-    (rows, normals)
-}
-
-/// `φ = −ψ/|∇ψ|` and `n̂ = ∇ψ/|∇ψ|` of a contact on the surface `ψ = 0` at frame `frame`:
-/// `ψ` over placeholder point variables, its gradient there, then the point replaced by the
-/// frame's (placeholder) origin.
-fn surface_row(
-    g: &mut Graph,
-    vars: &Vars,
-    placeholder_poses: &[(V3, M3)],
-    surface_first: u32,
-    frame: usize,
-    psi: &crate::model::Expr,
-) -> (Id, V3) {
-    let placeholders = [0, 1, 2].map(|k| VarId(surface_first + k));
-    let point = placeholders.map(|v| g.var(v));
-    let local = Env {
-        frames: placeholder_poses,
-        point,
-    };
-    let psi = lower(g, vars, psi, &local);
-    let grad = gradient(g, psi, &placeholders);
-    let mut n2 = Graph::ZERO;
-    for &d in &grad {
-        let t = g.mul(d, d);
-        n2 = g.add(n2, t);
-    }
-    let length = g.sqrt(n2);
-    let ratio = g.div(psi, length);
-    let phi = g.neg(ratio);
-    let n: Vec<Id> = grad.iter().map(|&d| g.div(d, length)).collect();
-    let map: BTreeMap<VarId, Id> = placeholders
-        .iter()
-        .copied()
-        .zip(placeholder_poses[frame].0)
-        .collect();
-    let out = substitute(g, &[phi, n[0], n[1], n[2]], &map);
-    (out[0], [out[1], out[2], out[3]])
 }

@@ -1,0 +1,13 @@
+use constrained_statics::ConstrainedStatics;
+
+#[derive(ConstrainedStatics)]
+#[statics(
+    link(torso, mass = 10.0),
+    link(leg, mass = 2.0),
+    link(world_link),
+    joint(free, floating, parent = world_link, child = torso),
+    joint(hip, revolute, parent = torso, child = leg, axis = y),
+)]
+struct Walker;
+
+fn main() {}
