@@ -17,6 +17,13 @@
 //! and [`RefRobot::spring_torque`] are the springs alone, [`RefRobot::total_potential`]
 //! and [`RefRobot::total_torque`] gravity plus springs.
 //!
+//! Floating base ([`floating`]): the root link's pose `X_b` (world ← base, an
+//! `Isometry3`) is an input beside `q`; the generalized velocity is `ν = [v_b; ω_b; q̇]`
+//! with the base twist in base axes (Pinocchio's free flyer), Jacobians are `6 × (6 + n)`
+//! in world axes (`LOCAL_WORLD_ALIGNED`), and [`RefRobot::floating_gravity_torque`] is
+//! `∂V/∂ν`, Pinocchio's `computeGeneralizedGravity` with a free-flyer root. At
+//! `X_b = identity` the joint columns are the fixed-base functions.
+//!
 //! ```
 //! use statics_reference::RefRobot;
 //! let robot = RefRobot::from_urdf(&statics_reference::read_fixture("panda.urdf")).unwrap();
@@ -27,6 +34,7 @@
 //! ```
 
 mod builder;
+pub mod floating;
 pub mod kinematics;
 pub mod model;
 pub mod sampling;
