@@ -6,6 +6,7 @@ use constrained_statics::nalgebra::{DMatrix, SMatrix, SVector, Vector3};
 use constrained_statics::{ConstrainedStatics, Wrench};
 use statics_reference::{RefRobot, SplitMix64};
 
+pub mod pinocchio;
 pub mod rows;
 pub use rows::Row;
 
