@@ -15,13 +15,12 @@
 
 mod common;
 
+use common::pinocchio::{corpus_file, floats, pinocchio};
 use common::{check_robot, relative_error};
 use constrained_statics::nalgebra::SVector;
 use constrained_statics::ConstrainedStatics;
 use serde_json::Value;
 use statics_reference::RefRobot;
-use std::path::Path;
-use std::sync::OnceLock;
 
 const REFERENCE_CONFIGS: usize = 50;
 const PINOCCHIO_TOLERANCE: f64 = 1e-9;
@@ -51,28 +50,8 @@ corpus! {
     DoublePendulum = "tests/robots/corpus/double_pendulum_continuous.urdf",
     TwoDofs = "tests/robots/corpus/TwoDofs.urdf",
     TiagoNoHand = "tests/robots/corpus/tiago_no_hand.urdf",
-}
-
-fn corpus_file(name: &str) -> String {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/robots/corpus")
-        .join(name);
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
-fn pinocchio() -> &'static Value {
-    static JSON: OnceLock<Value> = OnceLock::new();
-    JSON.get_or_init(|| {
-        serde_json::from_str(&corpus_file("pinocchio.json")).expect("pinocchio.json parses")
-    })
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("an array")
-        .iter()
-        .map(|x| x.as_f64().expect("a number"))
-        .collect()
+    Bolt = "tests/robots/corpus/bolt.urdf",
+    G1 = "tests/robots/corpus/g1_29dof_rev_1_0.urdf",
 }
 
 /// The robot against Pinocchio's values of `file`; returns the worst relative error.
@@ -279,4 +258,14 @@ fn two_dofs() {
 #[test]
 fn tiago_no_hand() {
     check(&TiagoNoHand, "tiago_no_hand.urdf", 114);
+}
+
+#[test]
+fn bolt() {
+    check(&Bolt, "bolt.urdf", 115);
+}
+
+#[test]
+fn g1_29dof() {
+    check(&G1, "g1_29dof_rev_1_0.urdf", 116);
 }
