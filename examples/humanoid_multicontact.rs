@@ -22,7 +22,9 @@
 //!   plane is placed through the hand's position, computed from the derived `frame_position`.
 //!
 //! Forces are those the robot exerts on the floor and the wall (`constrained_statics::contact`'s
-//! convention): a foot pushes down, the hand pushes into the wall (+y).
+//! convention): a foot pushes down, the hand pushes into the wall (+y). The distribution is the
+//! one with the largest slip margin on the inscribed pyramids (`distribute`, an LP): its answer
+//! is a vertex, so centres of pressure may sit on a sole's edge and a joint at its limit.
 //!
 //! Run with `cargo run --example humanoid_multicontact [-- PATH]`: it also draws a top view
 //! (soles, support polygon, centre-of-mass region, centre of mass, centres of pressure and
@@ -518,7 +520,7 @@ fn draw(
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(50)
-        .build_cartesian_2d(-0.4..1.05, -0.45..0.6)?;
+        .build_cartesian_2d(-0.45..1.2, -0.45..0.6)?;
     chart
         .configure_mesh()
         .x_desc("y, left (m)")
@@ -598,16 +600,16 @@ fn draw(
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(50)
-        .build_cartesian_2d(-0.45..1.3, -0.6..1.75)?;
+        .build_cartesian_2d(-0.55..1.3, -0.9..1.75)?;
     chart
         .configure_mesh()
         .x_desc("y, left (m)")
         .y_desc("z, up (m)")
         .draw()?;
     chart.draw_series([
-        PathElement::new(vec![(-0.45, 0.0), (1.3, 0.0)], BLACK.stroke_width(3)),
+        PathElement::new(vec![(-0.55, 0.0), (1.3, 0.0)], BLACK.stroke_width(3)),
         PathElement::new(
-            vec![(s.wall_y, -0.6), (s.wall_y, 1.75)],
+            vec![(s.wall_y, -0.9), (s.wall_y, 1.75)],
             BLACK.stroke_width(3),
         ),
     ])?;
@@ -638,7 +640,10 @@ fn draw(
         ])?;
         chart.draw_series(std::iter::once(Text::new(
             format!("({:+.0}, {:+.0}) N", w.force.y, w.force.z),
-            (tip.0 + 0.01, tip.1 - 0.02),
+            match c {
+                Contact::Point(_) => (base.0 - 0.3, base.1 + 0.08),
+                Contact::Sole(_) => (tip.0 + 0.02, tip.1 + 0.04),
+            },
             ("sans-serif", 13),
         )))?;
     }
