@@ -373,9 +373,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
 
     // Checked here rather than trusted: balance, cones, centres of pressure, torques.
-    let load = Load::gravity(mass, com, Vector3::new(0.0, 0.0, -GRAVITY))?;
-    let residual = ContactProblem::new(&s.contacts, load).balance_residual(&out);
-    assert!(residual <= 1e-9 * weight, "balance residual {residual} N");
+    // Balance, summed here about the centre of mass: the forces add up to the weight and
+    // their moments (each wrench's own plus its force's lever) to zero.
+    let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
+    for (c, w) in s.contacts.iter().zip(&out) {
+        force += w.force;
+        moment += w.moment + (c.reference() - com).cross(&w.force);
+    }
+    let residual = (force - Vector3::new(0.0, 0.0, -weight)).norm() + moment.norm();
+    assert!(
+        residual <= 1e-9 * weight,
+        "balance residual {residual} (N, N·m)"
+    );
+    // The gravity torque the derive generated is the weight's through the centre of mass.
+    let through_com =
+        -mass * Talos.center_of_mass_jacobian(&q).transpose() * Vector3::new(0.0, 0.0, -GRAVITY);
+    assert!((through_com - tau0).norm() <= 1e-12 * tau0.norm());
     for (c, w) in s.contacts.iter().zip(&out) {
         assert!(c.contains(w, 1e-9), "outside its cone: {c:?} {w:?}");
         if let Contact::Sole(sole) = c {
@@ -393,6 +406,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     assert!(
         (0..32).all(|j| (tau[j] - direct[j]).abs() <= 1e-9 * (1.0 + limit[j])),
         "JointRows::torque against g + Σ Jᵀ w"
+    );
+    println!(
+        "  checked: balance about the centre of mass to {:.1e} of the weight; every force in its cone, both centres of pressure in their soles; all 32 |τ| within limits; τ from JointRows = g + Σ Jᵀ w; g = −M J_comᵀ g⃗",
+        residual / weight
     );
 
     // The support polygon of the feet, and the centre-of-mass regions.
