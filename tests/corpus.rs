@@ -52,6 +52,7 @@ corpus! {
     TiagoNoHand = "tests/robots/corpus/tiago_no_hand.urdf",
     Bolt = "tests/robots/corpus/bolt.urdf",
     G1 = "tests/robots/corpus/g1_29dof_rev_1_0.urdf",
+    TalosReduced = "tests/robots/corpus/talos_reduced.urdf",
 }
 
 /// The robot against Pinocchio's values of `file`; returns the worst relative error.
@@ -268,4 +269,9 @@ fn bolt() {
 #[test]
 fn g1_29dof() {
     check(&G1, "g1_29dof_rev_1_0.urdf", 116);
+}
+
+#[test]
+fn talos_reduced() {
+    check(&TalosReduced, "talos_reduced.urdf", 117);
 }
