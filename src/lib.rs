@@ -61,6 +61,7 @@
 //! | `contact(NAME, frame = F, sphere = [cx, cy, cz], radius = r)`, `cylinder = [ax, ay, az], through = [..], radius = r` | the same on a sphere or an infinite cylinder, from outside, or from inside with `inside` |
 //! | `contact(NAME, frame = F, surface = ψ)` | the same on the surface `ψ(x, y, z) = 0`, `ψ > 0` on the robot's side (`φ = −ψ/‖∇ψ‖`, derived symbolically) |
 //! | `contact(..., bilateral)` | a contact that may pull as well as push (not listed in `UNILATERAL`) |
+//! | `contact(..., friction = μ)` | Coulomb friction (`‖f_t‖ ≤ μ f_n`; `μ ≥ 0`, a number or an expression of fields) on a unilateral contact: `contact_friction()` gives `μ` per row, `FRICTION_FRAMES` the touching frame, `contact_normals` the normal, which build the [`contact::PointContact`]s of the run-time force distribution |
 //! | `closure(NAME, frames = [A, B], axes = [x, y, z], align = [x, y, z])` | a loop closure: rows `NAME_x`, ... for `p_A = p_B` along the listed world axes (all three by default) and `NAME_rx`, ... aligning the orientations about them |
 //! | `distance(NAME, frames = [A, B], length = d)` | a rod between two frames: `φ = ‖p_A − p_B‖ − d` |
 //! | `coupling(NAME, joint = J, source = I, ratio = a, offset = b)` | a gear or linkage: `φ = q_J − (a·q_I + b)` (`ratio` 1, `offset` 0 by default) |

@@ -233,6 +233,16 @@ pub struct Constraint {
     /// A contact that can only push (`λ ≥ 0`).
     pub unilateral: bool,
     pub kind: ConstraintKind,
+    /// `contact(..., friction = μ)`: the contact's Coulomb friction.
+    pub friction: Option<Friction>,
+}
+
+/// A contact's Coulomb friction: the coefficient, and the frame whose origin touches.
+#[derive(Clone, Debug)]
+pub struct Friction {
+    /// An expression of parameters and numbers.
+    pub mu: Expr,
+    pub frame: usize,
 }
 
 /// A spring: one term of the potential `V(q)`.

@@ -8,7 +8,7 @@
 use super::algebra::{add, b, div, dot, mul, norm, point, sub};
 use super::resolve::{declare, expr, frame_ref, vec_expr, Names, Scope};
 use crate::ctxt::{suggestion, Ctxt};
-use crate::model::{Constraint, ConstraintKind, Expr};
+use crate::model::{Constraint, ConstraintKind, Expr, Friction};
 use crate::parse::constraint::{RawConstraint, RawSurface};
 use crate::parse::expr::RawExpr;
 use std::collections::BTreeMap;
@@ -82,7 +82,23 @@ impl Rows {
             expr,
             unilateral,
             kind,
+            friction: None,
         });
+    }
+}
+
+/// `friction = μ`: an expression of parameters and numbers; a number must be `≥ 0`.
+fn friction_coefficient(cx: &mut Ctxt, mu: &RawExpr, names: &Names) -> Option<Expr> {
+    let e = expr(cx, mu, names, Scope::Parameters)?;
+    match e.as_constant() {
+        Some(v) if v < 0.0 => {
+            cx.error(
+                mu.span(),
+                format!("a friction coefficient is `≥ 0`, and this one is {v}: the cone `‖f_t‖ ≤ μ f_n` would be empty"),
+            );
+            None
+        }
+        _ => Some(e),
     }
 }
 
@@ -222,6 +238,7 @@ pub fn resolve(
                 surface,
                 inside,
                 bilateral,
+                friction,
             } => {
                 let Some(f) = frame_ref(cx, frame, names) else {
                     continue;
@@ -230,10 +247,16 @@ pub fn resolve(
                     fixed_frames(cx, "contact", name, &[frame], moving);
                 }
                 let unilateral = !bilateral;
+                let mu = friction
+                    .as_ref()
+                    .and_then(|mu| friction_coefficient(cx, mu, names));
                 let Some((phi, kind)) = contact(cx, names, f, surface, *inside) else {
                     continue;
                 };
                 rows.push(cx, name, "", phi, unilateral, kind);
+                if let Some(row) = rows.rows.last_mut() {
+                    row.friction = mu.map(|mu| Friction { mu, frame: f });
+                }
             }
             RawConstraint::Closure {
                 name,

@@ -422,6 +422,7 @@ fn plain(name: String, expr: Expr) -> Constraint {
         expr,
         unilateral: false,
         kind: ConstraintKind::Plain,
+        friction: None,
     }
 }
 

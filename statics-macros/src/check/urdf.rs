@@ -584,6 +584,7 @@ fn mimic_rows(desc: &Description, b: &Built) -> Vec<Constraint> {
             expr: Expr::Sub(Box::new(Expr::Coord(c)), Box::new(target)),
             unilateral: false,
             kind: ConstraintKind::Plain,
+            friction: None,
         });
     }
     rows

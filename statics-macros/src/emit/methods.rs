@@ -111,7 +111,7 @@ use Arg::{Base, Frame, Lambda, Wrenches, Q};
 use Dim::{Fixed, B, K, N, P, V};
 
 /// Every generated method, in the order the impls list them.
-pub const METHODS: [Method; 26] = [
+pub const METHODS: [Method; 27] = [
     Method {
         name: "potential",
         doc: "Potential energy `V(q)` (the links' weight and the springs), joules.",
@@ -330,6 +330,14 @@ pub const METHODS: [Method; 26] = [
                 .flat_map(|row| r.base.iter().map(|&c| row[c]))
                 .collect()
         }),
+        in_trait: false,
+    },
+    Method {
+        name: "contact_friction",
+        doc: "The Coulomb friction coefficient `μ` of each contact row declared with `friction = μ` (0 for\nother rows): with `FRICTION_FRAMES` and `contact_normals`, the robot's friction contacts.",
+        args: &[],
+        output: Output::Vector(K),
+        value: Value::Expressions(|s| s.friction.clone()),
         in_trait: false,
     },
 ];

@@ -245,6 +245,13 @@ fn constants(
     let joint_limits = model.limits.iter().map(limits);
     let constraint_names: Vec<&String> = model.constraints.iter().map(|c| &c.name).collect();
     let unilateral: Vec<bool> = model.constraints.iter().map(|c| c.unilateral).collect();
+    let friction_frames = model.constraints.iter().map(|c| match &c.friction {
+        Some(f) => {
+            let name = &frame_names[f.frame];
+            quote!(::core::option::Option::Some(#name))
+        }
+        None => quote!(::core::option::Option::None),
+    });
     let wrench_frames: Vec<&String> = model.wrenches.iter().map(|&f| &frame_names[f]).collect();
     let spring_names: Vec<&String> = model.springs.iter().map(|s| &s.name).collect();
     let sl = usize_lit(spring_names.len());
@@ -278,6 +285,9 @@ fn constants(
         pub const CONSTRAINT_NAMES: [&'static str; #kl] = [#(#constraint_names),*];
         /// Which constraint rows are unilateral contacts.
         pub const UNILATERAL: [bool; #kl] = [#(#unilateral),*];
+        /// For each contact row declared with `friction = μ`, the frame whose origin touches
+        /// (`contact_friction` gives `μ`, `contact_normals` the normal).
+        pub const FRICTION_FRAMES: [::core::option::Option<&'static str>; #kl] = [#(#friction_frames),*];
         /// Frames of the declared wrench sites, in the order of the `wrenches` array.
         pub const WRENCH_FRAMES: [&'static str; #wl] = [#(#wrench_frames),*];
         /// Spring names, in declaration order (their energies make `spring_potential`).

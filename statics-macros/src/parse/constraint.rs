@@ -7,6 +7,7 @@
 //! contact(NAME, frame = F, cylinder = [ax, ay, az], through = [px, py, pz], radius = r [, inside])
 //! contact(NAME, frame = F, surface = ψ(x, y, z))                          ψ = 0, ψ > 0 free side
 //! contact(..., bilateral)                                                 may pull as well as push
+//! contact(..., friction = mu)                                             Coulomb friction coefficient
 //! closure(NAME, frames = [A, B], axes = [x, y, z], align = [x, y, z])     p_A = p_B, R_A ≈ R_B
 //! distance(NAME, frames = [A, B], length = d)                             |p_A − p_B| = d
 //! coupling(NAME, joint = J, source = I, ratio = a, offset = b)            q_J = a·q_I + b
@@ -55,6 +56,8 @@ pub enum RawConstraint {
         /// The robot is inside the sphere or cylinder.
         inside: bool,
         bilateral: bool,
+        /// `friction = μ`, the Coulomb coefficient of the contact's friction cone.
+        friction: Option<RawExpr>,
     },
     Closure {
         name: Ident,
@@ -106,7 +109,16 @@ pub fn structured(cx: &mut Ctxt, item: &Ident, args: Vec<Arg>) -> Option<RawCons
         "distance" => "distance(rod, frames = [a, b], length = d)",
         _ => "coupling(gear, joint = q3, source = q2, ratio = -1.0, offset = 0.0)",
     };
-    let (name, rest) = leading_name(cx, item, args, example)?;
+    let (name, mut rest) = leading_name(cx, item, args, example)?;
+    if kind != "contact" {
+        rest.retain(|a| match a {
+            Arg::KeyValue(k, _) if k == "friction" => {
+                cx.error(k.span(), format!("`friction` is a setting of contacts, and a {kind} has no friction cone: `contact(NAME, frame = F, plane = [0.0, 0.0, 1.0], friction = 0.6)`"));
+                false
+            }
+            _ => true,
+        });
+    }
     match kind.as_str() {
         "contact" => contact(cx, name, rest, example),
         "closure" | "distance" => closure(cx, &kind, name, rest, example),
@@ -129,6 +141,7 @@ struct ContactSettings {
     shape: Option<(Ident, Syntax)>,
     inside: bool,
     bilateral: bool,
+    friction: Slot<RawExpr>,
 }
 
 fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<RawConstraint> {
@@ -142,12 +155,12 @@ fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<
                 let id = ident_value(cx, &v, "a frame or link name");
                 s.frame.set(cx, &k, id);
             }
-            Arg::KeyValue(k, v) if k == "offset" || k == "radius" => {
+            Arg::KeyValue(k, v) if k == "offset" || k == "radius" || k == "friction" => {
                 let e = expr(cx, &v);
-                let slot = if k == "offset" {
-                    &mut s.offset
-                } else {
-                    &mut s.radius
+                let slot = match k.to_string().as_str() {
+                    "offset" => &mut s.offset,
+                    "radius" => &mut s.radius,
+                    _ => &mut s.friction,
                 };
                 slot.set(cx, &k, e);
             }
@@ -193,12 +206,17 @@ fn contact(cx: &mut Ctxt, name: Ident, args: Vec<Arg>, example: &str) -> Option<
     if s.inside && matches!(surface, RawSurface::Plane { .. } | RawSurface::General(_)) {
         cx.error(shape.span(), "`inside` applies to sphere and cylinder contacts; for a plane or surface, orient the normal (ψ > 0 on the robot's side)");
     }
+    let friction = s.friction.get();
+    if let (true, Some(mu)) = (s.bilateral, &friction) {
+        cx.error(mu.span(), format!("contact `{name}` is `bilateral`, but a friction cone needs a contact that only pushes (`‖f_t‖ ≤ μ f_n` with `f_n ≥ 0`): remove `bilateral` or `friction`"));
+    }
     Some(RawConstraint::Contact {
         name,
         frame,
         surface,
         inside: s.inside,
         bilateral: s.bilateral,
+        friction,
     })
 }
 

@@ -60,7 +60,7 @@ pub const JOINT_KINDS: [&str; 4] = ["revolute", "prismatic", "fixed", "floating"
 pub const FRAME: [&str; 3] = ["link", "xyz", "rpy"];
 
 /// Settings of `contact(NAME, ...)`.
-pub const CONTACT: [&str; 10] = [
+pub const CONTACT: [&str; 11] = [
     "frame",
     "plane",
     "offset",
@@ -71,6 +71,7 @@ pub const CONTACT: [&str; 10] = [
     "surface",
     "inside",
     "bilateral",
+    "friction",
 ];
 
 /// The surfaces a contact can be on (one of them per contact).

@@ -58,6 +58,8 @@ pub struct Symbolic {
     pub center_of_mass_jacobian: Vec<Vec<Id>>,
     /// On a floating base, every quantity with the base pose (`None` for a fixed base).
     pub floating: Option<FloatingSym>,
+    /// The friction coefficient of each constraint row (0 without friction).
+    pub friction: Vec<Id>,
 }
 
 /// Builds every quantity for `model`.
@@ -159,6 +161,14 @@ pub fn build(model: &Model) -> Symbolic {
         };
         floating::build(&mut g, &vars, model, &fixed)
     });
+    let friction = model
+        .constraints
+        .iter()
+        .map(|c| match &c.friction {
+            Some(f) => lower(&mut g, &vars, &f.mu, &Env::EMPTY),
+            None => Graph::ZERO,
+        })
+        .collect();
 
     Symbolic {
         graph: g,
@@ -185,6 +195,7 @@ pub fn build(model: &Model) -> Symbolic {
         center_of_mass,
         center_of_mass_jacobian,
         floating,
+        friction,
     }
 }
 

@@ -278,6 +278,7 @@ pub fn robot(rng: &mut SplitMix64, max_joints: usize) -> Robot {
                 expr: Expr::Sub(b(Expr::Add(b(term), b(coord))), b(Expr::Param(p))),
                 unilateral: false,
                 kind: ConstraintKind::Plain,
+                friction: None,
             }
         })
         .collect();
