@@ -396,3 +396,61 @@ fn equilibrium_projection_and_driven_torques_allocate_nothing() {
     });
     assert_eq!(n, 0, "svd and kkt_step");
 }
+
+/// A floating robot: a torso with a leg whose foot touches the ground (a contact that reads
+/// the base pose) and a wrench site.
+#[derive(ConstrainedStatics)]
+#[statics(base = floating)]
+#[statics(link(torso, mass = 10.0, com = [0.0, 0.0, 0.1]), link(leg, mass = 2.0, com = [0.0, 0.0, -0.2]))]
+#[statics(joint(hip, revolute, parent = torso, child = leg, axis = y))]
+#[statics(frame(foot, link = leg, xyz = [0.0, 0.0, -0.4]), wrench(foot))]
+#[statics(contact(ground, frame = foot, plane = [0.0, 0.0, 1.0], friction = 0.6))]
+struct Hopper;
+
+/// Every `FloatingBase` function through the trait.
+fn floating_functions<R, const N: usize, const V: usize, const K: usize, const W: usize>(
+    robot: &R,
+    base: &constrained_statics::nalgebra::Isometry3<f64>,
+    q: &SVector<f64, N>,
+    wrenches: &[Wrench; W],
+    lambda: &SVector<f64, K>,
+) -> f64
+where
+    R: constrained_statics::FloatingBase<N, V, K, W>,
+{
+    let mut s = robot.floating_potential(base, q) + robot.floating_gravity_torque(base, q).sum();
+    s += robot.floating_center_of_mass(base, q).sum();
+    s += robot.floating_center_of_mass_jacobian(base, q).sum();
+    s += robot.floating_constraints(base, q).sum() + robot.floating_contact_normals(base, q).sum();
+    s += robot.floating_constraint_jacobian(base, q).sum();
+    s += robot.floating_wrench_torque(base, q, wrenches).sum();
+    s += robot
+        .floating_actuator_torque(base, q, wrenches, lambda)
+        .sum();
+    for name in R::FRAME_NAMES {
+        if let Some(f) = R::frame(name) {
+            s += robot.floating_frame_position(f, base, q).sum();
+            s += robot.floating_frame_rotation(f, base, q).sum();
+            s += robot.floating_frame_jacobian(f, base, q).sum();
+        }
+    }
+    s
+}
+
+#[test]
+fn floating_base_functions_allocate_nothing() {
+    let base = constrained_statics::nalgebra::Isometry3::new(
+        Vector3::new(0.1, 0.2, 0.9),
+        Vector3::new(0.1, -0.2, 0.3),
+    );
+    let (q, w, lambda) = (
+        SVector::<f64, 1>::new(0.3),
+        [Wrench::force(Vector3::new(1.0, 0.0, -50.0))],
+        Vector1::new(10.0),
+    );
+    let n = allocations(|| {
+        black_box(floating_functions(&Hopper, &base, &q, &w, &lambda));
+        black_box(Hopper.contact_friction::<f64>());
+    });
+    assert_eq!(n, 0, "floating-base functions, f64");
+}

@@ -123,6 +123,15 @@ pub struct SprungPendulum {
     pub k: f64,
 }
 
+/// A robot whose base floats: a torso with one leg, its foot on the ground with friction.
+#[derive(ConstrainedStatics)]
+#[statics(base = floating)]
+#[statics(link(torso, mass = 10.0, com = [0.0, 0.0, 0.1]), link(leg, mass = 2.0, com = [0.0, 0.0, -0.2]))]
+#[statics(joint(hip, revolute, parent = torso, child = leg, axis = y))]
+#[statics(frame(foot, link = leg, xyz = [0.0, 0.0, -0.4]))]
+#[statics(contact(ground, frame = foot, plane = [0.0, 0.0, 1.0], friction = 0.6))]
+pub struct Hopper;
+
 /// The Franka Panda read from the repository's URDF fixture, with a payload mass on the hand,
 /// a wrench site at the tool centre point and a height constraint on the flange.
 #[derive(ConstrainedStatics)]
@@ -283,6 +292,20 @@ pub fn run() -> Result<Summary, SolveError> {
     checksum += f64::from(s);
     sizes += n;
     let tau_f32 = arm32.actuator_torque(&qf, &pushf, &lambdaf);
+
+    // A floating base, its contact with the ground read at a base pose.
+    let base = constrained_statics::nalgebra::Isometry3::new(
+        Vector3::new(0.0, 0.0, 0.9),
+        Vector3::new(0.0, 0.2, 0.0),
+    );
+    let qh = Vector1::new(-0.2);
+    checksum += Hopper.floating_gravity_torque(&base, &qh).sum();
+    checksum += Hopper.floating_constraint_jacobian(&base, &qh).sum();
+    let foot = Hopper::frame("foot").ok_or(SolveError::InvalidOption {
+        what: "no frame foot",
+    })?;
+    checksum += Hopper.floating_frame_jacobian(foot, &base, &qh).sum();
+    checksum += Hopper.contact_friction::<f64>().sum();
 
     // Springs of every kind.
     let sprung = SprungPendulum { l: 0.5, k: 4.0 };
