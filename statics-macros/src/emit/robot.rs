@@ -101,27 +101,13 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
     let frame_aliases = super::frames::aliases(&nl, floating.then_some(&vl));
     let frame_methods = bodies.frame_methods;
     let floating_impls = floating.then(|| {
-        let bodies = floating_bodies(code, &method_generics);
-        let methods = FLOATING_METHODS
-            .iter()
-            .zip(&bodies.methods)
-            .map(|(m, body)| inherent(m, &types, &method_generics, body));
-        let forwards = FLOATING_METHODS.iter().map(|m| forward(m, &types, &path));
-        let frame_methods = bodies.frame_methods;
-        quote! {
-            #[automatically_derived]
-            #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
-            impl #impl_generics #self_ty {
-                #(#methods)*
-
-                #frame_methods
-            }
-
-            #[automatically_derived]
-            impl<#t: __cs::Real> __cs::FloatingBase<#nl, #vl, #kl, #wl, #t> for #self_ty {
-                #(#forwards)*
-            }
-        }
+        let generics = Generics {
+            impl_generics: &impl_generics,
+            self_ty: &self_ty,
+            method_generics: &method_generics,
+            path: &path,
+        };
+        floating_impls(code, &types, &generics)
     });
     let base_map = base_parameter_map(code, name);
     let reads = field_reads(code, name);
@@ -157,6 +143,47 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         }
 
         #floating_impls
+    }
+}
+
+/// How the impls are written for a generic or an `f64` struct.
+struct Generics<'a> {
+    impl_generics: &'a TokenStream,
+    self_ty: &'a TokenStream,
+    method_generics: &'a TokenStream,
+    path: &'a TokenStream,
+}
+
+/// A floating base's inherent methods and its `FloatingBase` impl (after every other body).
+fn floating_impls(code: &mut Codegen, types: &Types, g: &Generics) -> TokenStream {
+    let bodies = floating_bodies(code, g.method_generics);
+    let methods = FLOATING_METHODS
+        .iter()
+        .zip(&bodies.methods)
+        .map(|(m, body)| inherent(m, types, g.method_generics, body));
+    let forwards = FLOATING_METHODS.iter().map(|m| forward(m, types, g.path));
+    let frame_methods = bodies.frame_methods;
+    let (impl_generics, self_ty, t) = (g.impl_generics, g.self_ty, &code.scalar);
+    let v = &code.sym.vars;
+    let (nl, kl, wl) = (
+        usize_lit(v.coords),
+        usize_lit(v.constraints),
+        usize_lit(v.wrench_sites),
+    );
+    let vl = usize_lit(6 + v.coords);
+    quote! {
+        #[automatically_derived]
+        #[allow(unused_variables, clippy::all, clippy::pedantic, clippy::nursery)]
+        impl #impl_generics #self_ty {
+            #(#methods)*
+
+            #frame_methods
+        }
+
+        #[automatically_derived]
+        impl<#t: __cs::Real> __cs::FloatingBase<#nl, #vl, #kl, #wl, #t> for #self_ty {
+            #(#forwards)*
+        }
     }
 }
 

@@ -161,14 +161,7 @@ pub fn build(model: &Model) -> Symbolic {
         };
         floating::build(&mut g, &vars, model, &fixed)
     });
-    let friction = model
-        .constraints
-        .iter()
-        .map(|c| match &c.friction {
-            Some(f) => lower(&mut g, &vars, &f.mu, &Env::EMPTY),
-            None => Graph::ZERO,
-        })
-        .collect();
+    let friction = friction_coefficients(&mut g, &vars, model);
 
     Symbolic {
         graph: g,
@@ -197,6 +190,18 @@ pub fn build(model: &Model) -> Symbolic {
         floating,
         friction,
     }
+}
+
+/// The friction coefficient of each constraint row (0 for a row without friction).
+fn friction_coefficients(g: &mut Graph, vars: &Vars, model: &Model) -> Vec<Id> {
+    model
+        .constraints
+        .iter()
+        .map(|c| match &c.friction {
+            Some(f) => lower(g, vars, &f.mu, &Env::EMPTY),
+            None => Graph::ZERO,
+        })
+        .collect()
 }
 
 /// `M = Σ mᵢ` and `c = Σ mᵢ cᵢ / M` over the links (world centres of mass). With no mass at
