@@ -173,66 +173,15 @@ fn identity_base_is_the_fixed_base_view() {
 #[test]
 fn every_function_matches_central_differences() {
     let robot = Walker { m_torso: 6.5 };
-    let mut rng = SplitMix64::new(99);
+    check_floating(&robot, 99, 50);
+    let mut rng = SplitMix64::new(98);
     for _ in 0..50 {
         let base = random_base(&mut rng);
         let q: SVector<f64, 4> = random_joints(&mut rng);
-        // g = ∂V/∂ν.
-        let g = robot.floating_gravity_torque(&base, &q);
-        let dv = fd(&base, &q, |b, q| {
-            SVector::<f64, 1>::new(robot.floating_potential(b, q))
-        });
-        let dv: Vec<f64> = dv.iter().map(|c| c[0]).collect();
-        assert_close("g = dV/dnu", g.as_slice(), &dv, 1e-6);
-        for name in Walker::FRAME_NAMES {
-            let f = Walker::frame(name).unwrap();
-            let j = robot.floating_frame_jacobian(f, &base, &q);
-            // Linear rows: ∂p/∂ν.
-            let dp = fd(&base, &q, |b, q| robot.floating_frame_position(f, b, q));
-            for (c, col) in dp.iter().enumerate() {
-                assert_close(
-                    name,
-                    j.fixed_view::<3, 1>(0, c).as_slice(),
-                    col.as_slice(),
-                    1e-6,
-                );
-            }
-            // Angular rows: the axial vector of Ṙ Rᵀ.
-            let rot = robot.floating_frame_rotation(f, &base, &q);
-            let dr = fd(&base, &q, |b, q| {
-                let m = robot.floating_frame_rotation(f, b, q);
-                SVector::<f64, 9>::from_column_slice(m.as_slice())
-            });
-            for (c, col) in dr.iter().enumerate() {
-                let d = Matrix3::from_column_slice(col.as_slice());
-                let w = d * rot.transpose();
-                let omega = [w[(2, 1)], w[(0, 2)], w[(1, 0)]];
-                assert_close(name, j.fixed_view::<3, 1>(3, c).as_slice(), &omega, 1e-6);
-            }
-            // The pose is the base pose composed with the fixed-base pose.
-            let p = robot.floating_frame_position(f, &base, &q);
-            let expected =
-                base * constrained_statics::nalgebra::Point3::from(robot.frame_position(f, &q));
-            assert_close("pose", p.as_slice(), expected.coords.as_slice(), 1e-12);
-            let expected =
-                base.rotation.to_rotation_matrix().matrix() * robot.frame_rotation(f, &q);
-            assert_close("rotation", rot.as_slice(), expected.as_slice(), 1e-12);
-        }
-        // The CoM Jacobian.
-        let jc = robot.floating_center_of_mass_jacobian(&base, &q);
-        let dc = fd(&base, &q, |b, q| robot.floating_center_of_mass(b, q));
-        for (c, col) in dc.iter().enumerate() {
-            assert_close(
-                "com jacobian",
-                jc.column(c).as_slice(),
-                col.as_slice(),
-                1e-6,
-            );
-        }
-        // The ground contact reads the base pose: J_φ = ∂φ/∂ν, φ the foot's height.
+        // The ground contact reads the base pose: J_φ = ∂φ/∂ν, φ the foot's depth below z = 0
+        // (φ is the penetration depth: below the plane is positive).
         let phi = robot.floating_constraints(&base, &q);
         let foot = robot.floating_frame_position(Walker::frame("foot_l").unwrap(), &base, &q);
-        // (φ is the penetration depth: below the plane is positive.)
         assert_close("phi", phi.as_slice(), &[-foot.z], 1e-12);
         let jphi = robot.floating_constraint_jacobian(&base, &q);
         let dphi = fd(&base, &q, |b, q| robot.floating_constraints(b, q));
@@ -249,12 +198,9 @@ fn every_function_matches_central_differences() {
         let jh = robot.floating_frame_jacobian(Walker::frame("hand").unwrap(), &base, &q);
         let jf = robot.floating_frame_jacobian(Walker::frame("foot_l").unwrap(), &base, &q);
         let wt = jh.transpose() * w[0].to_vector() + jf.transpose() * w[1].to_vector();
-        assert_close(
-            "wrench torque",
-            robot.floating_wrench_torque(&base, &q, &w).as_slice(),
-            wt.as_slice(),
-            1e-10,
-        );
+        let ours = robot.floating_wrench_torque(&base, &q, &w);
+        assert_close("wrench torque", ours.as_slice(), wt.as_slice(), 1e-10);
+        let g = robot.floating_gravity_torque(&base, &q);
         let tau = g + wt + jphi.transpose() * lambda;
         assert_close(
             "actuator torque",
@@ -364,15 +310,21 @@ fn check_floating<R, const N: usize, const V: usize, const K: usize, const W: us
             let expected =
                 base * constrained_statics::nalgebra::Point3::from(robot.frame_position(f, &q));
             assert_close(name, p.as_slice(), expected.coords.as_slice(), 1e-12);
-            let w: SVector<f64, 6> = j.fixed_view::<6, 1>(0, 3).into();
+            // Angular rows: the axial vector of Ṙ Rᵀ.
+            let rot = robot.floating_frame_rotation(f, &base, &q);
+            let dr = fd(&base, &q, |b, q| {
+                let m = robot.floating_frame_rotation(f, b, q);
+                SVector::<f64, 9>::from_column_slice(m.as_slice())
+            });
+            for (c, col) in dr.iter().enumerate() {
+                let d = Matrix3::from_column_slice(col.as_slice());
+                let w = d * rot.transpose();
+                let omega = [w[(2, 1)], w[(0, 2)], w[(1, 0)]];
+                assert_close(name, j.fixed_view::<3, 1>(3, c).as_slice(), &omega, 1e-6);
+            }
             let r = base.rotation.to_rotation_matrix();
-            // ω_b columns: R_b for the angular rows.
-            assert_close(
-                name,
-                &w.as_slice()[3..],
-                r.matrix().column(0).as_slice(),
-                1e-12,
-            );
+            let expected = r.matrix() * robot.frame_rotation(f, &q);
+            assert_close(name, rot.as_slice(), expected.as_slice(), 1e-12);
         }
         let jc = robot.floating_center_of_mass_jacobian(&base, &q);
         let dc = fd(&base, &q, |b, q| robot.floating_center_of_mass(b, q));

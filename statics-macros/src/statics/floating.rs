@@ -16,9 +16,10 @@
 //! off the gradient in `R_b` and `p_b` (`∂/∂v_b = R_bᵀ ∂/∂p_b`, and for `∂/∂ω_b` the
 //! antisymmetric part of `R_bᵀ ∂/∂R_b`).
 
+use super::energy::{spring_energy, weight_energy};
 use super::frames::FrameSym;
 use super::rows::{constraint_rows, ConstraintRows};
-use crate::kinematics::{lower, mat_vec, Env, Kinematics, Vars, M3, V3};
+use crate::kinematics::{mat_vec, Kinematics, Vars, M3, V3};
 use crate::model::Model;
 use crate::sym::{gradient, Graph, Id, VarId};
 
@@ -251,29 +252,8 @@ fn potential(
     base: &Base,
     frames: &[FrameSym],
 ) -> Id {
-    let gravity: V3 = model
-        .gravity
-        .clone()
-        .map(|e| lower(g, vars, &e, &Env::EMPTY));
-    let mut potential = Graph::ZERO;
-    for (i, link) in model.links.iter().enumerate() {
-        let m = lower(g, vars, &link.mass, &Env::EMPTY);
-        if m == Graph::ZERO {
-            continue;
-        }
-        let c = base.point(g, &kin.com[i]);
-        let h = super::frames::dot(g, &gravity, &c);
-        let mh = g.mul(m, h);
-        potential = g.sub(potential, mh);
-    }
+    let weight = weight_energy(g, vars, model, |g, i| base.point(g, &kin.com[i]));
     let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
-    let env = Env {
-        frames: &poses,
-        point: [Graph::ZERO; 3],
-    };
-    for s in &model.springs {
-        let e = lower(g, vars, &s.energy, &env);
-        potential = g.add(potential, e);
-    }
-    potential
+    let springs = spring_energy(g, vars, model, &poses);
+    g.add(weight, springs)
 }

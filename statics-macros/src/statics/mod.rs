@@ -6,6 +6,7 @@
 //! One module per part: `frames` (poses, geometric Jacobians, vector algebra), `rows` (the
 //! constraint rows by the chain rule), `floating` (the floating base's quantities).
 
+mod energy;
 mod floating;
 mod frames;
 mod rows;
@@ -17,7 +18,7 @@ use crate::kinematics::{lower, Env, Kinematics, Vars, M3, V3};
 use crate::model::Model;
 use crate::regressor::Regressor;
 use crate::sym::{gradient, hessian, Graph, Id, VarId};
-use frames::dot;
+use energy::{spring_energy, weight_energy};
 use rows::{constraint_rows, ConstraintRows};
 
 /// Every generated quantity, sharing one graph.
@@ -79,7 +80,7 @@ pub fn build(model: &Model) -> Symbolic {
     }
     let kin = Kinematics::new(&mut g, &vars, model);
 
-    let energy = weight_energy(&mut g, &vars, model, &kin);
+    let energy = weight_energy(&mut g, &vars, model, |_, i| kin.com[i]);
     let weight = Part::of(&mut g, energy, &coords);
 
     let n_frames = model.links.len() + model.frames.len();
@@ -276,37 +277,4 @@ impl Part {
                 .collect(),
         }
     }
-}
-
-/// `V_weight = −Σ mᵢ gravity · cᵢ`.
-fn weight_energy(g: &mut Graph, vars: &Vars, model: &Model, kin: &Kinematics) -> Id {
-    let gravity: V3 = model
-        .gravity
-        .clone()
-        .map(|e| lower(g, vars, &e, &Env::EMPTY));
-    let mut potential = Graph::ZERO;
-    for (i, link) in model.links.iter().enumerate() {
-        let m = lower(g, vars, &link.mass, &Env::EMPTY);
-        if m == Graph::ZERO {
-            continue;
-        }
-        let h = dot(g, &gravity, &kin.com[i]);
-        let mh = g.mul(m, h);
-        potential = g.sub(potential, mh);
-    }
-    potential
-}
-
-/// `V_springs`: the sum of the springs' energies, over the frames' poses.
-fn spring_energy(g: &mut Graph, vars: &Vars, model: &Model, poses: &[(V3, M3)]) -> Id {
-    let env = Env {
-        frames: poses,
-        point: [Graph::ZERO; 3],
-    };
-    let mut energy = Graph::ZERO;
-    for s in &model.springs {
-        let e = lower(g, vars, &s.energy, &env);
-        energy = g.add(energy, e);
-    }
-    energy
 }
