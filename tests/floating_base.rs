@@ -70,6 +70,43 @@ fn moved(base: &Isometry3<f64>, e: &Vector6<f64>) -> Isometry3<f64> {
     base * step
 }
 
+/// `exp(ε) · X_b`: the base moved by the twist `ε = (v, ω)` in world axes at the world origin.
+fn moved_in_world(base: &Isometry3<f64>, e: &Vector6<f64>) -> Isometry3<f64> {
+    let step = Isometry3::new(
+        Vector3::new(e[0], e[1], e[2]),
+        Vector3::new(e[3], e[4], e[5]),
+    );
+    step * base
+}
+
+/// The base twist in base axes of the world twist `e` (at the world origin):
+/// `v_b = R_bᵀ (v + ω × p_b)`, `ω_b = R_bᵀ ω`.
+fn world_to_base(base: &Isometry3<f64>, e: &Vector6<f64>) -> Vector6<f64> {
+    let (v, w) = (
+        Vector3::new(e[0], e[1], e[2]),
+        Vector3::new(e[3], e[4], e[5]),
+    );
+    let r = base.rotation.inverse();
+    let vb = r * (v + w.cross(&base.translation.vector));
+    let wb = r * w;
+    Vector6::new(vb.x, vb.y, vb.z, wb.x, wb.y, wb.z)
+}
+
+/// Central differences of `f` along the world twist (6 columns).
+fn fd_world<const R: usize>(
+    base: &Isometry3<f64>,
+    f: impl Fn(&Isometry3<f64>) -> SVector<f64, R>,
+) -> Vec<SVector<f64, R>> {
+    let h = 1e-6;
+    (0..6)
+        .map(|k| {
+            let mut e = Vector6::zeros();
+            e[k] = h;
+            (f(&moved_in_world(base, &e)) - f(&moved_in_world(base, &(-e)))) / (2.0 * h)
+        })
+        .collect()
+}
+
 /// Central differences of `f` along the base twist (6 columns) and the joints.
 fn fd<const N: usize, const R: usize>(
     base: &Isometry3<f64>,
@@ -333,6 +370,31 @@ fn check_floating<R, const N: usize, const V: usize, const K: usize, const W: us
                 "com jacobian",
                 jc.column(c).as_slice(),
                 col.as_slice(),
+                1e-6,
+            );
+        }
+        // Along world perturbations `exp(ε) X_b`: the same Jacobians and `g`, through the
+        // world-to-base twist map.
+        let dv = fd_world(&base, |b| {
+            SVector::<f64, 1>::new(robot.floating_potential(b, &q))
+        });
+        let dc = fd_world(&base, |b| robot.floating_center_of_mass(b, &q));
+        for k in 0..6 {
+            let mut e = Vector6::zeros();
+            e[k] = 1.0;
+            let nu = world_to_base(&base, &e);
+            let predicted: f64 = (0..6).map(|r| g[r] * nu[r]).sum();
+            assert_close(
+                "dV along the world",
+                &[predicted / scale],
+                &[dv[k][0] / scale],
+                1e-6,
+            );
+            let predicted = jc.fixed_view::<3, 6>(0, 0) * nu;
+            assert_close(
+                "com along the world",
+                predicted.as_slice(),
+                dc[k].as_slice(),
                 1e-6,
             );
         }
