@@ -3,14 +3,23 @@
 //! - `quadruped/*`: 4 point feet on uneven ground (12 kg, μ ≈ 0.6), objectives min pressing
 //!   force and max margin (cap 150 N);
 //! - `humanoid/*`: 2 rectangular soles (60 kg, μ = 0.7), the same objectives;
+//! - `talos_wall/*`: the stance of `examples/humanoid_multicontact.rs` (Talos,
+//!   `talos_reduced.urdf`, 32 joints: two soles and the left hand on a wall, its centre of mass
+//!   outside the soles' polygon), the same objectives with the example's per-contact limit (the
+//!   robot's weight), and `talos_wall_joints/*` the example's own problem: the largest slip
+//!   margin with the 32 joint torques within their effort limits (`with_joints`);
 //! - `*_warm`: the same, the workspace kept from the previous iteration (a control loop's tick
 //!   whose load is unchanged: the warm start factorises the last basis and stops);
 //! - with `--features socp`, `*/socp_*`: the exact cones on Clarabel.
 //!
 //! `cargo bench -p statics-bench --bench contact [--features socp]`
 
+#[path = "support/talos.rs"]
+mod talos;
+
 use constrained_statics::contact::{
-    distribute, Contact, ContactProblem, Load, Objective, PointContact, SoleContact, Workspace,
+    distribute, Contact, ContactProblem, JointRows, Load, Objective, PointContact, SoleContact,
+    Workspace,
 };
 use constrained_statics::nalgebra::{Rotation3, Vector3};
 use constrained_statics::Wrench;
@@ -54,19 +63,32 @@ fn humanoid() -> (Vec<Contact>, Load) {
     (soles, load.unwrap())
 }
 
-fn bench_case(c: &mut Criterion, name: &str, contacts: &[Contact], load: Load) {
-    let problem = ContactProblem::new(contacts, load);
+/// `normal_force_limit`: the pressing limit of each contact under `MaxMargin`.
+fn bench_case(c: &mut Criterion, name: &str, problem: ContactProblem<'_>, normal_force_limit: f64) {
+    let contacts = problem.contacts;
     let objectives = [
         ("min_normal_force", Objective::MinNormalForce),
-        (
-            "max_margin",
-            Objective::MaxMargin {
-                normal_force_limit: 150.0 * contacts.len() as f64,
-            },
-        ),
+        ("max_margin", Objective::MaxMargin { normal_force_limit }),
     ];
     let mut group = c.benchmark_group(name);
     for (label, objective) in objectives {
+        // The benchmarked solve succeeds (and warm-starts from a solution, not an error).
+        {
+            let mut cells = vec![0.0; Workspace::cells_needed(&problem, objective)];
+            let mut index = vec![0; Workspace::index_needed(&problem, objective)];
+            let mut out = vec![Wrench::zero(); contacts.len()];
+            let d = distribute(
+                &problem,
+                objective,
+                &mut Workspace::new(&mut cells, &mut index),
+                &mut out,
+            )
+            .unwrap_or_else(|e| panic!("{name}/{label}: {e}"));
+            println!(
+                "{name}/{label}: {} pivots, slip margin {:.3} N, residual {:.1e}",
+                d.iterations, d.slip_margin, d.residual
+            );
+        }
         let mut cells = vec![0.0; Workspace::cells_needed(&problem, objective)];
         let mut index = vec![0; Workspace::index_needed(&problem, objective)];
         let mut out = vec![Wrench::zero(); contacts.len()];
@@ -111,9 +133,26 @@ fn bench_case(c: &mut Criterion, name: &str, contacts: &[Contact], load: Load) {
 
 fn contact(c: &mut Criterion) {
     let (feet, load) = quadruped();
-    bench_case(c, "quadruped", &feet, load);
+    let limit = 150.0 * feet.len() as f64;
+    bench_case(c, "quadruped", ContactProblem::new(&feet, load), limit);
     let (soles, load) = humanoid();
-    bench_case(c, "humanoid", &soles, load);
+    let limit = 150.0 * soles.len() as f64;
+    bench_case(c, "humanoid", ContactProblem::new(&soles, load), limit);
+    let t = talos::stance();
+    let problem = ContactProblem::new(&t.contacts, t.load);
+    bench_case(c, "talos_wall", problem, t.weight);
+    let joints = JointRows {
+        tau0: &t.tau0,
+        limit: &t.limit,
+        columns: &t.columns,
+    };
+    // The example's solve is MaxMargin with the joints; MinNormalForce with them too.
+    bench_case(
+        c,
+        "talos_wall_joints",
+        problem.with_joints(joints),
+        t.weight,
+    );
 }
 
 criterion_group!(benches, contact);
