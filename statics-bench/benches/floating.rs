@@ -5,6 +5,9 @@
 //! `#[statics(urdf = …, base = floating)]`, against dynibo 0.5.3's `FloatingRobot::gravity`
 //! and `FloatingRobot::jacobian` on the same files, both sides in one run (interleaved rounds).
 //!
+//! The `generated_fixed` side of the gravity groups is the fixed-base `gravity_torque(q)` of
+//! the same derive (the base held at the world origin), for what the floating base adds.
+//!
 //! Inputs: 256 random base poses (translation uniform in ±1 m, rotation uniform on SO(3))
 //! and configurations (each joint uniform within its URDF limits), SplitMix64 with fixed seeds.
 //!
@@ -298,6 +301,11 @@ fn main() {
                 black_box(A1.floating_gravity_torque(&x.base, &x.q));
             }
         });
+        timed(&mut g, "generated_fixed", round, || {
+            for x in black_box(&a1_in) {
+                black_box(A1.gravity_torque(&x.q));
+            }
+        });
         timed(&mut g, "dynibo", round, || {
             for x in black_box(&a1_in) {
                 dyn_a1
@@ -332,6 +340,11 @@ fn main() {
         timed(&mut g, "generated", round, || {
             for x in black_box(&g1_in) {
                 black_box(G1.floating_gravity_torque(&x.base, &x.q));
+            }
+        });
+        timed(&mut g, "generated_fixed", round, || {
+            for x in black_box(&g1_in) {
+                black_box(G1.gravity_torque(&x.q));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -388,6 +401,21 @@ fn main() {
             "<= 0.25 (4x faster)",
         ),
     ];
+    for (group, what) in [
+        ("a1_gravity", "A1 g: floating (18 rows) / fixed base (12)"),
+        ("g1_gravity", "G1 g: floating (35 rows) / fixed base (29)"),
+    ] {
+        s.compare(
+            &session,
+            &Comparison {
+                group,
+                what,
+                side: "generated",
+                baseline: "generated_fixed",
+                target: "-",
+            },
+        );
+    }
     for (group, what, target) in rows {
         s.compare(
             &session,
@@ -399,30 +427,6 @@ fn main() {
                 target,
             },
         );
-    }
-    let count = |table: &[(&str, constrained_statics::OperationCount)], name: &str| {
-        table
-            .iter()
-            .find(|(n, _)| *n == name)
-            .map(|(_, o)| *o)
-            .unwrap_or_default()
-    };
-    for (robot, table, foot) in [
-        ("A1", &A1::OPERATION_COUNTS[..], "FL_foot"),
-        ("G1", &G1::OPERATION_COUNTS[..], "left_ankle_roll_link"),
-    ] {
-        for name in [
-            "floating_gravity_torque".to_string(),
-            format!("floating_frame_jacobian({foot})"),
-        ] {
-            let o = count(table, &name);
-            s.note(&format!(
-                "{robot}::{name}: {} arithmetic, {} sin_cos, {} sin/cos",
-                o.arithmetic(),
-                o.sin_cos,
-                o.trig
-            ));
-        }
     }
     s.finish("floating");
 }
