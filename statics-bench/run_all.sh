@@ -14,6 +14,7 @@ python3 statics-bench/check_no_panic.py
 cargo bench -p statics-bench --bench seed_2r
 cargo bench -p statics-bench --bench panda
 cargo bench -p statics-bench --bench capacity
+cargo bench -p statics-bench --bench floating
 if [ "${LARGE:-0}" = 1 ]; then
   STATICS_BENCH_ROUNDS=3 cargo bench -p statics-bench --bench scaling --features large-chains
 else
@@ -22,6 +23,6 @@ fi
 python3 statics-bench/expansion_time.py --repeat 3
 python3 statics-bench/callgrind.py
 mkdir -p docs/bench
-cp statics-bench/results/{seed_2r,panda,capacity,capacity_sides,scaling,expansion,callgrind}.csv docs/bench/
+cp statics-bench/results/{seed_2r,panda,capacity,capacity_sides,floating,scaling,expansion,callgrind}.csv docs/bench/
 python3 statics-bench/plot_scaling.py --scaling docs/bench/scaling.csv \
   --expansion docs/bench/expansion.csv --out docs/scaling.svg
