@@ -55,6 +55,7 @@
 //! | `joint(NAME, revolute \| prismatic \| fixed, parent = LINK, child = LINK, axis = z, xyz = [..], rpy = [..])` | a joint; its name is its coordinate, and `parent` is the link nearer the base. `axis` is `x`, `y`, `z`, `-x`, `-y`, `-z` or a constant vector (normalised) |
 //! | `joint(..., limits = [lower, upper], effort = e, velocity = v)` | the coordinate's [`JointLimits`] in `JOINT_LIMITS` (numbers; each absent one is infinite) |
 //! | `frame(NAME, link = LINK, xyz = [..], rpy = [..])` | a frame rigidly attached to a link (tool tip, contact point) |
+//! | `frames = [A, B, ...]` | only these frames (and the wrench sites and friction contacts' frames) get frame functions (`FRAME_NAMES`, `frame()`, poses, Jacobians): less code and a faster build for a long chain. Constraints and springs may still name any frame |
 //! | `wrench(FRAME)` | a wrench site: `actuator_torque` takes one [`Wrench`] per site, in declaration order |
 //! | `constraint(NAME = e)` | a holonomic constraint row `φ = e`. It must name a joint coordinate or a coordinate of a frame that a joint moves: a row of parameters and numbers only, or of frames fixed to the base, constrains nothing (its Jacobian row would be zero) and is a compile error, as is a contact, closure or distance whose frames no joint moves. (Only names count: `q1 - q1` is accepted.) |
 //! | `contact(NAME, frame = F, plane = [nx, ny, nz], offset = d)` | a unilateral contact of frame `F`'s origin with the plane `n̂·x = d` (`n̂` points to the robot's side): `φ` is the penetration depth, `λ ≥ 0` pushes |

@@ -293,6 +293,10 @@ pub struct Model {
     pub floating: Option<Floating>,
     /// Declared frames (frame index `links.len() + i`).
     pub frames: Vec<Frame>,
+    /// The frames that get frame functions (`FRAME_NAMES`, `frame()`), in frame order: every
+    /// frame by default, else those of `frames = [...]` with the wrench sites and the friction
+    /// contacts' frames.
+    pub public_frames: Vec<usize>,
     pub gravity: [Expr; 3],
     /// Frame index of each wrench site.
     pub wrenches: Vec<usize>,
@@ -304,6 +308,12 @@ pub struct Model {
 }
 
 impl Model {
+    /// Names of the frames with functions (`FRAME_NAMES`), in the order of their `FrameId`s.
+    pub fn public_frame_names(&self) -> Vec<String> {
+        let all = self.frame_names();
+        self.public_frames.iter().map(|&f| all[f].clone()).collect()
+    }
+
     /// Names of all frames: links, then declared frames.
     pub fn frame_names(&self) -> Vec<String> {
         self.links

@@ -97,6 +97,7 @@ pub fn check_files(
     if coords.is_empty() && !cx.has_errors() {
         no_moving_joint(cx, raw, source, span);
     }
+    let public_frames = public_frames(cx, raw, &names, &links, &frames, &wrenches, &constraints);
     if cx.has_errors() {
         return None;
     }
@@ -109,6 +110,7 @@ pub fn check_files(
         root,
         floating,
         frames,
+        public_frames,
         gravity,
         wrenches,
         constraints,
@@ -218,6 +220,41 @@ fn wrench_sites(cx: &mut Ctxt, raw: &RawRobot, names: &Names) -> Vec<usize> {
         }
     }
     wrenches
+}
+
+/// `frames = [...]` resolved, with the wrench sites and friction contacts' frames (whose
+/// functions the run-time helpers call); every frame without the item.
+fn public_frames(
+    cx: &mut Ctxt,
+    raw: &RawRobot,
+    names: &Names,
+    links: &[Link],
+    frames: &[Frame],
+    wrenches: &[usize],
+    constraints: &[crate::model::Constraint],
+) -> Vec<usize> {
+    let all = links.len() + frames.len();
+    let Some((list, _)) = &raw.public_frames else {
+        return (0..all).collect();
+    };
+    let mut public = vec![false; all];
+    for id in list {
+        if let Some(f) = frame_ref(cx, id, names) {
+            if public[f] {
+                cx.error(id.span(), format!("`{id}` is listed twice in `frames`"));
+            }
+            public[f] = true;
+        }
+    }
+    for &f in wrenches {
+        public[f] = true;
+    }
+    for c in constraints {
+        if let Some(fr) = &c.friction {
+            public[fr.frame] = true;
+        }
+    }
+    (0..all).filter(|&f| public[f]).collect()
 }
 
 /// The error for a robot without a coordinate, at what made every joint fixed.

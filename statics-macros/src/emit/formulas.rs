@@ -359,7 +359,11 @@ pub fn document(
         constraint_sections(&mut doc, model, sym);
     }
     let mut pos = Vec::new();
-    for (f, frame) in model.frame_names().iter().zip(&sym.frames) {
+    let names = model.public_frame_names();
+    for (f, frame) in names
+        .iter()
+        .zip(model.public_frames.iter().map(|&i| &sym.frames[i]))
+    {
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             let tex = format!("{axis}_{{\\mathrm{{{}}}}}", f.replace('_', "\\_"));
             pos.push((doc.label(format!("{f}.{axis}"), tex), frame.position[k]));

@@ -93,7 +93,9 @@ impl Codegen<'_> {
     /// The frame functions of every frame (links, then declared frames).
     pub fn frame_functions(&mut self, sig: &Signature, which: Poses) -> FrameFunctions {
         let sym = self.sym;
-        let frame_names = self.model.frame_names();
+        // The frames with functions, each under its `FrameId` index (its place in the list).
+        let public = &self.model.public_frames;
+        let frame_names = self.model.public_frame_names();
         let floating = which == Poses::Floating;
         let none = Inputs {
             base: floating,
@@ -109,7 +111,7 @@ impl Codegen<'_> {
         let count = frame_names.len();
         // Poses of every frame, then Jacobians (the order of OPERATION_COUNTS).
         let mut poses = Vec::with_capacity(count);
-        for (f, name) in frame_names.iter().enumerate() {
+        for (&f, name) in public.iter().zip(&frame_names) {
             let frame = &frames[f];
             let mut roots: Vec<Id> = frame.rotation.iter().flatten().copied().collect();
             roots.extend(frame.position);
@@ -122,7 +124,7 @@ impl Codegen<'_> {
             );
         }
         let mut jacobians = Vec::with_capacity(count);
-        for (f, name) in frame_names.iter().enumerate() {
+        for (&f, name) in public.iter().zip(&frame_names) {
             let jacobian = frames[f].jacobian.concat();
             let fname = format!("{prefix}frame_jacobian({name})");
             jacobians.push(self.matrix(&fname, jacobian, 6, n, none));

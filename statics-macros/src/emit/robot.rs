@@ -267,7 +267,13 @@ fn constants(
         usize_lit(v.wrench_sites),
     );
     let frame_names = model.frame_names();
-    let fl = usize_lit(frame_names.len());
+    let public_names = model.public_frame_names();
+    let frame_names_doc = if public_names.len() == frame_names.len() {
+        quote!(#[doc = r" Frame names: links, then declared frames."])
+    } else {
+        quote!(#[doc = r" The frames with functions (`frames = [...]`, the wrench sites and the friction contacts'), links then declared frames."])
+    };
+    let fl = usize_lit(public_names.len());
     let joint_names = &model.coords;
     let joint_limits = model.limits.iter().map(limits);
     let constraint_names: Vec<&String> = model.constraints.iter().map(|c| &c.name).collect();
@@ -286,7 +292,7 @@ fn constants(
     let inertial = &r.names;
     let base_names = r.base.iter().map(|&c| &r.names[c]);
     let (pl, bl) = (usize_lit(r.names.len()), usize_lit(r.base.len()));
-    let frame_arms = frame_names.iter().enumerate().map(|(i, f)| {
+    let frame_arms = public_names.iter().enumerate().map(|(i, f)| {
         let i = Literal::u16_unsuffixed(i as u16);
         quote!(#f => ::core::option::Option::Some(__cs::FrameId::__new(#i)),)
     });
@@ -306,8 +312,8 @@ fn constants(
         /// The limits of each joint coordinate, in the order of `q` (infinite where none is
         /// given).
         pub const JOINT_LIMITS: [__cs::JointLimits; #nl] = [#(#joint_limits),*];
-        /// Frame names: links, then declared frames.
-        pub const FRAME_NAMES: [&'static str; #fl] = [#(#frame_names),*];
+        #frame_names_doc
+        pub const FRAME_NAMES: [&'static str; #fl] = [#(#public_names),*];
         /// Constraint row names, in the order of `φ` and `λ`.
         pub const CONSTRAINT_NAMES: [&'static str; #kl] = [#(#constraint_names),*];
         /// Which constraint rows are unilateral contacts.

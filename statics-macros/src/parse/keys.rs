@@ -2,9 +2,10 @@
 //! these, and "expected one of ..." messages and did-you-mean suggestions are built from them.
 
 /// The items of a `#[statics(...)]` list, in the order messages list them.
-pub const ITEMS: [&str; 17] = [
+pub const ITEMS: [&str; 18] = [
     "gravity",
     "base",
+    "frames",
     "link",
     "joint",
     "frame",

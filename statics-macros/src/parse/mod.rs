@@ -12,6 +12,7 @@
 //!       axis = x | y | z | -x | -y | -z | [ax, ay, az], xyz = [x, y, z], rpy = [r, p, y])
 //! joint(NAME, floating, child = ROOT)                          see `base`
 //! frame(NAME, link = LINK, xyz = [x, y, z], rpy = [r, p, y])
+//! frames = [FRAME, ...]                                        the frames given functions
 //! wrench(FRAME, ...)
 //! constraint(NAME = e, ...)
 //! contact(...), closure(...), distance(...), coupling(...)     see `constraint`
@@ -70,6 +71,9 @@ pub struct RawRobot {
     pub mjcf: mjcf::RawMjcf,
     /// `base = ...` and `joint(NAME, floating, ...)`: whether the base is free.
     pub base: base::RawBase,
+    /// `frames = [a, b, ...]`: the frames that get frame functions (all by default), with the
+    /// span of the list.
+    pub public_frames: Option<(Vec<Ident>, proc_macro2::Span)>,
 }
 
 /// Reads the struct's fields and every `#[statics(...)]` attribute.
@@ -122,6 +126,7 @@ fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
                 }
             }
         }
+        ("frames", Some(v), None) => public_frames(cx, &item.key, &v, raw),
         ("base", value, args) => {
             let value = value.filter(|_| args.is_none());
             base::item(cx, &item.key, value, &mut raw.base)
@@ -142,6 +147,10 @@ fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
             mjcf::item(cx, &item.key, value, &mut raw.mjcf)
         }
         ("gravity", _, _) => cx.error(item.key.span(), "write gravity as `gravity = [gx, gy, gz]`"),
+        ("frames", _, _) => cx.error(
+            item.key.span(),
+            "write the frames that get functions as a list: `frames = [tool, flange]`",
+        ),
         _ if list => cx.error(
             item.key.span(),
             format!("`{key}` takes its settings in parentheses: `{key}(...)`"),
@@ -163,6 +172,38 @@ fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
             }
         }
     }
+}
+
+/// `frames = [a, b, ...]`: frame and link names.
+fn public_frames(cx: &mut Ctxt, key: &Ident, v: &Expr, raw: &mut RawRobot) {
+    let example = "`frames = [tool, flange]`: the frames (links or declared frames) whose pose and Jacobian functions are generated";
+    let Expr::Array(list) = v else {
+        cx.error_spanned(
+            v,
+            format!("expected a list of frame names in brackets: {example}"),
+        );
+        return;
+    };
+    if raw.public_frames.is_some() {
+        cx.error(key.span(), "`frames` is given twice");
+        return;
+    }
+    let mut names = Vec::new();
+    for e in &list.elems {
+        match e {
+            Expr::Path(p) if p.path.get_ident().is_some() => {
+                names.extend(p.path.get_ident().cloned());
+            }
+            other => cx.error_spanned(other, format!("expected a frame name: {example}")),
+        }
+    }
+    if names.is_empty() && list.elems.is_empty() {
+        cx.error_spanned(
+            v,
+            format!("`frames = []` leaves no frame with functions; list at least one, {example}"),
+        );
+    }
+    raw.public_frames = Some((names, syn::spanned::Spanned::span(v)));
 }
 
 /// `crate = "path"`.

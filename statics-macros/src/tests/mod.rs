@@ -26,6 +26,7 @@ pub fn expand_pretty(input: &str) -> String {
 }
 mod example_snapshots;
 mod fingerprints;
+mod frame_selection;
 mod fuzz;
 mod operation_counts;
 mod random_robots;

@@ -283,6 +283,7 @@ pub fn robot(rng: &mut SplitMix64, max_joints: usize) -> Robot {
         })
         .collect();
     let params = gen.params;
+    let n_frames = links.len() + frames.len();
     let model = Model {
         params: (0..params.len()).map(|k| format!("p{k}")).collect(),
         coords: order.iter().map(|&j| format!("j{j}")).collect(),
@@ -291,6 +292,7 @@ pub fn robot(rng: &mut SplitMix64, max_joints: usize) -> Robot {
         joints,
         root: 0,
         floating: None,
+        public_frames: (0..n_frames).collect(),
         frames,
         gravity,
         wrenches,
