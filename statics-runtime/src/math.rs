@@ -1,10 +1,32 @@
 //! Scalar functions called by generated code.
 //!
 //! Generated code calls these instead of inherent `f64` methods so that it compiles under
-//! `no_std` (through nalgebra's `libm` back end) and can later be made generic over any
+//! `no_std` (through nalgebra's `libm` back end) and stays generic over any
 //! [`nalgebra::RealField`] scalar without changing the emitter.
+//!
+//! # Trigonometry
+//!
+//! Every sine and cosine of generated code goes through one kernel: [`sin_cos_array`], which
+//! a generated function calls once with all the distinct angles whose sine and cosine it needs
+//! (`sin_cos`, `sin` and `cos` call the same kernel with one angle). For `f64` (and `f32`,
+//! evaluated in `f64` and rounded) the angles are evaluated in SIMD lanes by the `wide`
+//! crate's vector types (which pick the instructions at compile time from `target_feature`:
+//! 4 lanes with AVX, 2 × 2 lanes with the SSE2 baseline, NEON on aarch64, scalar code
+//! elsewhere) running fdlibm's algorithm: a Cody–Waite reduction by π/2 in four parts into a
+//! double-double, then fdlibm's minimax polynomials. Lane-wise these are the same IEEE
+//! operations, never fused, so an angle gets the same bits whichever lane, array or function
+//! it is computed in, and whatever the target features: `g(q)` and the Jacobians share their
+//! terms exactly, and every call gives the same bits.
+//!
+//! Accuracy: at most 1 ulp over |x| ≤ [`TRIG_KERNEL_BOUND`] (measured against a double-double
+//! reference by `statics-runtime/tests/trig_accuracy.rs`; the figure and the command are in
+//! `docs/performance.md`). Beyond that bound, and for infinities and NaN, the element is
+//! computed by libm ([`ComplexField::sin_cos`]) instead. Any other scalar (dual numbers) calls
+//! [`ComplexField::sin_cos`] per element, which keeps derivatives exact.
 
+use core::any::Any;
 use nalgebra::{ComplexField, RealField};
+use wide::{f64x2, f64x4};
 
 /// The scalars generated code works with: any [`RealField`] that is `Copy` — `f32`, `f64`,
 /// forward-mode dual numbers such as num-dual's `Dual64`.
@@ -18,22 +40,212 @@ pub fn num<T: Real>(x: f64) -> T {
     nalgebra::convert(x)
 }
 
-/// `(sin x, cos x)` in one call.
+/// The largest |x| (radians) that [`sin_cos_array`] evaluates with its SIMD kernel for `f64`
+/// and `f32`; larger arguments go to libm. The kernel's reduction is exact far beyond (its
+/// first two parts of π/2 have 24 and 27 significant bits, so `k · part` is exact for
+/// `k < 2²⁶`), but this is the range the accuracy test covers.
+pub const TRIG_KERNEL_BOUND: f64 = 10000.0;
+
+/// `(sin x, cos x)` of every entry of `x`, in one call: what generated code calls with all the
+/// angles of a function.
+///
+/// For `f64` and `f32` the entries are evaluated in SIMD lanes (see the [module
+/// docs](self)): deterministic, at most 1 ulp for |x| ≤ [`TRIG_KERNEL_BOUND`], libm beyond.
+/// Any other scalar calls [`ComplexField::sin_cos`] per entry.
+///
+/// ```
+/// use statics_runtime::math::sin_cos_array;
+/// let (s, c) = sin_cos_array([0.5_f64, 1.0, 2.0]);
+/// assert!((s[1] - 1.0_f64.sin()).abs() <= f64::EPSILON);
+/// assert!((c[2] - 2.0_f64.cos()).abs() <= f64::EPSILON);
+/// ```
+#[inline(always)]
+pub fn sin_cos_array<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
+    // The choice of kernel is a type test: `Real: RealField + Copy` makes `T: 'static`, so
+    // `Any` can tell whether `[T; M]` is `[f64; M]`. The test compares two constant `TypeId`s
+    // and folds away after monomorphisation (no run-time cost), and unlike `transmute_copy`
+    // behind the same test it needs no `unsafe`; a helper trait on the scalar would need
+    // specialisation, since `Real` has a blanket impl.
+    let mut s = x;
+    let mut c = x;
+    if let Some(xf) = (&x as &dyn Any).downcast_ref::<[f64; M]>() {
+        let (sf, cf) = sin_cos_f64(*xf);
+        write_back(&mut s, sf);
+        write_back(&mut c, cf);
+    } else if let Some(xf) = (&x as &dyn Any).downcast_ref::<[f32; M]>() {
+        // f32 through the f64 kernel, rounded once: within 0.5 ulp of the f64 result's
+        // rounding, and the same kernel (so the same guarantees) as f64.
+        let (sf, cf) = sin_cos_f64(xf.map(f64::from));
+        write_back(&mut s, sf.map(|v| v as f32));
+        write_back(&mut c, cf.map(|v| v as f32));
+    } else {
+        for ((si, ci), xi) in s.iter_mut().zip(c.iter_mut()).zip(x) {
+            (*si, *ci) = ComplexField::sin_cos(xi);
+        }
+    }
+    (s, c)
+}
+
+/// Stores `v` into `out` when `[T; M]` is `[U; M]` (always, where it is called).
+#[inline(always)]
+fn write_back<T: 'static, U: 'static, const M: usize>(out: &mut [T; M], v: [U; M]) {
+    if let Some(o) = (out as &mut dyn Any).downcast_mut::<[U; M]>() {
+        *o = v;
+    }
+}
+
+/// The f64 kernel: lanes of 4 (`f64x4`: one AVX register, or two SSE2/NEON registers), a rest
+/// of 1 or 2 in `f64x2`; the same operations lane by lane, so the same bits for an angle
+/// whatever its position.
+#[inline(always)]
+fn sin_cos_f64<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
+    let mut s = [0.0; M];
+    let mut c = [0.0; M];
+    for ((xc, sc), cc) in x.chunks(4).zip(s.chunks_mut(4)).zip(c.chunks_mut(4)) {
+        if xc.len() <= 2 {
+            let mut lanes = [0.0; 2];
+            copy(&mut lanes, xc);
+            let (vs, vc) = kernel_x2(f64x2::new(lanes));
+            copy(sc, &vs.to_array());
+            copy(cc, &vc.to_array());
+        } else {
+            let mut lanes = [0.0; 4];
+            copy(&mut lanes, xc);
+            let (vs, vc) = kernel_x4(f64x4::new(lanes));
+            copy(sc, &vs.to_array());
+            copy(cc, &vc.to_array());
+        }
+    }
+    // Outside the tested range (and for ±∞, NaN): libm, element by element.
+    for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+        if xi.abs() > TRIG_KERNEL_BOUND || xi.is_nan() {
+            (*si, *ci) = ComplexField::sin_cos(*xi);
+        }
+    }
+    (s, c)
+}
+
+// π/2 in three parts of 33 significant bits and a tail (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`,
+// `pio2_3t`): `k · part` is exact for every `k < 2²⁰`, which covers |x| ≤ TRIG_KERNEL_BOUND
+// (k < 2¹³) with room to spare.
+const PIO2_1: f64 = 1.5707963267341256;
+const PIO2_2: f64 = 6.077100506303966e-11;
+const PIO2_3: f64 = 2.0222662487111665e-21;
+const PIO2_3T: f64 = 8.4784276603689e-32;
+/// `1.5 · 2⁵²`: adding and subtracting it rounds to the nearest integer (ties to even) for
+/// |v| < 2⁵¹, in any lane, without an instruction beyond SSE2.
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+
+// fdlibm's `__kernel_sin` and `__kernel_cos` coefficients (minimax on |r| ≤ π/4, polynomial
+// error below 2⁻⁵⁸), which take the reduced argument as a double-double `hi + lo`.
+const S1: f64 = -0.16666666666666632;
+const S2: f64 = 0.00833333333332249;
+const S3: f64 = -0.0001984126982985795;
+const S4: f64 = 2.7557313707070068e-06;
+const S5: f64 = -2.5050760253406863e-08;
+const S6: f64 = 1.58969099521155e-10;
+const C1: f64 = 0.0416666666666666;
+const C2: f64 = -0.001388888888887411;
+const C3: f64 = 2.480158728947673e-05;
+const C4: f64 = -2.7557314351390663e-07;
+const C5: f64 = 2.087572321298175e-09;
+const C6: f64 = -1.1359647557788195e-11;
+
+/// The kernel on one SIMD vector type (the same text for `f64x2` and `f64x4`, so the same
+/// operations in every lane). Plain `+`, `−`, `×` only — Rust never contracts them into fused
+/// multiply-adds — so the bits do not depend on `target_feature` either.
+///
+/// Why not `wide`'s own `sin_cos`: its reduction rounds the last product `k · DP3`, an absolute
+/// error of ~10⁻³⁰ that near a multiple of π/2 (where |sin x| can be ~10⁻¹⁸ for |x| ≤ 10⁴) is
+/// more than 1 000 ulps (measured by `tests/trig_accuracy.rs`). Here the reduced argument is a
+/// double-double (exact products, error-free sums), as in fdlibm's `__ieee754_rem_pio2`, and
+/// fdlibm's kernels use its low part.
+macro_rules! kernel {
+    ($name:ident, $v:ty) => {
+        #[inline(always)]
+        fn $name(x: $v) -> ($v, $v) {
+            let splat = <$v>::splat;
+            let xa = x.abs();
+            // k = round(|x| · 2/π) and its quadrant k mod 4, both exact small integers.
+            let k = (xa * splat(core::f64::consts::FRAC_2_PI) + splat(ROUNDER)) - splat(ROUNDER);
+            let quarter = k * splat(0.25);
+            // floor(k/4) = round(k/4 − 3/8): k/4 has a fraction of 0, ¼, ½ or ¾, never a tie.
+            let floor = ((quarter - splat(0.375)) + splat(ROUNDER)) - splat(ROUNDER);
+            let n = k - floor * splat(4.0);
+            // r = |x| − k·π/2 as hi + lo: the first product and difference are exact, the
+            // next two products are exact and their differences error-free (two-sum).
+            let r1 = xa - k * splat(PIO2_1);
+            let (h, e1) = two_sum(r1, -(k * splat(PIO2_2)));
+            let (h, e2) = two_sum(h, -(k * splat(PIO2_3)));
+            let l = (e1 + e2) - k * splat(PIO2_3T);
+            let hi = h + l;
+            let lo = l - (hi - h);
+            // sin(hi + lo) and cos(hi + lo) on |hi| ≤ π/4 (fdlibm's kernels).
+            let z = hi * hi;
+            let v = z * hi;
+            let rs =
+                splat(S2) + z * (splat(S3) + z * (splat(S4) + z * (splat(S5) + z * splat(S6))));
+            let sr = hi - ((z * (splat(0.5) * lo - v * rs) - lo) - v * splat(S1));
+            let rc = z
+                * (splat(C1)
+                    + z * (splat(C2)
+                        + z * (splat(C3) + z * (splat(C4) + z * (splat(C5) + z * splat(C6))))));
+            let hz = splat(0.5) * z;
+            let w = splat(1.0) - hz;
+            let cr = w + (((splat(1.0) - w) - hz) + (z * rc - hi * lo));
+            // Quadrants: sin = sr, cr, −sr, −cr and cos = cr, −sr, −cr, sr for n = 0, 1, 2, 3;
+            // sin is odd, cos even.
+            let odd = n.simd_eq(splat(1.0)) | n.simd_eq(splat(3.0));
+            let s = odd.select(cr, sr);
+            let c = odd.select(sr, cr);
+            let flip_s =
+                (n.simd_eq(splat(2.0)) | n.simd_eq(splat(3.0))).select(splat(-1.0), splat(1.0));
+            let flip_c =
+                (n.simd_eq(splat(1.0)) | n.simd_eq(splat(2.0))).select(splat(-1.0), splat(1.0));
+            (s.flip_signs(flip_s).flip_signs(x), c.flip_signs(flip_c))
+        }
+    };
+}
+
+/// `(a + b, error)` with `a + b = sum + error` exactly (Knuth's two-sum, any magnitudes).
+#[inline(always)]
+fn two_sum<V>(a: V, b: V) -> (V, V)
+where
+    V: Copy + core::ops::Add<Output = V> + core::ops::Sub<Output = V>,
+{
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+kernel!(kernel_x2, f64x2);
+kernel!(kernel_x4, f64x4);
+
+/// Copies the common prefix of `from` into `to` (no bounds check to panic).
+#[inline(always)]
+fn copy(to: &mut [f64], from: &[f64]) {
+    for (t, f) in to.iter_mut().zip(from) {
+        *t = *f;
+    }
+}
+
+/// `(sin x, cos x)` in one call (the kernel of [`sin_cos_array`], one angle).
 #[inline(always)]
 pub fn sin_cos<T: Real>(x: T) -> (T, T) {
-    ComplexField::sin_cos(x)
+    let ([s], [c]) = sin_cos_array([x]);
+    (s, c)
 }
 
-/// `sin x`.
+/// `sin x` (the kernel of [`sin_cos_array`], so that it agrees with [`sin_cos`] bit for bit).
 #[inline(always)]
 pub fn sin<T: Real>(x: T) -> T {
-    ComplexField::sin(x)
+    sin_cos(x).0
 }
 
-/// `cos x`.
+/// `cos x` (the kernel of [`sin_cos_array`], so that it agrees with [`sin_cos`] bit for bit).
 #[inline(always)]
 pub fn cos<T: Real>(x: T) -> T {
-    ComplexField::cos(x)
+    sin_cos(x).1
 }
 
 /// `√x`.
