@@ -2,7 +2,9 @@
 //! wrench, gravity stiffness and the fused `evaluate`, against dynibo 0.5.3 (on
 //! `panda_nomimic.urdf`: dynibo rejects `<mimic>`; the generated code is benchmarked on the
 //! same file for that comparison), against statics-reference (recursive numeric kinematics),
-//! and against the trigonometric floor (the six `sin_cos` that `g(q)` needs, nothing else).
+//! against the trigonometric floor (the six `sin_cos` that `g(q)` needs, nothing else: libm
+//! and the SIMD kernel), and against a copy of the generated code as it was with one libm call
+//! per angle (`statics_bench::libm_copy`).
 //!
 //! `cargo bench -p statics-bench --bench panda` (rounds: `STATICS_BENCH_ROUNDS`, default 7).
 
@@ -12,9 +14,10 @@ mod support;
 use constrained_statics::nalgebra::SVector;
 use constrained_statics::{Evaluation, FrameId, Wrench};
 use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
+use statics_bench::libm_copy::{flange_jacobian_libm, gravity_torque_libm};
 use statics_bench::panda::{
-    evaluate_by_pieces, flange, flange_nomimic, panda_inputs, reference, tcp_on_plane, trig_floor,
-    Panda, PandaInput, PandaNoMimic, PandaOnPlane,
+    evaluate_by_pieces, flange, flange_nomimic, kernel_floor, panda_inputs, reference,
+    tcp_on_plane, trig_floor, Panda, PandaInput, PandaNoMimic, PandaOnPlane,
 };
 use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
 use std::hint::black_box;
@@ -119,6 +122,19 @@ fn main() {
                 .max((e.actuator_torque - p.actuator_torque).amax());
         }
         assert!(worst < 1e-10, "reference vs generated: {worst}");
+        // The libm copy: the same statements, other sines and cosines (within an ulp or so).
+        let mut libm = 0.0_f64;
+        for x in &inputs {
+            libm = libm
+                .max((Panda.gravity_torque(&x.q) - gravity_torque_libm(&x.q)).amax())
+                .max((Panda.frame_jacobian(fl, &x.q) - flange_jacobian_libm(&x.q)).amax());
+            let (k, l) = (kernel_floor(&x.q), trig_floor(&x.q));
+            for (a, b) in k.iter().zip(&l) {
+                libm = libm.max((a - b).abs());
+            }
+        }
+        assert!(libm < 1e-12, "generated vs its libm copy: {libm}");
+        println!("generated (SIMD sin_cos) vs the libm copy, max |Δ|: {libm:.1e}");
         println!("statics-reference vs generated (panda.urdf) and evaluate vs its pieces, max |Δ|: {worst:.1e}");
     }
     let n = dyn_robot.order.len();
@@ -155,9 +171,19 @@ fn main() {
                 black_box(reference.gravity_torque(q));
             }
         });
+        timed(&mut g, "generated_libm", round, || {
+            for x in black_box(&inputs) {
+                black_box(gravity_torque_libm(&x.q));
+            }
+        });
         timed(&mut g, "trig_floor", round, || {
             for x in black_box(&inputs) {
                 black_box(trig_floor(&x.q));
+            }
+        });
+        timed(&mut g, "kernel_floor", round, || {
+            for x in black_box(&inputs) {
+                black_box(kernel_floor(&x.q));
             }
         });
         g.finish();
@@ -172,6 +198,11 @@ fn main() {
         timed(&mut g, "generated_nomimic", round, || {
             for x in black_box(&inputs) {
                 black_box(PandaNoMimic.frame_jacobian(fl_nm, &x.q));
+            }
+        });
+        timed(&mut g, "generated_libm", round, || {
+            for x in black_box(&inputs) {
+                black_box(flange_jacobian_libm(&x.q));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -280,6 +311,27 @@ fn main() {
         ),
         (
             "panda_gravity",
+            "g(q): generated (SIMD sin_cos) / its libm copy",
+            "generated",
+            "generated_libm",
+            "< 1",
+        ),
+        (
+            "panda_gravity",
+            "6 sin_cos: SIMD kernel / libm",
+            "kernel_floor",
+            "trig_floor",
+            "< 1",
+        ),
+        (
+            "panda_gravity",
+            "g(q): generated / kernel floor (6 angles, one sin_cos_array)",
+            "generated",
+            "kernel_floor",
+            "-",
+        ),
+        (
+            "panda_gravity",
             "g(q): mimic file / nomimic file (generated)",
             "generated",
             "generated_nomimic",
@@ -291,6 +343,13 @@ fn main() {
             "generated_nomimic",
             "dynibo",
             "<= 0.25 (4x faster)",
+        ),
+        (
+            "panda_jacobian",
+            "J flange: generated (SIMD sin_cos) / its libm copy",
+            "generated",
+            "generated_libm",
+            "< 1",
         ),
         (
             "panda_jacobian",
@@ -341,6 +400,16 @@ fn main() {
         );
     }
     for (group, side) in [
+        ("panda_gravity", "generated"),
+        ("panda_gravity", "generated_nomimic"),
+        ("panda_gravity", "generated_libm"),
+        ("panda_gravity", "dynibo"),
+        ("panda_gravity", "kernel_floor"),
+        ("panda_gravity", "trig_floor"),
+        ("panda_jacobian", "generated"),
+        ("panda_jacobian", "generated_nomimic"),
+        ("panda_jacobian", "generated_libm"),
+        ("panda_evaluate", "evaluate"),
         ("panda_actuator", "generated"),
         ("panda_stiffness", "generated"),
         ("panda_jacobian", "dynibo"),

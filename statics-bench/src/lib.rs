@@ -8,6 +8,7 @@
 //! The derive's expansion time is measured on a crate of its own, `expansion/`, that holds one
 //! derive per feature and nothing else (`expansion_time.py`).
 
+pub mod libm_copy;
 pub mod panda;
 pub mod planar;
 pub mod report;

@@ -100,6 +100,20 @@ pub fn trig_floor(q: &SVector<f64, 8>) -> [f64; 12] {
     out
 }
 
+/// The same six angles through the generated code's kernel: one `math::sin_cos_array` call
+/// (SIMD lanes), as `g(q)` now evaluates them.
+#[inline]
+pub fn kernel_floor(q: &SVector<f64, 8>) -> [f64; 12] {
+    let [[_, a2, a3, a4, a5, a6, a7, _]] = q.data.0;
+    let (s, c) = constrained_statics::math::sin_cos_array([a2, a3, a4, a5, a6, a7]);
+    let mut out = [0.0; 12];
+    for (i, (s, c)) in s.into_iter().zip(c).enumerate() {
+        out[2 * i] = s;
+        out[2 * i + 1] = c;
+    }
+    out
+}
+
 /// What [`PandaOnPlane::evaluate`] returns, computed by calling the pieces one by one.
 #[inline]
 pub fn evaluate_by_pieces(

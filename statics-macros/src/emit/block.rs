@@ -1,6 +1,9 @@
 //! Straight-line Rust code for a set of expressions, following a [`plan`](super::plan): every
 //! binding becomes a `let` (a `sin_cos` for sine and cosine of one argument), everything else is
-//! inlined with the fewest parentheses that keep the evaluation order of the DAG.
+//! inlined with the fewest parentheses that keep the evaluation order of the DAG. The sines and
+//! cosines of arguments that read no binding come first, in one statement:
+//! `let ([s1, s2, …], [c1, c2, …]) = __cs::math::sin_cos_array([q1, q2, …]);` (one vectorised
+//! kernel call for all the angles of a function).
 
 use super::constant;
 use super::counts::OpCount;
@@ -52,7 +55,12 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
     };
     let mut statements = Vec::new();
     let mut names_bound: Vec<Vec<Ident>> = Vec::new();
-    for b in &plan.bindings {
+    let (leading, later) = plan.bindings.split_at(plan.leading_trig);
+    if let Some((statement, names)) = em.trig_array(leading) {
+        statements.push(statement);
+        names_bound.push(names);
+    }
+    for b in later {
         match b {
             Binding::SinCos {
                 arg,
@@ -116,6 +124,42 @@ fn ident(name: &str) -> Ident {
 }
 
 impl Emitter<'_> {
+    /// The leading `sin_cos` bindings in one `sin_cos_array` statement (with two or more; one
+    /// angle is a `sin_cos` call, the same kernel), and the names it binds.
+    fn trig_array(&mut self, leading: &[Binding]) -> Option<(TokenStream, Vec<Ident>)> {
+        let mut args = Vec::new();
+        let (mut sines, mut cosines) = (Vec::new(), Vec::new());
+        for b in leading {
+            if let Binding::SinCos {
+                arg,
+                sin,
+                cos,
+                sin_name,
+                cos_name,
+            } = b
+            {
+                args.push(self.expr(*arg, 0));
+                self.ops.sin_cos += 1;
+                let (si, ci) = (ident(sin_name), ident(cos_name));
+                self.bound.insert(*sin, quote!(#si));
+                self.bound.insert(*cos, quote!(#ci));
+                sines.push(si);
+                cosines.push(ci);
+            }
+        }
+        let statement = match args.len() {
+            0 => return None,
+            1 => {
+                let (a, si, ci) = (&args[0], &sines[0], &cosines[0]);
+                quote!(let (#si, #ci) = __cs::math::sin_cos(#a);)
+            }
+            _ => {
+                quote!(let ([#(#sines),*], [#(#cosines),*]) = __cs::math::sin_cos_array([#(#args),*]);)
+            }
+        };
+        Some((statement, sines.into_iter().chain(cosines).collect()))
+    }
+
     fn expr(&mut self, id: Id, ctx: u8) -> TokenStream {
         if let Some(t) = self.bound.get(&id) {
             return t.clone();

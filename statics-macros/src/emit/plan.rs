@@ -25,6 +25,9 @@ pub enum Binding {
 /// The bindings, in evaluation order, and the variables the expressions read.
 pub struct Plan {
     pub bindings: Vec<Binding>,
+    /// How many of the first bindings are `sin_cos` of arguments that read no binding: the
+    /// emitter evaluates them together, in one `sin_cos_array` call.
+    pub leading_trig: usize,
     pub used_vars: BTreeSet<VarId>,
 }
 
@@ -107,8 +110,10 @@ pub fn plan(g: &Graph, roots: &[Id], short: &[String], reserved: &BTreeSet<Strin
             width[id.index()] = terms;
         }
     }
+    let (bindings, leading_trig) = trigonometry_first(g, bindings);
     Plan {
-        bindings: trigonometry_first(g, bindings),
+        bindings,
+        leading_trig,
         used_vars,
     }
 }
@@ -167,11 +172,11 @@ fn inline_depth(g: &Graph, id: Id, bound: &BTreeSet<Id>, depth: &[usize]) -> usi
         .unwrap_or(1)
 }
 
-/// Moves every `sin_cos` whose argument reads no other binding to the front. On x86-64 and
-/// AArch64 every floating-point register is caller-saved, so each libm call in the middle of the
-/// arithmetic spills and reloads the values live across it; with the calls first, only the
-/// results are live across them.
-fn trigonometry_first(g: &Graph, bindings: Vec<Binding>) -> Vec<Binding> {
+/// Moves every `sin_cos` whose argument reads no other binding to the front, and says how many
+/// there are. The emitter evaluates them in one call (SIMD lanes for `f64`); when a call is
+/// not inlined, every floating-point register being caller-saved on x86-64 and AArch64, a call
+/// in the middle of the arithmetic would spill and reload the values live across it.
+fn trigonometry_first(g: &Graph, bindings: Vec<Binding>) -> (Vec<Binding>, usize) {
     let bound: BTreeSet<Id> = bindings
         .iter()
         .map(|b| match b {
@@ -192,7 +197,8 @@ fn trigonometry_first(g: &Graph, bindings: Vec<Binding>) -> Vec<Binding> {
     let (first, rest): (Vec<Binding>, Vec<Binding>) = bindings
         .into_iter()
         .partition(|b| matches!(b, Binding::SinCos { arg, .. } if !reads_a_binding(*arg)));
-    first.into_iter().chain(rest).collect()
+    let leading = first.len();
+    (first.into_iter().chain(rest).collect(), leading)
 }
 
 /// `1` for `q1`, `12` for `q1 + q2`, `_elbow` for `elbow`, `` for anything else.

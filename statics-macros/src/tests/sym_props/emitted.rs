@@ -48,6 +48,47 @@ pub fn run<T: Num>(
                 let v = eval(&init.expr, &env, &cx)?;
                 bind(&mut env, p.ident.to_string(), v)?;
             }
+            syn::Pat::Tuple(t)
+                if t.elems.len() == 2
+                    && t.elems.iter().all(|p| matches!(p, syn::Pat::Slice(_))) =>
+            {
+                // `let ([s1, s2, …], [c1, c2, …]) = __cs::math::sin_cos_array([a1, a2, …]);`
+                let names = |p: &syn::Pat| -> Result<Vec<String>, String> {
+                    let syn::Pat::Slice(s) = p else {
+                        unreachable!("checked by the guard")
+                    };
+                    s.elems
+                        .iter()
+                        .map(|p| match p {
+                            syn::Pat::Ident(i) => Ok(i.ident.to_string()),
+                            _ => Err(format!("array pattern of non-names: {stmt}")),
+                        })
+                        .collect()
+                };
+                let (sines, cosines) = (names(&t.elems[0])?, names(&t.elems[1])?);
+                let args = match &*init.expr {
+                    syn::Expr::Call(c)
+                        if path_name(&c.func)? == "sin_cos_array" && c.args.len() == 1 =>
+                    {
+                        match &c.args[0] {
+                            syn::Expr::Array(a) => a
+                                .elems
+                                .iter()
+                                .map(|e| eval(e, &env, &cx))
+                                .collect::<Result<Vec<T>, String>>()?,
+                            _ => return Err(format!("sin_cos_array of a non-array: {stmt}")),
+                        }
+                    }
+                    _ => return Err(format!("array patterns without sin_cos_array: {stmt}")),
+                };
+                if args.len() != sines.len() || args.len() != cosines.len() || args.len() < 2 {
+                    return Err(format!("sin_cos_array with mismatched lengths: {stmt}"));
+                }
+                for ((a, s), c) in args.iter().zip(sines).zip(cosines) {
+                    bind(&mut env, s, a.sin())?;
+                    bind(&mut env, c, a.cos())?;
+                }
+            }
             syn::Pat::Tuple(t) if t.elems.len() == 2 => {
                 let names: Vec<String> = t
                     .elems
