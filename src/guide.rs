@@ -386,6 +386,42 @@
 //! assert!((g[0].re - f64::from(g32[0])).abs() < 1e-5);
 //! ```
 //!
+//! **Four configurations per call.** [`F64x4`](crate::F64x4) (four `f64` lanes) and
+//! [`F32x8`](crate::F32x8) are `Real` scalars too: pack four configurations into one vector of
+//! lanes, call any generated function once, unpack four results. Lane `i` equals the `f64`
+//! evaluation of configuration `i` bit for bit (see [`lanes`](crate::lanes) for what
+//! comparisons mean on lanes: use them for generated functions, the solvers on `f64`).
+//!
+//! ```
+//! use constrained_statics::nalgebra::{SVector, Vector2};
+//! use constrained_statics::{ConstrainedStatics, F64x4};
+//!
+//! #[derive(ConstrainedStatics)]
+//! #[statics(gravity = [0.0, -9.81, 0.0])]
+//! #[statics(link(base), link(upper, mass = 2.0, com = [0.5, 0.0, 0.0]),
+//!           link(fore, mass = 1.0, com = [0.35, 0.0, 0.0]))]
+//! #[statics(joint(q1, revolute, parent = base, child = upper, axis = z))]
+//! #[statics(joint(q2, revolute, parent = upper, child = fore, axis = z, xyz = [1.0, 0.0, 0.0]))]
+//! #[statics(frame(ee, link = fore, xyz = [0.7, 0.0, 0.0]))]
+//! struct Arm;
+//!
+//! let qs = [
+//!     Vector2::new(0.1, 0.2),
+//!     Vector2::new(-1.0, 0.5),
+//!     Vector2::new(2.0, -0.3),
+//!     Vector2::new(0.0, 1.5),
+//! ];
+//! let q: SVector<F64x4, 2> = F64x4::pack(&qs);
+//! let g = F64x4::unpack(&Arm.gravity_torque(&q));
+//! let ee = Arm::frame("ee").unwrap();
+//! let j = F64x4::unpack(&Arm.frame_jacobian(ee, &q));
+//! for i in 0..4 {
+//!     assert_eq!(g[i], Arm.gravity_torque(&qs[i]));
+//!     assert_eq!(j[i], Arm.frame_jacobian(ee, &qs[i]));
+//! }
+//! assert_eq!(q[1].lane(2), -0.3); // one lane of one entry
+//! ```
+//!
 //! # 6. Formulas
 //!
 //! Every robot carries the closed forms it computes, with common subexpressions named, as

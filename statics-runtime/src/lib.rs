@@ -40,6 +40,7 @@ pub mod contact;
 mod evaluation;
 mod frame;
 pub mod identify;
+pub mod lanes;
 mod limits;
 mod lsq;
 pub mod map;
@@ -52,6 +53,7 @@ mod wrench;
 
 pub use evaluation::{Evaluation, OperationCount};
 pub use frame::FrameId;
+pub use lanes::{F32x8, F64x4};
 pub use limits::JointLimits;
 pub use math::Real;
 pub use notation::Notation;
