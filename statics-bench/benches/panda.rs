@@ -12,7 +12,7 @@ mod common;
 mod support;
 
 use constrained_statics::nalgebra::SVector;
-use constrained_statics::{Evaluation, FrameId, Wrench};
+use constrained_statics::{Evaluation, F64x4, FrameId, Wrench};
 use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
 use statics_bench::libm_copy::{flange_jacobian_libm, gravity_torque_libm};
 use statics_bench::panda::{
@@ -137,6 +137,22 @@ fn main() {
         println!("generated (SIMD sin_cos) vs the libm copy, max |Δ|: {libm:.1e}");
         println!("statics-reference vs generated (panda.urdf) and evaluate vs its pieces, max |Δ|: {worst:.1e}");
     }
+    // Four configurations per call: the same 256 inputs, packed in fours outside the timed
+    // code (per configuration = iteration / 256, as for the other sides).
+    let lanes: Vec<SVector<F64x4, 8>> = inputs
+        .chunks_exact(4)
+        .map(|c| F64x4::pack(&[c[0].q, c[1].q, c[2].q, c[3].q]))
+        .collect();
+    for (c, q) in inputs.chunks_exact(4).zip(&lanes) {
+        let (g, j) = (
+            F64x4::unpack(&Panda.gravity_torque(q)),
+            F64x4::unpack(&Panda.frame_jacobian(fl, q)),
+        );
+        for i in 0..4 {
+            assert_eq!(g[i], Panda.gravity_torque(&c[i].q), "lanes: g");
+            assert_eq!(j[i], Panda.frame_jacobian(fl, &c[i].q), "lanes: J");
+        }
+    }
     let n = dyn_robot.order.len();
     let mut out_tau = vec![0.0; n];
     let mut out_jac = vec![0.0; 6 * n];
@@ -176,6 +192,11 @@ fn main() {
                 black_box(gravity_torque_libm(&x.q));
             }
         });
+        timed(&mut g, "generated_lanes", round, || {
+            for q in black_box(&lanes) {
+                black_box(Panda.gravity_torque(q));
+            }
+        });
         timed(&mut g, "trig_floor", round, || {
             for x in black_box(&inputs) {
                 black_box(trig_floor(&x.q));
@@ -203,6 +224,11 @@ fn main() {
         timed(&mut g, "generated_libm", round, || {
             for x in black_box(&inputs) {
                 black_box(flange_jacobian_libm(&x.q));
+            }
+        });
+        timed(&mut g, "generated_lanes", round, || {
+            for q in black_box(&lanes) {
+                black_box(Panda.frame_jacobian(fl, q));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -318,6 +344,20 @@ fn main() {
         ),
         (
             "panda_gravity",
+            "g(q) per configuration: F64x4 lanes / scalar generated",
+            "generated_lanes",
+            "generated",
+            "< 1",
+        ),
+        (
+            "panda_gravity",
+            "g(q) per configuration: F64x4 lanes / dynibo (nomimic)",
+            "generated_lanes",
+            "dynibo",
+            "-",
+        ),
+        (
+            "panda_gravity",
             "6 sin_cos: SIMD kernel / libm",
             "kernel_floor",
             "trig_floor",
@@ -349,6 +389,13 @@ fn main() {
             "J flange: generated (SIMD sin_cos) / its libm copy",
             "generated",
             "generated_libm",
+            "< 1",
+        ),
+        (
+            "panda_jacobian",
+            "J flange per configuration: F64x4 lanes / scalar generated",
+            "generated_lanes",
+            "generated",
             "< 1",
         ),
         (
@@ -403,6 +450,8 @@ fn main() {
         ("panda_gravity", "generated"),
         ("panda_gravity", "generated_nomimic"),
         ("panda_gravity", "generated_libm"),
+        ("panda_gravity", "generated_lanes"),
+        ("panda_jacobian", "generated_lanes"),
         ("panda_gravity", "dynibo"),
         ("panda_gravity", "kernel_floor"),
         ("panda_gravity", "trig_floor"),
@@ -415,7 +464,9 @@ fn main() {
         ("panda_jacobian", "dynibo"),
     ] {
         if let Some(t) = session.median_ns(group, side) {
-            s.note(&format!("{group}/{side}: {t:.2} ns per call"));
+            s.note(&format!(
+                "{group}/{side}: {t:.2} ns per call (per configuration for generated_lanes)"
+            ));
         }
     }
     // Operation counts of the generated functions (OPERATION_COUNTS), for the table.
