@@ -59,7 +59,10 @@ pub const TRIG_KERNEL_BOUND: f64 = 10000.0;
 /// assert!((s[1] - 1.0_f64.sin()).abs() <= f64::EPSILON);
 /// assert!((c[2] - 2.0_f64.cos()).abs() <= f64::EPSILON);
 /// ```
-#[inline(always)]
+// `#[inline]`, not `inline(always)`: forced inlining into every generated function made debug
+// builds of many derived robots (the 320 of `tests/random_robots.rs`) take over 13 GB; release
+// builds still inline where it pays.
+#[inline]
 pub fn sin_cos_array<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     // The choice of kernel is a type test: `Real: RealField + Copy` makes `T: 'static`, so
     // `Any` can tell whether `[T; M]` is `[f64; M]`. The test compares two constant `TypeId`s
@@ -97,7 +100,7 @@ fn write_back<T: 'static, U: 'static, const M: usize>(out: &mut [T; M], v: [U; M
 /// The f64 kernel: lanes of 4 (`f64x4`: one AVX register, or two SSE2/NEON registers), a rest
 /// of 1 or 2 in `f64x2`; the same operations lane by lane, so the same bits for an angle
 /// whatever its position.
-#[inline(always)]
+#[inline]
 fn sin_cos_f64<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
     let mut s = [0.0; M];
     let mut c = [0.0; M];
@@ -162,7 +165,7 @@ const C6: f64 = -1.1359647557788195e-11;
 /// fdlibm's kernels use its low part.
 macro_rules! kernel {
     ($name:ident, $v:ty) => {
-        #[inline(always)]
+        #[inline]
         fn $name(x: $v) -> ($v, $v) {
             let splat = <$v>::splat;
             let xa = x.abs();
@@ -230,20 +233,20 @@ fn copy(to: &mut [f64], from: &[f64]) {
 }
 
 /// `(sin x, cos x)` in one call (the kernel of [`sin_cos_array`], one angle).
-#[inline(always)]
+#[inline]
 pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     let ([s], [c]) = sin_cos_array([x]);
     (s, c)
 }
 
 /// `sin x` (the kernel of [`sin_cos_array`], so that it agrees with [`sin_cos`] bit for bit).
-#[inline(always)]
+#[inline]
 pub fn sin<T: Real>(x: T) -> T {
     sin_cos(x).0
 }
 
 /// `cos x` (the kernel of [`sin_cos_array`], so that it agrees with [`sin_cos`] bit for bit).
-#[inline(always)]
+#[inline]
 pub fn cos<T: Real>(x: T) -> T {
     sin_cos(x).1
 }
