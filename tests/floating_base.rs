@@ -167,6 +167,15 @@ fn base_rows_are_the_total_weight_and_its_moment() {
 }
 
 #[test]
+fn operation_counts_list_the_floating_functions() {
+    let counted = |name: &str| Walker::OPERATION_COUNTS.iter().find(|(n, _)| *n == name);
+    let g = counted("floating_gravity_torque").expect("floating_gravity_torque is counted");
+    assert!(g.1.arithmetic() > 0);
+    assert!(counted("floating_frame_jacobian(hand)").is_some());
+    assert!(counted("floating_frame_pose(foot_l)").is_some());
+}
+
+#[test]
 fn identity_base_is_the_fixed_base_view() {
     let robot = Walker { m_torso: 5.0 };
     let mut rng = SplitMix64::new(3);

@@ -206,6 +206,30 @@ fn the_reference_agrees_with_libm() {
     }
 }
 
+/// Asserts that `$f` gives the angle `$x` the bits `($s, $c)` in every position of arrays of
+/// 2, 3, 4 and 5.
+macro_rules! same_bits_in_every_position {
+    ($f:ident, $x:expr, $s:expr, $c:expr) => {{
+        let x: f64 = $x;
+        let (s2, c2) = $f([1.0f64, x]);
+        let (s3, c3) = $f([x, 1.0, 2.0]);
+        let (s5, c5) = $f([0.1, 0.2, 0.3, 0.4, x]);
+        let (s4, c4) = $f([0.1, 0.2, x, 0.4]);
+        for (a, b) in [
+            (s2[1], c2[1]),
+            (s3[0], c3[0]),
+            (s5[4], c5[4]),
+            (s4[2], c4[2]),
+        ] {
+            assert_eq!(
+                (a.to_bits(), b.to_bits()),
+                ($s.to_bits(), $c.to_bits()),
+                "{x}"
+            );
+        }
+    }};
+}
+
 #[test]
 fn an_angle_gets_the_same_bits_in_any_lane_array_or_function() {
     let xs: [f64; 9] = [
@@ -230,19 +254,14 @@ fn an_angle_gets_the_same_bits_in_any_lane_array_or_function() {
         assert_eq!(math::sin(x).to_bits(), s.to_bits());
         assert_eq!(math::cos(x).to_bits(), c.to_bits());
         // Every position of an array of 2, 3, 4 and 5 (the f64x2 and f64x4 paths).
-        let (s2, c2) = sin_cos_array([1.0f64, x]);
-        let (s3, c3) = sin_cos_array([x, 1.0, 2.0]);
-        let (s5, c5) = sin_cos_array([0.1, 0.2, 0.3, 0.4, x]);
-        let (s4, c4) = sin_cos_array([0.1, 0.2, x, 0.4]);
-        for (a, b) in [
-            (s2[1], c2[1]),
-            (s3[0], c3[0]),
-            (s5[4], c5[4]),
-            (s4[2], c4[2]),
-        ] {
+        same_bits_in_every_position!(sin_cos_array, x, s, c);
+        // The kernel itself (what `sin_cos_array` runs with AVX), on any build.
+        let ([ks], [kc]) = sin_cos_simd([x]);
+        same_bits_in_every_position!(sin_cos_simd, x, ks, kc);
+        if math::SIMD_TRIG {
             assert_eq!(
-                (a.to_bits(), b.to_bits()),
                 (s.to_bits(), c.to_bits()),
+                (ks.to_bits(), kc.to_bits()),
                 "{x}"
             );
         }
@@ -278,43 +297,5 @@ fn f32_goes_through_the_f64_kernel() {
             (c - rc).abs() <= f32::EPSILON * rc.abs().max(f32::MIN_POSITIVE),
             "cos {x}"
         );
-    }
-}
-
-#[test]
-fn the_kernel_gives_an_angle_the_same_bits_in_any_lane() {
-    for x in [
-        0.3,
-        -1.2,
-        2.9,
-        1.0e3,
-        -7.5,
-        0.0,
-        core::f64::consts::FRAC_PI_2,
-        -3.0e-9,
-        9999.0,
-    ] {
-        let ([s], [c]) = sin_cos_simd([x]);
-        let (s2, c2) = sin_cos_simd([1.0f64, x]);
-        let (s3, c3) = sin_cos_simd([x, 1.0, 2.0]);
-        let (s5, c5) = sin_cos_simd([0.1, 0.2, 0.3, 0.4, x]);
-        let (s4, c4) = sin_cos_simd([0.1, 0.2, x, 0.4]);
-        for (a, b) in [
-            (s2[1], c2[1]),
-            (s3[0], c3[0]),
-            (s5[4], c5[4]),
-            (s4[2], c4[2]),
-        ] {
-            assert_eq!(
-                (a.to_bits(), b.to_bits()),
-                (s.to_bits(), c.to_bits()),
-                "{x}"
-            );
-        }
-    }
-    // With AVX the generated code's entry point is the kernel.
-    if math::SIMD_TRIG {
-        let x = [0.3, -1.2, 2.9];
-        assert_eq!(sin_cos_array(x), sin_cos_simd(x));
     }
 }

@@ -97,9 +97,7 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         .iter()
         .filter(|m| m.in_trait)
         .map(|m| forward(m, &types, &path));
-    let constants = constants(code, name, formulas);
-    let frame_aliases = super::frames::aliases(&nl, floating.then_some(&vl));
-    let frame_methods = bodies.frame_methods;
+    // Before the constants, so that OPERATION_COUNTS lists the floating functions too.
     let floating_impls = floating.then(|| {
         let generics = Generics {
             impl_generics: &impl_generics,
@@ -109,6 +107,9 @@ fn impls(code: &mut Codegen, name: &Ident, formulas: (&str, &str)) -> TokenStrea
         };
         floating_impls(code, &types, &generics)
     });
+    let constants = constants(code, name, formulas);
+    let frame_aliases = super::frames::aliases(&nl, floating.then_some(&vl));
+    let frame_methods = bodies.frame_methods;
     let base_map = base_parameter_map(code, name);
     let reads = field_reads(code, name);
     quote! {
