@@ -501,15 +501,10 @@ fn plain_attributes(input: &syn::DeriveInput) -> bool {
             .all(|a| doc(a) || matches!(&a.meta, syn::Meta::List(l) if l.path.is_ident("statics")))
 }
 
-/// Writes `tests/fuzz_mutants/mutants.rs`, the accepted mutants that the root crate's test
-/// `tests/fuzz_mutants.rs` compiles (so "the output is valid Rust" means it type-checks, not only
-/// that it parses): `STATICS_WRITE_MUTANTS=1 cargo test -p statics-macros --lib write_accepted_mutants -- --ignored`.
-#[test]
-#[ignore = "writes tests/fuzz_mutants/mutants.rs (STATICS_WRITE_MUTANTS=1)"]
-fn write_accepted_mutants() {
-    if std::env::var_os("STATICS_WRITE_MUTANTS").is_none() {
-        panic!("set STATICS_WRITE_MUTANTS=1");
-    }
+/// The text of `tests/fuzz_mutants/mutants.rs`: the accepted mutants that the root crate's test
+/// `tests/fuzz_mutants.rs` compiles (so "the output is valid Rust" means it type-checks, not
+/// only that it parses).
+fn accepted_mutants_file() -> String {
     const COUNT: usize = 240;
     let mutants = accepted_mutants(COUNT, 0x5eed_0017);
     assert_eq!(mutants.len(), COUNT, "not enough accepted mutants");
@@ -526,7 +521,35 @@ fn write_accepted_mutants() {
     text.push_str(&format!(
         "/// Mutants in this file.\npub const MUTANTS: usize = {COUNT};\n"
     ));
-    let path = base_dir().join("tests/fuzz_mutants/mutants.rs");
+    text
+}
+
+fn mutants_path() -> std::path::PathBuf {
+    base_dir().join("tests/fuzz_mutants/mutants.rs")
+}
+
+/// Rewrites `tests/fuzz_mutants/mutants.rs`:
+/// `STATICS_WRITE_MUTANTS=1 cargo test -p statics-macros --lib write_accepted_mutants -- --ignored`.
+/// Ignored because it writes into the repository; `checked_in_mutants_are_current` fails when
+/// the file is stale (new derive inputs or a changed grammar change the mutants).
+#[test]
+#[ignore = "writes tests/fuzz_mutants/mutants.rs (STATICS_WRITE_MUTANTS=1)"]
+fn write_accepted_mutants() {
+    if std::env::var_os("STATICS_WRITE_MUTANTS").is_none() {
+        panic!("set STATICS_WRITE_MUTANTS=1");
+    }
+    let path = mutants_path();
     std::fs::create_dir_all(path.parent().expect("folder")).expect("folder");
-    std::fs::write(&path, text).expect("write mutants");
+    std::fs::write(&path, accepted_mutants_file()).expect("write mutants");
+}
+
+/// The checked-in mutants are what `write_accepted_mutants` would write now.
+#[test]
+fn checked_in_mutants_are_current() {
+    let checked_in =
+        std::fs::read_to_string(mutants_path()).expect("tests/fuzz_mutants/mutants.rs");
+    assert!(
+        checked_in == accepted_mutants_file(),
+        "tests/fuzz_mutants/mutants.rs is stale: run `STATICS_WRITE_MUTANTS=1 cargo test -p statics-macros --lib write_accepted_mutants -- --ignored`"
+    );
 }
