@@ -188,18 +188,22 @@ pub fn build(g: &mut Graph, vars: &Vars, model: &Model, fixed: &FixedBase) -> Fl
     let mut gravity_torque = base.twist_gradient(g, vars, potential).to_vec();
     gravity_torque.extend(gradient(g, potential, &vars.coord_vars()));
 
-    let center_of_mass: Vec<Id> = if g.as_const(fixed.center_of_mass[0]).is_some_and(f64::is_nan) {
-        fixed.center_of_mass.to_vec()
-    } else {
-        let c = [0, 1, 2].map(|k| fixed.center_of_mass[k]);
-        base.point(g, &c).to_vec()
-    };
-    let center_of_mass_jacobian = if g.as_const(center_of_mass[0]).is_some_and(f64::is_nan) {
-        vec![vec![center_of_mass[0]; 6 + n]; 3]
-    } else {
-        let c = [0, 1, 2].map(|k| fixed.center_of_mass[k]);
-        base.jacobian(g, &c, fixed.center_of_mass_jacobian, None)
-    };
+    // No mass: no centre of mass (NaN, as for the fixed base), and no motion of it either.
+    let (center_of_mass, center_of_mass_jacobian) =
+        match g.as_const(fixed.center_of_mass[0]).filter(|v| v.is_nan()) {
+            Some(_) => {
+                let nan = fixed.center_of_mass[0];
+                (vec![nan; 3], vec![vec![nan; 6 + n]; 3])
+            }
+            None => {
+                let c = [0, 1, 2].map(|k| fixed.center_of_mass[k]);
+                let world = base.point(g, &c).to_vec();
+                (
+                    world,
+                    base.jacobian(g, &c, fixed.center_of_mass_jacobian, None),
+                )
+            }
+        };
 
     let ConstraintRows {
         values: constraints,
