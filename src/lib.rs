@@ -364,6 +364,7 @@ pub mod guide;
 pub mod __private {
     pub use statics_runtime::math;
     pub use statics_runtime::nalgebra;
+    pub use statics_runtime::recursive;
     pub use statics_runtime::regressor;
     pub use statics_runtime::{
         ConstrainedStatics, Evaluation, FloatingBase, FrameId, JointLimits, Notation,

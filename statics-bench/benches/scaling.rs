@@ -25,31 +25,34 @@ use std::fmt::Write as _;
 use std::hint::black_box;
 use std::path::PathBuf;
 
-#[derive(ConstrainedStatics)]
-#[statics(urdf = "robots/chain_2.urdf")]
-struct Chain2;
+// Each chain twice: as the derive writes it by default (`form` chosen by size: straight-line
+// code up to 16 joints, loops over tables from 32) and in the other form, forced.
+macro_rules! chains {
+    ($($(#[$cfg:meta])* $auto:ident, $other:ident = $file:literal, $form:ident;)*) => {
+        $(
+            $(#[$cfg])*
+            #[derive(ConstrainedStatics)]
+            #[statics(urdf = $file)]
+            struct $auto;
 
-#[derive(ConstrainedStatics)]
-#[statics(urdf = "robots/chain_4.urdf")]
-struct Chain4;
+            $(#[$cfg])*
+            #[derive(ConstrainedStatics)]
+            #[statics(urdf = $file, form = $form)]
+            struct $other;
+        )*
+    };
+}
 
-#[derive(ConstrainedStatics)]
-#[statics(urdf = "robots/chain_8.urdf")]
-struct Chain8;
-
-#[derive(ConstrainedStatics)]
-#[statics(urdf = "robots/chain_16.urdf")]
-struct Chain16;
-
-#[cfg(feature = "large-chains")]
-#[derive(ConstrainedStatics)]
-#[statics(urdf = "robots/chain_32.urdf")]
-struct Chain32;
-
-#[cfg(feature = "large-chains")]
-#[derive(ConstrainedStatics)]
-#[statics(urdf = "robots/chain_48.urdf")]
-struct Chain48;
+chains! {
+    Chain2, Chain2Recursive = "robots/chain_2.urdf", recursive;
+    Chain4, Chain4Recursive = "robots/chain_4.urdf", recursive;
+    Chain8, Chain8Recursive = "robots/chain_8.urdf", recursive;
+    Chain16, Chain16Recursive = "robots/chain_16.urdf", recursive;
+    #[cfg(feature = "large-chains")]
+    Chain32, Chain32Straight = "robots/chain_32.urdf", straight;
+    #[cfg(feature = "large-chains")]
+    Chain48, Chain48Straight = "robots/chain_48.urdf", straight;
+}
 
 const SIZES: [usize; 6] = [2, 4, 8, 16, 32, 48];
 
@@ -162,6 +165,7 @@ fn bench_numeric(c: &mut Criterion, session: &Session, n: usize) {
 fn bench_generated<R, J, const N: usize>(
     c: &mut Criterion,
     session: &Session,
+    side: &str,
     robot: &R,
     op_table: &[(&str, OperationCount)],
     jacobian: Option<J>,
@@ -193,7 +197,7 @@ where
         let round = round_id(r);
         let mut g = c.benchmark_group(group(N));
         g.throughput(Throughput::Elements(BATCH as u64));
-        g.bench_function(BenchmarkId::new("generated_g", &round), |b| {
+        g.bench_function(BenchmarkId::new(format!("{side}_g"), &round), |b| {
             b.iter(|| {
                 for q in black_box(&qv) {
                     black_box(robot.gravity_torque(q));
@@ -201,7 +205,7 @@ where
             })
         });
         if let Some(jac) = jacobian {
-            g.bench_function(BenchmarkId::new("generated_jac", &round), |b| {
+            g.bench_function(BenchmarkId::new(format!("{side}_jac"), &round), |b| {
                 b.iter(|| {
                     for q in black_box(&qv) {
                         black_box(jac(robot, f, q));
@@ -218,6 +222,7 @@ where
         .sum();
     Counts {
         n: N,
+        side: side.to_string(),
         g: ops(op_table, "gravity_torque"),
         jac: ops(op_table, &format!("frame_jacobian({last})")),
         all_jacobians,
@@ -228,6 +233,8 @@ where
 /// Operation counts of one derived chain.
 struct Counts {
     n: usize,
+    /// `generated` (the derive's choice of form), `straight` or `recursive`.
+    side: String,
     g: Option<OperationCount>,
     jac: Option<OperationCount>,
     /// Summed over the `frame_jacobian` of every frame (one generated function per frame).
@@ -257,55 +264,39 @@ fn main() {
     let session = Session::new(rounds(1));
     let mut c = common::criterion(&session);
 
-    // Extended under the `large-chains` feature.
-    #[allow(clippy::useless_vec, unused_mut)]
-    let mut counts = vec![
-        bench_generated(
-            &mut c,
-            &session,
-            &Chain2,
-            &Chain2::OPERATION_COUNTS,
-            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
-        ),
-        bench_generated(
-            &mut c,
-            &session,
-            &Chain4,
-            &Chain4::OPERATION_COUNTS,
-            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
-        ),
-        bench_generated(
-            &mut c,
-            &session,
-            &Chain8,
-            &Chain8::OPERATION_COUNTS,
-            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
-        ),
-        bench_generated(
-            &mut c,
-            &session,
-            &Chain16,
-            &Chain16::OPERATION_COUNTS,
-            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
-        ),
+    // The last link's Jacobian through the trait.
+    macro_rules! generated {
+        ($($side:literal: $robot:ident),* $(,)?) => {
+            vec![$(
+                bench_generated(
+                    &mut c,
+                    &session,
+                    $side,
+                    &$robot,
+                    &$robot::OPERATION_COUNTS,
+                    Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
+                )
+            ),*]
+        };
+    }
+    #[allow(unused_mut)]
+    let mut counts = generated![
+        "generated": Chain2,
+        "recursive": Chain2Recursive,
+        "generated": Chain4,
+        "recursive": Chain4Recursive,
+        "generated": Chain8,
+        "recursive": Chain8Recursive,
+        "generated": Chain16,
+        "recursive": Chain16Recursive,
     ];
     #[cfg(feature = "large-chains")]
-    {
-        counts.push(bench_generated(
-            &mut c,
-            &session,
-            &Chain32,
-            &Chain32::OPERATION_COUNTS,
-            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
-        ));
-        counts.push(bench_generated(
-            &mut c,
-            &session,
-            &Chain48,
-            &Chain48::OPERATION_COUNTS,
-            Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
-        ));
-    }
+    counts.extend(generated![
+        "generated": Chain32,
+        "straight": Chain32Straight,
+        "generated": Chain48,
+        "straight": Chain48Straight,
+    ]);
     for n in SIZES {
         bench_numeric(&mut c, &session, n);
     }
@@ -320,31 +311,37 @@ fn main() {
         "reference_jac",
     ];
     let mut csv = String::from(
-        "n,g_arith,g_sin_cos,g_trig,jac_arith,jac_sin_cos,jac_trig,all_jac_arith,stiffness_arith,generated_g_ns,generated_jac_ns,dynibo_g_ns,dynibo_jac_ns,reference_g_ns,reference_jac_ns\n",
+        "n,g_arith,g_sin_cos,g_trig,jac_arith,jac_sin_cos,jac_trig,all_jac_arith,stiffness_arith,generated_g_ns,generated_jac_ns,dynibo_g_ns,dynibo_jac_ns,reference_g_ns,reference_jac_ns,form,other_form,other_g_arith,other_jac_arith,other_g_ns,other_jac_ns\n",
     );
     let mut series: Vec<Vec<(usize, f64)>> = vec![Vec::new(); sides.len() + 2];
     println!("\n==== scaling: operation counts and medians per call (ns) ====");
     println!(
-        "{:>3} {:>7} {:>5} {:>7} {:>5} | {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
+        "{:>3} {:>9} {:>7} {:>7} | {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} | {:>9} {:>7} {:>7} {:>9} {:>9}",
         "n",
+        "form",
         "g ops",
-        "trig",
         "J ops",
-        "trig",
         "gen g",
         "gen J",
         "dynibo g",
         "dynibo J",
         "ref g",
-        "ref J"
+        "ref J",
+        "other",
+        "g ops",
+        "J ops",
+        "g",
+        "J"
     );
-    counts.sort_by_key(|c| c.n);
+    let arithmetic =
+        |o: Option<OperationCount>| o.map(|o| o.arithmetic().to_string()).unwrap_or_default();
     for n in SIZES {
         let t: Vec<f64> = sides
             .iter()
             .map(|s| session.median_ns(&group(n), s).unwrap_or(f64::NAN))
             .collect();
-        let found = counts.iter().find(|c| c.n == n);
+        let found = counts.iter().find(|c| c.n == n && c.side == "generated");
+        let other = counts.iter().find(|c| c.n == n && c.side != "generated");
         let (g, j) = found.map(|c| (c.g, c.jac)).unwrap_or((None, None));
         let all_j = found
             .map(|c| c.all_jacobians.to_string())
@@ -353,6 +350,16 @@ fn main() {
             .and_then(|c| c.stiffness)
             .map(|s| s.to_string())
             .unwrap_or_default();
+        // The derive's own choice: the forced form when it counts the same, else the other.
+        let other_form = other.map(|o| o.side.as_str()).unwrap_or("");
+        let form = match (found, other) {
+            (Some(f), Some(o)) if f.g == o.g => other_form,
+            (Some(_), Some(_)) if other_form == "straight" => "recursive",
+            (Some(_), Some(_)) => "straight",
+            _ => "",
+        };
+        let other_t = [format!("{other_form}_g"), format!("{other_form}_jac")]
+            .map(|side| session.median_ns(&group(n), &side).unwrap_or(f64::NAN));
         let cell = |o: Option<OperationCount>, f: fn(&OperationCount) -> u32| {
             o.map(|o| f(&o).to_string()).unwrap_or_default()
         };
@@ -366,26 +373,38 @@ fn main() {
             cell(j, |o| o.sin_cos),
             cell(j, |o| o.trig)
         );
-        for v in &t {
+        let ns = |v: f64| {
             if v.is_finite() {
-                let _ = write!(csv, ",{v:.3}");
+                format!("{v:.3}")
             } else {
-                csv.push(',');
+                String::new()
             }
+        };
+        for v in &t {
+            let _ = write!(csv, ",{}", ns(*v));
         }
-        csv.push('\n');
+        let _ = writeln!(
+            csv,
+            ",{form},{other_form},{},{},{},{}",
+            arithmetic(other.and_then(|o| o.g)),
+            arithmetic(other.and_then(|o| o.jac)),
+            ns(other_t[0]),
+            ns(other_t[1])
+        );
         println!(
-            "{n:>3} {:>7} {:>5} {:>7} {:>5} | {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
+            "{n:>3} {form:>9} {:>7} {:>7} | {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1} | {other_form:>9} {:>7} {:>7} {:>9.1} {:>9.1}",
             cell(g, OperationCount::arithmetic),
-            cell(g, |o| o.sin_cos + o.trig),
             cell(j, OperationCount::arithmetic),
-            cell(j, |o| o.sin_cos + o.trig),
             t[0],
             t[1],
             t[2],
             t[3],
             t[4],
-            t[5]
+            t[5],
+            arithmetic(other.and_then(|o| o.g)),
+            arithmetic(other.and_then(|o| o.jac)),
+            other_t[0],
+            other_t[1]
         );
         if let Some(g) = g {
             series[0].push((n, g.arithmetic() as f64));

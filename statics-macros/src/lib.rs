@@ -35,6 +35,7 @@ mod kinematics;
 mod mjcf;
 mod model;
 mod parse;
+mod recursive;
 mod regressor;
 mod statics;
 mod sym;

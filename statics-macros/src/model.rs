@@ -305,6 +305,21 @@ pub struct Model {
     pub springs: Vec<Spring>,
     /// What `MODEL_REPORT` says besides the model itself.
     pub report: Report,
+    /// Straight-line code, loops over tables, or the derive's choice by size.
+    pub form: Form,
+}
+
+/// The form of the functions that can be written as loops over tables (`gravity_torque`, the
+/// frame functions of a fixed base).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Form {
+    /// Loops where the straight-line function would be larger than a threshold.
+    #[default]
+    Auto,
+    /// `form = straight`.
+    Straight,
+    /// `form = recursive`: checked to be possible.
+    Recursive,
 }
 
 impl Model {
@@ -312,6 +327,44 @@ impl Model {
     pub fn public_frame_names(&self) -> Vec<String> {
         let all = self.frame_names();
         self.public_frames.iter().map(|&f| all[f].clone()).collect()
+    }
+
+    /// What keeps a robot's kinematics from being tables: the first non-constant number, in words
+    /// (`None`: they are constants).
+    pub fn variable_kinematics(&self) -> Option<String> {
+        for j in &self.joints {
+            if !all_constant(&j.xyz) || !all_constant(&j.rpy) {
+                return Some(format!("the origin of joint `{}` reads a field", j.name));
+            }
+        }
+        for f in &self.frames {
+            if !all_constant(&f.xyz) || !all_constant(&f.rpy) {
+                return Some(format!("the placement of frame `{}` reads a field", f.name));
+            }
+        }
+        None
+    }
+
+    /// What keeps a robot's gravity torque from being a loop over tables, in words (`None`: its
+    /// masses, centres of mass and gravity are constants, and no spring adds to `V`).
+    pub fn variable_masses(&self) -> Option<String> {
+        for l in &self.links {
+            if l.mass.as_constant().is_none() || !all_constant(&l.com) {
+                return Some(format!(
+                    "the mass or centre of mass of link `{}` reads a field",
+                    l.name
+                ));
+            }
+        }
+        if !all_constant(&self.gravity) {
+            return Some("gravity reads a field".to_string());
+        }
+        self.springs.first().map(|s| {
+            format!(
+                "the spring `{}` adds to `g` (the loops compute the weight's alone)",
+                s.name
+            )
+        })
     }
 
     /// Names of all frames: links, then declared frames.
@@ -381,4 +434,8 @@ fn take_operands(e: &mut Expr, stack: &mut Vec<Expr>) {
             }
         }
     }
+}
+
+fn all_constant(v: &[Expr; 3]) -> bool {
+    v.iter().all(|e| e.as_constant().is_some())
 }

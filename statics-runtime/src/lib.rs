@@ -47,6 +47,7 @@ mod lsq;
 pub mod map;
 pub mod math;
 mod notation;
+pub mod recursive;
 pub mod regressor;
 mod robot;
 pub mod solve;

@@ -13,6 +13,7 @@
 mod algebra;
 mod base;
 mod constraints;
+mod form;
 mod merge;
 mod mjcf;
 mod resolve;
@@ -22,7 +23,7 @@ mod urdf;
 mod urdf_base;
 
 use crate::ctxt::{suggestion, Ctxt};
-use crate::model::{Expr, Frame, Link, Model};
+use crate::model::{Expr, Form, Frame, Link, Model};
 use crate::parse::RawRobot;
 use crate::urdf::Source;
 use proc_macro2::Span;
@@ -101,7 +102,7 @@ pub fn check_files(
     if cx.has_errors() {
         return None;
     }
-    Some(Model {
+    let mut model = Model {
         params: raw.params.iter().map(|p| p.name.to_string()).collect(),
         coords,
         limits,
@@ -116,7 +117,10 @@ pub fn check_files(
         constraints,
         springs,
         report,
-    })
+        form: Form::Auto,
+    };
+    model.form = form::form(cx, raw.form, &model);
+    (!cx.has_errors()).then_some(model)
 }
 
 /// The declared frames, which share the namespace of links (registered in `names`).

@@ -5,6 +5,7 @@
 use super::codegen::{matrix_tokens, Codegen, Inputs};
 use super::frames::{FrameFunctions, Poses, Signature};
 use super::methods::{Dim, Method, Output, Value, FLOATING_METHODS, METHODS};
+use super::recursive::gravity_body;
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -21,6 +22,12 @@ pub fn bodies(code: &mut Codegen, method_generics: &TokenStream) -> Bodies {
         if let Value::Expressions(roots) = m.value {
             let roots = roots(code.sym);
             *body = expressions(code, m, roots);
+        }
+        if m.name == "gravity_torque" {
+            let straight = std::mem::take(body);
+            *body = code.recursive_instead(m.name, straight, |t| {
+                t.masses.as_ref().map(|masses| gravity_body(t, masses))
+            });
         }
     }
     for (m, body) in METHODS.iter().zip(&mut out) {

@@ -5,7 +5,9 @@ use super::block::{emit, Block};
 use super::counts::OpCount;
 use super::locals::Locals;
 use super::names::user_ident;
+use super::recursive::chosen;
 use crate::model::Model;
+use crate::recursive::Tables;
 use crate::statics::Symbolic;
 use crate::sym::{Graph, Id, VarId};
 use proc_macro2::{Ident, Literal, TokenStream};
@@ -40,6 +42,8 @@ pub struct Codegen<'a> {
     pub scalar: Ident,
     /// Whether the struct is generic over its scalar.
     pub generic_struct: bool,
+    /// The recursive form's tables (`None` for `form = straight` or variable kinematics).
+    pub tables: Option<Tables>,
 }
 
 /// A `usize` literal without suffix.
@@ -94,6 +98,33 @@ impl Codegen<'_> {
             #convert
             #(#statements)*
             #result
+        }
+    }
+
+    /// `straight`, the body just written under `fname`, or the recursive form's body from
+    /// `recursive` when the model's form (or that body's size) asks for a loop and the
+    /// tables allow it; the operation count follows the body.
+    pub fn recursive_instead(
+        &mut self,
+        fname: &str,
+        straight: TokenStream,
+        recursive: impl FnOnce(&Tables) -> Option<(TokenStream, OpCount)>,
+    ) -> TokenStream {
+        let Some(tables) = &self.tables else {
+            return straight;
+        };
+        let Some((_, ops)) = self.ops.iter_mut().find(|(n, _)| n == fname) else {
+            return straight;
+        };
+        if !chosen(self.model.form, ops) {
+            return straight;
+        }
+        match recursive(tables) {
+            Some((body, count)) => {
+                *ops = count;
+                body
+            }
+            None => straight,
         }
     }
 

@@ -11,6 +11,7 @@
 
 use super::codegen::{usize_lit, Codegen, Inputs};
 use super::methods::FramePart;
+use super::recursive::{jacobian_body, pose_body};
 use crate::sym::Id;
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
@@ -115,19 +116,29 @@ impl Codegen<'_> {
             let frame = &frames[f];
             let mut roots: Vec<Id> = frame.rotation.iter().flatten().copied().collect();
             roots.extend(frame.position);
-            poses.push(
-                self.body(&format!("{prefix}frame_pose({name})"), &roots, none, |r| {
-                    let rows = r[..9].chunks(3).map(|row| quote!([#(#row),*]));
-                    let p = &r[9..];
-                    quote!((__cs::math::matrix([#(#rows),*]), __cs::math::vector([#(#p),*])))
-                }),
-            );
+            let fname = format!("{prefix}frame_pose({name})");
+            let straight = self.body(&fname, &roots, none, |r| {
+                let rows = r[..9].chunks(3).map(|row| quote!([#(#row),*]));
+                let p = &r[9..];
+                quote!((__cs::math::matrix([#(#rows),*]), __cs::math::vector([#(#p),*])))
+            });
+            poses.push(match which {
+                Poses::Fixed => {
+                    self.recursive_instead(&fname, straight, |t| Some(pose_body(t, &t.chains[f])))
+                }
+                Poses::Floating => straight,
+            });
         }
         let mut jacobians = Vec::with_capacity(count);
         for (&f, name) in public.iter().zip(&frame_names) {
             let jacobian = frames[f].jacobian.concat();
             let fname = format!("{prefix}frame_jacobian({name})");
-            jacobians.push(self.matrix(&fname, jacobian, 6, n, none));
+            let straight = self.matrix(&fname, jacobian, 6, n, none);
+            jacobians.push(match which {
+                Poses::Fixed => self
+                    .recursive_instead(&fname, straight, |t| Some(jacobian_body(t, &t.chains[f]))),
+                Poses::Floating => straight,
+            });
         }
         let mut methods = TokenStream::new();
         let mut arms: [Vec<TokenStream>; 3] = Default::default();

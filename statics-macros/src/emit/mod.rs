@@ -21,6 +21,7 @@ mod locals;
 pub mod methods;
 pub mod names;
 pub mod plan;
+mod recursive;
 mod report;
 pub mod robot;
 pub mod terms;

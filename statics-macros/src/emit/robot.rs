@@ -8,7 +8,7 @@ use super::counts::OpCount;
 use super::formulas::{document, Notation};
 use super::locals::Locals;
 use super::methods::{forward, inherent, Types, FLOATING_METHODS, METHODS};
-use crate::model::{Limits, Model};
+use crate::model::{Form, Limits, Model};
 use crate::statics::Symbolic;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
@@ -40,6 +40,9 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
             .cloned()
             .unwrap_or_else(|| Ident::new("T", Span::call_site())),
         generic_struct: scalar.is_some(),
+        tables: (model.form != Form::Straight)
+            .then(|| crate::recursive::tables(model))
+            .flatten(),
     };
     let tokens = impls(&mut code, name, (&text, &latex));
     Generated {

@@ -2,9 +2,10 @@
 //! these, and "expected one of ..." messages and did-you-mean suggestions are built from them.
 
 /// The items of a `#[statics(...)]` list, in the order messages list them.
-pub const ITEMS: [&str; 18] = [
+pub const ITEMS: [&str; 19] = [
     "gravity",
     "base",
+    "form",
     "frames",
     "link",
     "joint",

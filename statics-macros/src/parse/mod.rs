@@ -7,6 +7,7 @@
 //! ```text
 //! gravity = [gx, gy, gz]
 //! base = fixed | floating                                       see `base`
+//! form = straight | recursive                                  see `form`
 //! link(NAME, mass = e, com = [x, y, z])
 //! joint(NAME, revolute | prismatic | fixed, parent = LINK, child = LINK,
 //!       axis = x | y | z | -x | -y | -z | [ax, ay, az], xyz = [x, y, z], rpy = [r, p, y])
@@ -24,7 +25,7 @@
 //!
 //! One module per part: [`args`] (shared argument shapes), [`keys`] (the grammar's words),
 //! [`fields`] (the struct), [`tree`] (links, joints, frames, wrenches), [`constraint`],
-//! [`spring`], [`urdf`], [`mjcf`], [`base`] (fixed or floating), and [`expr`] (the expression
+//! [`spring`], [`urdf`], [`mjcf`], [`base`] (fixed or floating), [`form`] (straight-line code or loops), and [`expr`] (the expression
 //! language of every value).
 
 pub mod args;
@@ -32,6 +33,7 @@ pub mod base;
 pub mod constraint;
 pub mod expr;
 mod fields;
+pub mod form;
 pub mod keys;
 pub mod mjcf;
 pub mod spring;
@@ -74,6 +76,8 @@ pub struct RawRobot {
     /// `frames = [a, b, ...]`: the frames that get frame functions (all by default), with the
     /// span of the list.
     pub public_frames: Option<(Vec<Ident>, proc_macro2::Span)>,
+    /// `form = straight | recursive` (the derive chooses by size without it).
+    pub form: Option<form::RawForm>,
 }
 
 /// Reads the struct's fields and every `#[statics(...)]` attribute.
@@ -130,6 +134,10 @@ fn item(cx: &mut Ctxt, item: Item, raw: &mut RawRobot) {
         ("base", value, args) => {
             let value = value.filter(|_| args.is_none());
             base::item(cx, &item.key, value, &mut raw.base)
+        }
+        ("form", value, args) => {
+            let value = value.filter(|_| args.is_none());
+            form::item(cx, &item.key, value, &mut raw.form)
         }
         ("frame", None, Some(args)) => raw.frames.extend(tree::frame(cx, &item.key, args)),
         ("wrench", None, Some(args)) => raw.wrenches.extend(tree::wrenches(cx, args)),

@@ -299,6 +299,7 @@ pub fn robot(rng: &mut SplitMix64, max_joints: usize) -> Robot {
         constraints,
         springs: Vec::new(),
         report: Default::default(),
+        form: Default::default(),
     };
     let has_mimic = mimic.iter().any(Option::is_some);
     let attributes = (!has_mimic).then(|| attributes(&model, &raw_axes));

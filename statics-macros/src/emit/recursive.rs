@@ -1,0 +1,227 @@
+//! The recursive form's bodies: a `const` table and one call into
+//! `statics_runtime::recursive`, for `gravity_torque` and a fixed base's frame functions when
+//! `form = recursive`, or when the straight-line body would be larger than
+//! [`RECURSIVE_ABOVE_OPERATIONS`].
+//!
+//! Their `OPERATION_COUNTS` are what the runtime's loops do, counted per joint below.
+
+use super::codegen::usize_lit;
+use super::constant::plain;
+use super::counts::OpCount;
+use crate::model::Form;
+use crate::recursive::{Iso, Masses, TableChain, TableJoint, Tables};
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// Above this many operations (of the straight-line body), `form = auto` writes a loop.
+///
+/// Measured on dense random chains (`docs/performance.md` §3): the straight-line code is the
+/// faster below about 2 500 operations (n ≤ 16 joints), the loops above.
+pub const RECURSIVE_ABOVE_OPERATIONS: usize = 4_000;
+
+/// Whether a function whose straight-line body has `ops` operations is written as a loop.
+pub fn chosen(form: Form, ops: &OpCount) -> bool {
+    match form {
+        Form::Recursive => true,
+        Form::Straight => false,
+        Form::Auto => ops.arithmetic() > RECURSIVE_ABOVE_OPERATIONS,
+    }
+}
+
+/// `gravity_torque` as a loop over the tree, with its operation count.
+pub fn gravity_body(tables: &Tables, masses: &Masses) -> (TokenStream, OpCount) {
+    let count = tables.joints.len();
+    let j = usize_lit(count);
+    let joints = tables.joints.iter().map(joint);
+    let bodies = masses.bodies.iter().map(|b| {
+        let (c, s) = (vec3(&b.mass_moment), plain(b.subtree_mass));
+        quote!(__cs::recursive::Body { mass_moment: #c, subtree_mass: #s })
+    });
+    let gravity = vec3(&masses.gravity);
+    let body = quote! {
+        const TREE: __cs::recursive::Tree<#j> = __cs::recursive::Tree {
+            joints: [#(#joints),*],
+            bodies: [#(#bodies),*],
+            gravity: #gravity,
+        };
+        __cs::recursive::gravity_torque(&TREE, q)
+    };
+    let (revolute, prismatic) = kinds(tables.joints.iter());
+    let with_parent = tables.joints.iter().filter(|j| j.parent.is_some()).count();
+    let ops = sum(&[
+        (ANGLE, count),
+        (MOTION, revolute),
+        (GRAVITY_INTO_LINK, count),
+        (REVOLUTE_ROW, revolute),
+        (PRISMATIC_ROW, prismatic),
+        (SHIFT_MOMENT, prismatic),
+        (ADD_TO_PARENT, with_parent),
+    ]);
+    (body, ops)
+}
+
+/// A frame's pose (rotation and origin) as a loop over its chain.
+pub fn pose_body(tables: &Tables, chain: &TableChain) -> (TokenStream, OpCount) {
+    let table = chain_table(tables, chain);
+    let body = quote! {
+        #table
+        __cs::recursive::frame_pose(&CHAIN, q)
+    };
+    let ops = sum(&[(chain_ops(tables, chain), 1), (FRAME_POSE, 1)]);
+    (body, ops)
+}
+
+/// A frame's Jacobian as a loop over its chain.
+pub fn jacobian_body(tables: &Tables, chain: &TableChain) -> (TokenStream, OpCount) {
+    let table = chain_table(tables, chain);
+    let body = quote! {
+        #table
+        __cs::recursive::frame_jacobian(&CHAIN, q)
+    };
+    let (revolute, _) = kinds(chain.joints.iter().map(|&k| &tables.joints[k]));
+    let multiplied = chain
+        .joints
+        .iter()
+        .filter(|&&k| tables.joints[k].multiplier != 1.0)
+        .count();
+    let ops = sum(&[
+        (chain_ops(tables, chain), 1),
+        (FRAME_ORIGIN, 1),
+        (COLUMN, chain.joints.len()),
+        (MULTIPLIED, multiplied),
+        (LEVER_ARM, revolute),
+    ]);
+    (body, ops)
+}
+
+/// `const CHAIN: Chain<K> = ...;`
+fn chain_table(tables: &Tables, chain: &TableChain) -> TokenStream {
+    let k = usize_lit(chain.joints.len());
+    let joints = chain.joints.iter().map(|&i| joint(&tables.joints[i]));
+    let Iso { r, t } = &chain.placement;
+    let (r, t) = (mat3(r), vec3(t));
+    quote! {
+        const CHAIN: __cs::recursive::Chain<#k> = __cs::recursive::Chain {
+            joints: [#(#joints),*],
+            frame_rotation: #r,
+            frame_translation: #t,
+        };
+    }
+}
+
+/// The loop over a chain (as in `gravity_body`).
+fn chain_ops(tables: &Tables, chain: &TableChain) -> OpCount {
+    let (revolute, prismatic) = kinds(chain.joints.iter().map(|&k| &tables.joints[k]));
+    let joints = revolute + prismatic;
+    sum(&[
+        (ANGLE, joints),
+        (MOTION, revolute),
+        (CHILD_POSE, joints),
+        (SHIFT, prismatic),
+    ])
+}
+
+/// The operations of the runtime's loops, step by step (multiplies, adds, negations): what
+/// `OPERATION_COUNTS` reports for a function written as a loop.
+const fn ops(muls: usize, adds: usize, negs: usize) -> OpCount {
+    OpCount {
+        adds,
+        muls,
+        divs: 0,
+        negs,
+        sqrts: 0,
+        powi: 0,
+        sin_cos: 0,
+        trig: 0,
+    }
+}
+/// `multiplier · q + offset`, and its `sin_cos` (counted apart).
+const ANGLE: OpCount = OpCount {
+    sin_cos: 1,
+    ..ops(1, 1, 0)
+};
+/// A revolute joint's `K Rz(θ)`: two columns turned.
+const MOTION: OpCount = ops(12, 6, 0);
+/// A link's world pose from its parent's: `R (K Rz)` and `p + R t`.
+const CHILD_POSE: OpCount = ops(27 + 9, 18 + 6 + 3, 0);
+/// A prismatic joint's origin: `o + d z`.
+const SHIFT: OpCount = ops(3, 3, 0);
+/// Gravity in the child's axes, `(K Rz)ᵀ γ`.
+const GRAVITY_INTO_LINK: OpCount = ops(9, 6, 0);
+/// `γₓ S_y − γ_y Sₓ`, times the multiplier, added to its row.
+const REVOLUTE_ROW: OpCount = ops(2 + 1, 1 + 1, 0);
+/// `−γ_z M`, times the multiplier, added to its row.
+const PRISMATIC_ROW: OpCount = ops(1 + 1, 1, 1);
+/// A subtree's moment about the joint's origin, `S + M d e_z`.
+const SHIFT_MOMENT: OpCount = ops(1, 1, 0);
+/// The subtree's moment added to its parent's: `(K Rz) S + M t`.
+const ADD_TO_PARENT: OpCount = ops(9 + 3, 6 + 3 + 3, 0);
+/// The frame's rotation and origin from the last link's.
+const FRAME_POSE: OpCount = ops(27 + 9, 18 + 6 + 3, 0);
+/// The frame's origin alone.
+const FRAME_ORIGIN: OpCount = ops(9, 6 + 3, 0);
+/// A column's six entries added (times the multiplier, when it is not 1: counted apart).
+const COLUMN: OpCount = ops(0, 6, 0);
+/// A column times a multiplier that is not 1.
+const MULTIPLIED: OpCount = ops(6, 0, 0);
+/// A revolute column's `z × (p − o)`.
+const LEVER_ARM: OpCount = ops(6, 3 + 3, 0);
+
+/// `Σ count · step`.
+fn sum(steps: &[(OpCount, usize)]) -> OpCount {
+    let mut total = OpCount::default();
+    for (step, times) in steps {
+        for _ in 0..*times {
+            total.add(step);
+        }
+    }
+    total
+}
+
+fn kinds<'a>(joints: impl Iterator<Item = &'a TableJoint>) -> (usize, usize) {
+    joints.fold(
+        (0, 0),
+        |(r, p), j| {
+            if j.revolute {
+                (r + 1, p)
+            } else {
+                (r, p + 1)
+            }
+        },
+    )
+}
+
+/// One `recursive::Joint`.
+fn joint(j: &TableJoint) -> TokenStream {
+    let parent = match j.parent {
+        Some(p) => {
+            let p = usize_lit(p);
+            quote!(#p)
+        }
+        None => quote!(__cs::recursive::BASE),
+    };
+    let (revolute, coord) = (j.revolute, usize_lit(j.coord));
+    let (multiplier, offset) = (plain(j.multiplier), plain(j.offset));
+    let (r, t) = (mat3(&j.placement.r), vec3(&j.placement.t));
+    quote! {
+        __cs::recursive::Joint {
+            parent: #parent,
+            revolute: #revolute,
+            coord: #coord,
+            multiplier: #multiplier,
+            offset: #offset,
+            rotation: #r,
+            translation: #t,
+        }
+    }
+}
+
+fn vec3(v: &[f64; 3]) -> TokenStream {
+    let v = v.map(plain);
+    quote!([#(#v),*])
+}
+
+fn mat3(m: &[[f64; 3]; 3]) -> TokenStream {
+    let rows = m.iter().map(vec3);
+    quote!([#(#rows),*])
+}

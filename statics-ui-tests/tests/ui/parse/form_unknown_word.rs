@@ -1,0 +1,12 @@
+use constrained_statics::ConstrainedStatics;
+
+#[derive(ConstrainedStatics)]
+#[statics(
+    form = loops,
+    link(base),
+    link(arm, mass = 2.0, com = [0.3, 0.0, 0.0]),
+    joint(shoulder, revolute, parent = base, child = arm, axis = y),
+)]
+struct Arm;
+
+fn main() {}
