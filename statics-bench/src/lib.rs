@@ -12,3 +12,10 @@ pub mod libm_copy;
 pub mod panda;
 pub mod planar;
 pub mod report;
+// SymPy's straight-line code for the Panda (`sympy/gen_panda_cse.py`, issue 16's baseline),
+// written by a script and checked in as it came out: not formatted by rustfmt, and the
+// lints on style (long literals, `a * -b`, parentheses SymPy's printer adds) are not ours to
+// fix in generated code, whose point is to be SymPy's output unchanged.
+#[rustfmt::skip]
+#[allow(clippy::all, unused_parens)]
+pub mod sympy_panda;
