@@ -8,7 +8,7 @@ use constrained_statics::nalgebra::SVector;
 use statics_bench::panda::Panda;
 use statics_bench::sympy_panda::{
     gravity_torque_sympy, gravity_torque_sympy_default, hand_tcp_jacobian_sympy,
-    hand_tcp_jacobian_sympy_default, JOINT_LIMITS, JOINT_NAMES, URDF_SHA256,
+    hand_tcp_jacobian_sympy_default, JOINT_LIMITS, JOINT_NAMES, OPERATION_COUNTS, URDF_SHA256,
 };
 use statics_reference::SplitMix64;
 
@@ -155,4 +155,61 @@ fn sympy_equals_the_derive_on_random_configurations() {
     println!(
         "{CONFIGURATIONS} configurations: worst relative difference g {worst_g:.2e}, J {worst_j:.2e}"
     );
+}
+
+/// The operation counts §8 of `docs/performance.md` states are those of the derive and of the
+/// checked-in SymPy file (a change to either fails here until the table says the new figures).
+#[test]
+fn operation_counts_in_the_docs_are_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/performance.md");
+    let text = std::fs::read_to_string(path).expect("docs/performance.md");
+    let flat = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    let derive = |name: &str| {
+        Panda::OPERATION_COUNTS
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, o)| *o)
+            .expect("an operation count")
+    };
+    let sympy = |name: &str| {
+        let (_, temporaries, ops) = OPERATION_COUNTS
+            .iter()
+            .find(|(n, _, _)| *n == name)
+            .expect("a SymPy operation count");
+        let op = |k: &str| ops.iter().find(|(o, _)| *o == k).map_or(0, |(_, n)| *n);
+        let arithmetic = op("ADD") + op("SUB") + op("MUL") + op("NEG") + op("DIV");
+        format!(
+            "{arithmetic} ({} add, {} sub, {} mul, {} neg) + {} sin + {} cos; {temporaries} temporaries",
+            op("ADD"),
+            op("SUB"),
+            op("MUL"),
+            op("NEG"),
+            op("SIN"),
+            op("COS")
+        )
+    };
+    for (label, ours, theirs) in [
+        ("`g`", "gravity_torque", "gravity_torque_sympy"),
+        (
+            "hand-TCP `J`",
+            "frame_jacobian(panda_hand_tcp)",
+            "hand_tcp_jacobian_sympy",
+        ),
+    ] {
+        let o = derive(ours);
+        let row = format!(
+            "| {label} | **{}** arithmetic ({} add, {} mul, {} neg) + {} `sin_cos` | {} | {} |",
+            o.arithmetic(),
+            o.adds,
+            o.muls,
+            o.negs,
+            o.sin_cos,
+            sympy(theirs),
+            sympy(&format!("{theirs}_default"))
+        );
+        assert!(
+            flat.contains(&row),
+            "docs/performance.md §8 must state the current counts: `{row}`"
+        );
+    }
 }
