@@ -14,9 +14,10 @@ written the way a SymPy user would write it, independently of the derive:
   rows are `d p_tcp / dq` (`Matrix.jacobian`), the angular rows the world axes of the revolute
   joints on the TCP's path (times the mimic multiplier), zero for prismatic joints;
 * `sympy.cse(exprs, optimizations='basic')` on g (8 expressions) and on the Jacobian (48
-  expressions) separately (and again with SymPy's default, `sympy.cse(exprs)`: neither variant
-  has fewer operations on both, so both are written and timed), and print the result with SymPy's Rust printer (`rust_code`), with
-  the changes that are needed for the code to compile, be right and keep f64 precision:
+  expressions) separately (and again with SymPy's default, `sympy.cse(exprs)`: neither
+  variant has fewer operations on both, so both are written and timed); cse temporaries that
+  no output uses are dropped; the result is printed with SymPy's Rust printer, with the
+  changes that are needed for the code to compile, be right and keep f64 precision:
   floats are printed in full (round-trip `repr`, not 15 digits), integers as `2.0` (SymPy
   prints `2`, an `i32`), integer powers as `x.powi(n)`, and products and sums by the generic
   code printer (SymPy 1.14's Rust printer drops the parentheses of a sum inside a product
