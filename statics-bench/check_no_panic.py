@@ -7,7 +7,9 @@ functions take the frame as a run-time argument, so every arm of their `match` i
 This script disassembles the release build with objdump and lists every function each
 generated probe calls or jumps to outside itself, directly or through the GOT. It fails if any
 is not in ALLOWED (the libm functions the generated code uses), in particular if any
-`core::panicking::*`, `*_failed`, bounds-check or `abort` symbol is reachable.
+`core::panicking::*`, `*_failed`, bounds-check or `abort` symbol is reachable. A call into
+`statics_runtime::` (the loops of `form = recursive`, the sine and cosine kernel) is followed:
+that function's own callees are checked the same way.
 
     python3 statics-bench/check_no_panic.py
 """
@@ -68,6 +70,35 @@ def jump_table_stays_inside(binary, body, jump_line):
     return len(entries) == bound + 1 and all(lo <= table + e <= hi for e in entries)
 
 
+def callees_of(binary, name, body):
+    """The symbols a function calls or jumps to outside itself, the addresses of its direct
+    callees, its unresolved indirect calls and its jump tables."""
+    callees, reached, indirect_unresolved, tables = set(), set(), 0, 0
+    registers = {}
+    for line in body.splitlines():
+        # A GOT load: mov 0x...(%rip),%reg   # addr <symbol>
+        m = re.search(r"mov\s+\S+\(%rip\),(%\w+)\s+# [0-9a-f]+ <([^>]+)>", line)
+        if m:
+            registers[m[1]] = base(m[2])
+        m = re.search(r"\b(call|jmp)\s+([0-9a-f]+) <([^>]+)>", line)
+        if m and base(m[3]) != name:
+            callees.add(base(m[3]))
+            if "+" not in m[3]:
+                reached.add(int(m[2], 16))
+        m = re.search(r"\bcall\s+\*\S*\(%rip\)\s+# [0-9a-f]+ <([^>]+)>", line)
+        if m:
+            callees.add(base(m[1]))
+        m = re.search(r"\b(call|jmp)\s+\*(%\w+)$", line.strip())
+        if m:
+            if m[2] in registers:
+                callees.add(registers[m[2]])
+            elif m[1] == "jmp" and jump_table_stays_inside(binary, body, line):
+                tables += 1
+            else:
+                indirect_unresolved += 1
+    return callees, reached, indirect_unresolved, tables
+
+
 def main():
     subprocess.run(
         ["cargo", "build", "--release", "-p", "statics-bench", "--example", "callgrind_probe"],
@@ -80,11 +111,12 @@ def main():
         ["objdump", "-d", "-C", "--no-show-raw-insn", probe],
         capture_output=True, text=True, check=True,
     ).stdout
-    functions = {}
+    functions, at = {}, {}
     for block in asm.split("\n\n"):
-        m = re.search(r"^[0-9a-f]+ <([^>]+)>:", block, re.M)
+        m = re.search(r"^([0-9a-f]+) <([^>]+)>:", block, re.M)
         if m:
-            functions[m[1]] = block
+            functions[m[2]] = block
+            at[int(m[1], 16)] = (m[2], block)
     failures = 0
     for case in generated:
         name = f"probe_{case}"
@@ -93,36 +125,33 @@ def main():
             print(f"{name}: not found in the binary")
             failures += 1
             continue
-        callees, indirect_unresolved, tables = set(), 0, 0
-        registers = {}
-        for line in body.splitlines():
-            # A GOT load: mov 0x...(%rip),%reg   # addr <symbol>
-            m = re.search(r"mov\s+\S+\(%rip\),(%\w+)\s+# [0-9a-f]+ <([^>]+)>", line)
-            if m:
-                registers[m[1]] = base(m[2])
-            m = re.search(r"\b(call|jmp)\s+([0-9a-f]+) <([^>]+)>", line)
-            if m and base(m[3]) != name:
-                callees.add(base(m[3]))
-            m = re.search(r"\bcall\s+\*\S*\(%rip\)\s+# [0-9a-f]+ <([^>]+)>", line)
-            if m:
-                callees.add(base(m[1]))
-            m = re.search(r"\b(call|jmp)\s+\*(%\w+)$", line.strip())
-            if m:
-                if m[2] in registers:
-                    callees.add(registers[m[2]])
-                elif m[1] == "jmp" and jump_table_stays_inside(probe, body, line):
-                    tables += 1
-                else:
-                    indirect_unresolved += 1
-        instructions = sum(1 for l in body.splitlines() if re.match(r"\s+[0-9a-f]+:\t", l))
-        branches = sum(1 for l in body.splitlines() if re.search(r"\tj(?!mp)[a-z]+\s", l))
+        # The probe, then every statics_runtime function it reaches (by address: the
+        # monomorphisations of one generic function share a demangled name).
+        callees, indirect_unresolved, tables, instructions, branches = set(), 0, 0, 0, 0
+        work, seen = [(name, body)], {name}
+        while work:
+            fname, fbody = work.pop()
+            c, reached, u, t = callees_of(probe, fname, fbody)
+            callees |= c
+            indirect_unresolved, tables = indirect_unresolved + u, tables + t
+            instructions += sum(1 for l in fbody.splitlines() if re.match(r"\s+[0-9a-f]+:\t", l))
+            branches += sum(1 for l in fbody.splitlines() if re.search(r"\tj(?!mp)[a-z]+\s", l))
+            for address in reached:
+                if address in at and at[address][0].startswith("statics_runtime::"):
+                    key = f"{at[address][0]}@{address:x}"
+                    if key not in seen:
+                        seen.add(key)
+                        work.append(at[address])
+        callees = {c for c in callees if not c.startswith("statics_runtime::")}
         bad = sorted(c for c in callees if c not in ALLOWED)
         verdict = "ok" if not bad and not indirect_unresolved else "FAIL"
         if verdict != "ok":
             failures += 1
+        followed = len(seen) - 1
         print(
             f"{name:<30} {verdict}: {instructions} instructions, {branches} conditional "
             f"branches, calls {sorted(callees) or '-'}"
+            + (f" (and {followed} statics_runtime function(s), followed)" if followed else "")
             + (f", {tables} jump table(s) within the function (the match on the frame)" if tables else "")
             + (f", unresolved indirect calls {indirect_unresolved}" if indirect_unresolved else "")
             + (f", NOT ALLOWED {bad}" if bad else "")

@@ -22,7 +22,7 @@ use constrained_statics::nalgebra::SVector;
 use constrained_statics::FrameId;
 use statics_bench::panda::{
     evaluate_by_pieces, flange, flange_nomimic, panda_inputs, reference, tcp_on_plane, trig_floor,
-    Panda, PandaInput, PandaNoMimic, PandaOnPlane,
+    Panda, PandaInput, PandaNoMimic, PandaOnPlane, PandaRecursive,
 };
 use statics_bench::planar::{hand_written, planar_inputs, seed_numeric, PlanarInput, SEED_ARM};
 use statics_bench::report::BATCH;
@@ -44,6 +44,22 @@ pub fn probe_2r_generated(inputs: &[PlanarInput]) {
 pub fn probe_panda_g(inputs: &[PandaInput]) {
     for x in inputs {
         black_box(Panda.gravity_torque(&x.q));
+    }
+}
+
+#[no_mangle]
+#[inline(never)]
+pub fn probe_panda_g_recursive(inputs: &[PandaInput]) {
+    for x in inputs {
+        black_box(PandaRecursive.gravity_torque(&x.q));
+    }
+}
+
+#[no_mangle]
+#[inline(never)]
+pub fn probe_panda_jac_recursive(inputs: &[PandaInput], f: FrameId<PandaRecursive>) {
+    for x in inputs {
+        black_box(PandaRecursive.frame_jacobian(f, &x.q));
     }
 }
 
@@ -195,6 +211,8 @@ pub const CASES: [(&str, bool); 18] = [
     ("2r_numeric", false),
     ("panda_g", true),
     ("panda_g_nomimic", true),
+    ("panda_g_recursive", true),
+    ("panda_jac_recursive", true),
     ("trig_floor", false),
     ("dynibo_g", false),
     ("reference_g", false),
@@ -242,6 +260,11 @@ fn main() {
             "2r_hand" => probe_2r_hand(&planar),
             "2r_numeric" => probe_2r_numeric(&planar),
             "panda_g" => probe_panda_g(&panda),
+            "panda_g_recursive" => probe_panda_g_recursive(&panda),
+            "panda_jac_recursive" => probe_panda_jac_recursive(
+                &panda,
+                PandaRecursive::frame("panda_hand_tcp").expect("the TCP"),
+            ),
             "panda_g_nomimic" => probe_panda_g_nomimic(&panda),
             "trig_floor" => probe_trig_floor(&panda),
             "dynibo_g" => probe_dynibo_g(&mut d, &d_inputs, &mut out_tau),

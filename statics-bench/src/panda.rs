@@ -11,6 +11,13 @@ use statics_reference::{load_fixture, RefRobot, SplitMix64};
 #[statics(wrench(panda_link8))]
 pub struct Panda;
 
+/// [`Panda`] with `form = recursive`: `gravity_torque` and the frame functions as loops over
+/// tables (`check_no_panic.py` checks their machine code too).
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "../tests/robots/panda.urdf", form = recursive)]
+#[statics(wrench(panda_link8))]
+pub struct PandaRecursive;
+
 /// `tests/robots/panda_nomimic.urdf` (the right finger welded instead of mimicking: 8
 /// coordinates), for the comparison with dynibo, which rejects `<mimic>`. Gravity 9.80665
 /// m/s², dynibo's fixed value. One wrench site at the flange.

@@ -30,4 +30,5 @@ mod frame_selection;
 mod fuzz;
 mod operation_counts;
 mod random_robots;
+mod recursive_form;
 mod sym_props;

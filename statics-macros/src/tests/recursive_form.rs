@@ -1,0 +1,65 @@
+//! `form`: which functions the derive writes as loops over tables. By default it chooses per
+//! function by the straight-line body's size, so on a long dense chain the frames near the
+//! base keep their straight-line code and the far ones get loops.
+
+use super::expand_pretty;
+
+/// The expansion of one of the benchmark's random chains, with `extra` items.
+fn chain(n: usize, extra: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(format!("../statics-bench/robots/chain_{n}.urdf"));
+    expand_pretty(&format!(
+        "#[statics(urdf = {:?}{extra})] struct Chain;",
+        path.display().to_string()
+    ))
+}
+
+/// The text of the generated function `name` (up to the next function).
+fn function<'a>(code: &'a str, name: &str) -> &'a str {
+    // `fn name<T...>(` or `fn name(`: not `fn name0`.
+    let start = [format!("fn {name}<"), format!("fn {name}(")]
+        .iter()
+        .find_map(|p| code.find(p.as_str()))
+        .unwrap_or_else(|| panic!("no function {name}"));
+    let rest = &code[start + 3..];
+    // The next line that begins (after its indent and attributes) with `fn `.
+    let mut end = rest.len();
+    let mut at = 0;
+    for line in rest.split_inclusive('\n').skip(1) {
+        at += line.len();
+        if line.trim_start().starts_with("fn ") {
+            end = at - line.len();
+            break;
+        }
+    }
+    let first = rest.find('\n').map_or(0, |e| e + 1);
+    &rest[..(first + end).min(rest.len())]
+}
+
+#[test]
+fn a_long_chain_gets_loops_where_its_functions_are_large() {
+    let code = chain(32, "");
+    let loops = |name: &str| function(&code, name).contains("recursive::");
+    // 5 370 operations of straight-line g, 4 972 for the last link's Jacobian (above 4 000).
+    assert!(loops("gravity_torque"));
+    assert!(loops("__frame_jacobian_32"));
+    assert!(loops("__frame_pose_32"));
+    // The first links' functions are small: straight-line.
+    assert!(!loops("__frame_jacobian_1"));
+    assert!(!loops("__frame_pose_1"));
+    // Everything else stays straight-line.
+    assert!(!loops("gravity_stiffness"));
+    // OPERATION_COUNTS reports the loops' operations.
+    assert!(code.contains("recursive::Tree<32>"));
+}
+
+#[test]
+fn form_forces_either_way() {
+    let short = chain(8, ", form = recursive");
+    assert!(function(&short, "gravity_torque").contains("recursive::gravity_torque"));
+    assert!(function(&short, "__frame_jacobian_1").contains("recursive::frame_jacobian"));
+    let default = chain(8, "");
+    assert!(!default.contains("recursive::"));
+    let straight = chain(32, ", form = straight");
+    assert!(!straight.contains("recursive::"));
+}
