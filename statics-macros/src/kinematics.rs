@@ -185,7 +185,7 @@ pub fn add3(g: &mut Graph, a: &V3, b: &V3) -> V3 {
 
 /// Rotation about a constant unit `axis` by `angle` (Rodrigues' formula, entry by entry, with
 /// the constant coefficients folded so an axis-aligned rotation has only `c` and `s` entries).
-fn axis_rotation(g: &mut Graph, axis: [f64; 3], angle: Id) -> M3 {
+pub fn axis_rotation(g: &mut Graph, axis: [f64; 3], angle: Id) -> M3 {
     let s = g.sin(angle);
     let c = g.cos(angle);
     let mut out = [[Graph::ZERO; 3]; 3];
@@ -216,7 +216,7 @@ fn axis_rotation(g: &mut Graph, axis: [f64; 3], angle: Id) -> M3 {
 }
 
 /// `Rz(yaw) · Ry(pitch) · Rx(roll)`, numerically (and snapped) when the angles are constants.
-fn rpy_rotation(g: &mut Graph, vars: &Vars, rpy: &[Expr; 3]) -> M3 {
+pub fn rpy_rotation(g: &mut Graph, vars: &Vars, rpy: &[Expr; 3]) -> M3 {
     if let (Some(r), Some(p), Some(y)) = (
         rpy[0].as_constant(),
         rpy[1].as_constant(),

@@ -17,11 +17,13 @@
 //! antisymmetric part of `R_bᵀ ∂/∂R_b`).
 
 use super::energy::{spring_energy, weight_energy};
-use super::frames::FrameSym;
+use super::frames::{cross, dot, FrameSym};
 use super::rows::{constraint_rows, ConstraintRows};
-use crate::kinematics::{mat_vec, Kinematics, Vars, M3, V3};
-use crate::model::Model;
-use crate::sym::{gradient, Graph, Id, VarId};
+use crate::kinematics::{
+    axis_rotation, lower, mat_vec, rpy_rotation, Env, Kinematics, Vars, M3, V3,
+};
+use crate::model::{JointKind, Model};
+use crate::sym::{gradient, Graph, Id, Node, VarId};
 
 /// Every quantity of a floating base (see the module's conventions).
 pub struct FloatingSym {
@@ -185,8 +187,17 @@ pub fn build(g: &mut Graph, vars: &Vars, model: &Model, fixed: &FixedBase) -> Fl
     let frames: Vec<FrameSym> = fixed.frames.iter().map(|f| base.frame(g, f)).collect();
 
     let potential = potential(g, vars, model, fixed.kin, &base, &frames);
-    let mut gravity_torque = base.twist_gradient(g, vars, potential).to_vec();
-    gravity_torque.extend(gradient(g, potential, &vars.coord_vars()));
+    // The weight's part of g by the recursion of `weight_torque`; the springs' (which read
+    // the world poses of frames) as the derivative of their energy.
+    let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
+    let springs = spring_energy(g, vars, model, &poses);
+    let mut spring_torque = base.twist_gradient(g, vars, springs).to_vec();
+    spring_torque.extend(gradient(g, springs, &vars.coord_vars()));
+    let gravity_torque = weight_torque(g, vars, model, &base)
+        .into_iter()
+        .zip(spring_torque)
+        .map(|(w, s)| g.add(w, s))
+        .collect::<Vec<_>>();
 
     // No mass: no centre of mass (NaN, as for the fixed base), and no motion of it either.
     let (center_of_mass, center_of_mass_jacobian) =
@@ -260,4 +271,177 @@ fn potential(
     let poses: Vec<(V3, M3)> = frames.iter().map(|f| (f.position, f.rotation)).collect();
     let springs = spring_energy(g, vars, model, &poses);
     g.add(weight, springs)
+}
+
+/// The weight's part of `g = ∂V/∂ν` (6 + n rows), by one pass down the tree and one up, in
+/// each link's own axes (the recursive Newton–Euler pass at rest) rather than as the gradient
+/// of the world potential.
+///
+/// With `u = −R_bᵀ g⃗` (gravity's opposite in base axes), `u_L` the same in the axes of link
+/// `L`, and `h_L = Σ mᵢ xᵢ` the first mass moment of the subtree of `L` about `L`'s origin in
+/// `L`'s axes (`M_L` its mass): a revolute joint between parent `P` and child `L`, with joint
+/// frame `(t, R_o)` in `P` and `R_L = R_o Rot(a, θ)`, has `∂V/∂θ = (R_oᵀ u_P) · (a × Rot(a, θ)
+/// h_L)` and passes `h_P += M_L t + R_L h_L` up; a prismatic one `∂V/∂s = M_L (R_oᵀ u_P) · a`.
+/// The base rows are `M u` (force) and `h_b × u` (moment about the base origin), base axes.
+///
+/// Why not the gradient: the gradient of `−Σ mᵢ g⃗ · (p_b + R_b xᵢ)` reads every link's centre of
+/// mass in base axes, whose rotation products it expands again for each of the three
+/// directions of `R_bᵀ g⃗` (a fixed base needs only the vertical one); here a revolute joint
+/// costs two rotations about its axis (four products each when the axis is a coordinate axis)
+/// and one triple product, whatever the direction of gravity. The same values up to rounding.
+fn weight_torque(g: &mut Graph, vars: &Vars, model: &Model, base: &Base) -> Vec<Id> {
+    // A constant gravity `s ĝ` is split into its largest component's size `s`, carried by
+    // the masses (where it folds into their constants), and a direction `ĝ`, so that `u`
+    // is read off `R_b` with no multiplication for gravity along a coordinate axis; a symbolic
+    // gravity stays whole (`s = 1`).
+    let constant = model.gravity.clone().map(|e| e.as_constant());
+    let (weight, gravity): (Id, V3) = match constant {
+        [Some(x), Some(y), Some(z)] if x != 0.0 || y != 0.0 || z != 0.0 => {
+            let s = x.abs().max(y.abs()).max(z.abs());
+            (g.constant(s), [x, y, z].map(|v| g.constant(v / s)))
+        }
+        _ => (
+            Graph::ONE,
+            model
+                .gravity
+                .clone()
+                .map(|e| lower(g, vars, &e, &Env::EMPTY)),
+        ),
+    };
+    let g_base = mat_t_vec(g, &base.rotation, &gravity);
+    let up_base = g_base.map(|x| g.neg(x));
+
+    // Down the tree: each joint's constant frame and motion, and `u` in the joint frame (before
+    // its motion) and in the child's axes.
+    struct Placed {
+        r_o: M3,
+        t: V3,
+        /// `Rot(a, θ)` of a revolute joint, the displacement of a prismatic one.
+        rotation: Option<M3>,
+        shift: Option<Id>,
+        up: V3,
+    }
+    let mut up_link = vec![[Graph::ZERO; 3]; model.links.len()];
+    up_link[model.root] = up_base;
+    let mut placed = Vec::with_capacity(model.joints.len());
+    for j in &model.joints {
+        let r_o = rpy_rotation(g, vars, &j.rpy);
+        let t = j.xyz.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
+        let up = mat_t_vec(g, &r_o, &up_link[j.parent]);
+        let amount = j.motion.as_ref().map(|m| {
+            let q = g.var(vars.coord(m.coord));
+            let k = g.constant(m.multiplier);
+            let b = g.constant(m.offset);
+            let kq = g.mul(k, q);
+            g.add(kq, b)
+        });
+        let (rotation, shift) = match (j.kind, amount) {
+            (JointKind::Revolute, Some(angle)) => (Some(axis_rotation(g, j.axis, angle)), None),
+            (JointKind::Prismatic, Some(d)) => (None, Some(d)),
+            _ => (None, None),
+        };
+        up_link[j.child] = match &rotation {
+            Some(r) => mat_t_vec(g, r, &up),
+            None => up,
+        };
+        placed.push(Placed {
+            r_o,
+            t,
+            rotation,
+            shift,
+            up,
+        });
+    }
+
+    // Up the tree. A link's moment is kept in two parts until its own joint reads it: the
+    // terms that do not move (its own `m c` and its children's `M t`, summed into constants
+    // for a numeric model) and its children's rotated moments (kept whole: each is shared
+    // with the row of the child's joint).
+    let mut mass = Vec::with_capacity(model.links.len());
+    let mut fixed = Vec::with_capacity(model.links.len());
+    for link in &model.links {
+        let m = lower(g, vars, &link.mass, &Env::EMPTY);
+        let m = g.mul(weight, m);
+        let c = link.com.clone().map(|e| lower(g, vars, &e, &Env::EMPTY));
+        mass.push(m);
+        fixed.push(c.map(|c| g.mul(m, c)));
+    }
+    let mut moving = vec![[Graph::ZERO; 3]; model.links.len()];
+    let moment = |g: &mut Graph, fixed: &V3, moving: &V3| -> V3 {
+        [0, 1, 2].map(|k| g.add_grouped(fixed[k], moving[k]))
+    };
+    let mut torque = vec![Graph::ZERO; 6 + vars.coords];
+    for (j, p) in model.joints.iter().zip(&placed).rev() {
+        let m = mass[j.child];
+        let h = moment(g, &fixed[j.child], &moving[j.child]);
+        if m == Graph::ZERO && h == [Graph::ZERO; 3] {
+            continue;
+        }
+        let axis = j.axis.map(|a| g.constant(a));
+        // The child's subtree in the joint frame, and the joint's row.
+        let (h, row) = match (&p.rotation, p.shift) {
+            (Some(r), _) => {
+                let h = mat_vec(g, r, &h);
+                let lever = cross(g, &axis, &h);
+                (h, dot(g, &p.up, &lever))
+            }
+            (None, Some(d)) => {
+                let along = axis.map(|a| g.mul(a, d));
+                let shift = along.map(|x| g.mul(m, x));
+                let h = [0, 1, 2].map(|k| g.add_grouped(h[k], shift[k]));
+                let up_axis = dot(g, &p.up, &axis);
+                (h, g.mul(m, up_axis))
+            }
+            (None, None) => (h, Graph::ZERO),
+        };
+        if let Some(motion) = &j.motion {
+            let k = g.constant(motion.multiplier);
+            let row = g.mul(k, row);
+            let col = 6 + motion.coord;
+            torque[col] = g.add_grouped(torque[col], row);
+        }
+        // Into the parent's axes.
+        let h = mat_vec(g, &p.r_o, &h);
+        let parent = j.parent;
+        for k in 0..3 {
+            let mt = g.mul(m, p.t[k]);
+            // A component the rotation passed through unchanged still carries the child's
+            // constant part: it joins the parent's constants.
+            let (c, rest) = split_constant(g, h[k]);
+            let mtc = g.add(mt, c);
+            fixed[parent][k] = g.add(fixed[parent][k], mtc);
+            moving[parent][k] = g.add_grouped(moving[parent][k], rest);
+        }
+        mass[parent] = g.add(mass[parent], m);
+    }
+    let h = moment(g, &fixed[model.root], &moving[model.root]);
+    let m = mass[model.root];
+    for k in 0..3 {
+        torque[k] = g.mul(m, up_base[k]);
+    }
+    let moment_row = cross(g, &h, &up_base);
+    torque[3..6].copy_from_slice(&moment_row);
+    torque
+}
+
+/// `x` as a constant and the rest, when it is a sum with a constant term (`(0, x)` otherwise).
+fn split_constant(g: &Graph, x: Id) -> (Id, Id) {
+    if let Node::Add(a, b) = g.node(x) {
+        if g.as_const(a).is_some() {
+            return (a, b);
+        }
+        if g.as_const(b).is_some() {
+            return (b, a);
+        }
+    }
+    match g.as_const(x) {
+        Some(_) => (x, Graph::ZERO),
+        None => (Graph::ZERO, x),
+    }
+}
+
+/// `Mᵀ v`.
+fn mat_t_vec(g: &mut Graph, m: &M3, v: &V3) -> V3 {
+    let t = [0, 1, 2].map(|r| [0, 1, 2].map(|c| m[c][r]));
+    mat_vec(g, &t, v)
 }
