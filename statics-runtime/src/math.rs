@@ -310,6 +310,17 @@ pub fn vector<T: nalgebra::Scalar, const R: usize>(entries: [T; R]) -> nalgebra:
     nalgebra::SVector::from_array_storage(nalgebra::ArrayStorage([entries]))
 }
 
+/// A matrix from its columns, which are its storage (used by a floating base's generated
+/// matrices: [`matrix`]'s transpose of a wide `6 × (6 + n)` Jacobian was an out-of-line copy of
+/// every entry after writing it).
+#[doc(hidden)]
+#[inline(always)]
+pub fn matrix_from_columns<T: nalgebra::Scalar, const R: usize, const C: usize>(
+    columns: [[T; R]; C],
+) -> nalgebra::SMatrix<T, R, C> {
+    nalgebra::SMatrix::from_array_storage(nalgebra::ArrayStorage(columns))
+}
+
 /// A matrix from its rows, written as in mathematics (used by generated code).
 #[doc(hidden)]
 #[inline(always)]

@@ -2,7 +2,7 @@
 //! them: the single-block quantities in table order, then `evaluate` (which combines them),
 //! then the per-frame functions.
 
-use super::codegen::{matrix_tokens, Codegen, Inputs};
+use super::codegen::{matrix_tokens, Codegen, Inputs, Layout};
 use super::frames::{FrameFunctions, Poses, Signature};
 use super::methods::{Dim, Method, Output, Value, FLOATING_METHODS, METHODS};
 use proc_macro2::TokenStream;
@@ -20,7 +20,7 @@ pub fn bodies(code: &mut Codegen, method_generics: &TokenStream) -> Bodies {
     for (m, body) in METHODS.iter().zip(&mut out) {
         if let Value::Expressions(roots) = m.value {
             let roots = roots(code.sym);
-            *body = expressions(code, m, roots);
+            *body = expressions(code, m, roots, Layout::Rows);
         }
     }
     for (m, body) in METHODS.iter().zip(&mut out) {
@@ -54,7 +54,7 @@ pub fn floating_bodies(code: &mut Codegen, method_generics: &TokenStream) -> Bod
     for (m, body) in FLOATING_METHODS.iter().zip(&mut out) {
         if let Value::Expressions(roots) = m.value {
             let roots = roots(code.sym);
-            *body = expressions(code, m, roots);
+            *body = expressions(code, m, roots, Layout::Columns);
         }
     }
     let scalar = code.scalar.clone();
@@ -84,8 +84,13 @@ fn inputs(m: &Method) -> Inputs {
     }
 }
 
-/// A quantity's body, shaped as its output.
-fn expressions(code: &mut Codegen, m: &Method, roots: Vec<crate::sym::Id>) -> TokenStream {
+/// A quantity's body, shaped as its output (a matrix written as `layout` says).
+fn expressions(
+    code: &mut Codegen,
+    m: &Method,
+    roots: Vec<crate::sym::Id>,
+    layout: Layout,
+) -> TokenStream {
     let dim = |d: Dim| match d {
         Dim::N => code.sym.vars.coords,
         Dim::K => code.sym.vars.constraints,
@@ -97,7 +102,7 @@ fn expressions(code: &mut Codegen, m: &Method, roots: Vec<crate::sym::Id>) -> To
     match m.output {
         Output::Matrix(r, c) => {
             let (rows, cols) = (dim(r), dim(c));
-            code.matrix(m.name, roots, rows, cols, inputs(m))
+            code.matrix_in(m.name, roots, (rows, cols, layout), inputs(m))
         }
         Output::Scalar => code.body(m.name, &roots, inputs(m), |r| r[0].clone()),
         _ => code.body(m.name, &roots, inputs(m), vector),

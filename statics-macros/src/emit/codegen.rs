@@ -187,13 +187,13 @@ impl Codegen<'_> {
             .collect()
     }
 
-    /// A `rows × cols` matrix of expressions (row-major) as an `SMatrix`.
-    pub fn matrix(
+    /// A `rows × cols` matrix of expressions (row-major) as an `SMatrix`, written as `layout`
+    /// says (the expressions are emitted in the same order either way).
+    pub fn matrix_in(
         &mut self,
         fname: &str,
         mut roots: Vec<Id>,
-        rows: usize,
-        cols: usize,
+        (rows, cols, layout): (usize, usize, Layout),
         inputs: Inputs,
     ) -> TokenStream {
         debug_assert_eq!(roots.len(), rows * cols);
@@ -201,10 +201,48 @@ impl Codegen<'_> {
             roots.clear();
         }
         let t = self.scalar.clone();
-        self.body(fname, &roots, inputs, move |r| {
-            matrix_tokens(&t, r, rows, cols)
+        let zero = self.locals.zero.clone();
+        self.body(fname, &roots, inputs, move |r| match layout {
+            Layout::Rows => matrix_tokens(&t, r, rows, cols),
+            Layout::Columns => column_tokens(&t, &zero, r, rows, cols),
         })
     }
+}
+
+/// How a generated matrix is written.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// Row by row, `__cs::math::matrix([[row 0], …])`: a fixed base's matrices.
+    Rows,
+    /// Column by column, `__cs::math::matrix_from_columns([[column 0], …])`, nalgebra's own
+    /// storage order: a floating base's, whose `6 × (6 + n)` Jacobians `matrix` wrote twice
+    /// (its transpose, a copy of every entry, was not inlined). A column of zeros is
+    /// `[zero; rows]`.
+    Columns,
+}
+
+/// A `rows × cols` matrix of emitted entries (row-major) written column by column.
+fn column_tokens(
+    t: &Ident,
+    zero: &Ident,
+    entries: &[TokenStream],
+    rows: usize,
+    cols: usize,
+) -> TokenStream {
+    if entries.is_empty() {
+        return matrix_tokens(t, entries, rows, cols);
+    }
+    let zero_tokens = quote!(#zero).to_string();
+    let columns = (0..cols).map(|c| {
+        let column: Vec<&TokenStream> = (0..rows).map(|r| &entries[r * cols + c]).collect();
+        if rows > 1 && column.iter().all(|e| e.to_string() == zero_tokens) {
+            let n = usize_lit(rows);
+            quote!([#zero; #n])
+        } else {
+            quote!([#(#column),*])
+        }
+    });
+    quote!(__cs::math::matrix_from_columns([#(#columns),*]))
 }
 
 /// A `rows × cols` matrix of emitted entries (row-major); an empty one (no constraints)

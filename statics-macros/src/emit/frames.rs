@@ -9,7 +9,7 @@
 //! (the frame's own costs one more rotation product), which halves what the compiler reads for
 //! a long chain; once inlined, the part a caller does not use is removed by the optimiser.
 
-use super::codegen::{usize_lit, Codegen, Inputs};
+use super::codegen::{usize_lit, Codegen, Inputs, Layout};
 use super::methods::FramePart;
 use crate::sym::Id;
 use proc_macro2::TokenStream;
@@ -127,7 +127,12 @@ impl Codegen<'_> {
         for (&f, name) in public.iter().zip(&frame_names) {
             let jacobian = frames[f].jacobian.concat();
             let fname = format!("{prefix}frame_jacobian({name})");
-            jacobians.push(self.matrix(&fname, jacobian, 6, n, none));
+            let layout = if floating {
+                Layout::Columns
+            } else {
+                Layout::Rows
+            };
+            jacobians.push(self.matrix_in(&fname, jacobian, (6, n, layout), none));
         }
         let mut methods = TokenStream::new();
         let mut arms: [Vec<TokenStream>; 3] = Default::default();
