@@ -175,3 +175,35 @@ fn emitted_counts_reach_the_runtime_fields_by_name() {
     assert_eq!(runtime, ours.map(|x| x as u32));
     assert_eq!(r.arithmetic() as usize, o.arithmetic());
 }
+
+/// A floating base's `g` and foot Jacobian on issue 13's benchmark robots. The weight's rows
+/// of the floating `g` come from one pass down the tree and one up (`statics/floating.rs`), so
+/// the G1's costs fewer operations than its fixed-base `g` (the gradient of the potential,
+/// vertical gravity only), not the 3595 of the gradient of the world potential; one `sin_cos`
+/// per joint. A foot's Jacobian is the fixed-base one turned by `R_b`, plus the base columns.
+#[test]
+fn floating_operation_counts() {
+    let a1 =
+        counts(r#"#[statics(urdf = "tests/robots/corpus/a1.urdf", base = floating)] struct A1;"#);
+    let g = get(&a1, "floating_gravity_torque");
+    assert_eq!(g.sin_cos, 12);
+    assert!(g.arithmetic() <= 200, "A1 floating g: {}", g.arithmetic());
+    let j = get(&a1, "floating_frame_jacobian(FL_foot)");
+    assert_eq!(j.sin_cos, 3);
+    assert!(
+        j.arithmetic() <= 125,
+        "A1 foot Jacobian: {}",
+        j.arithmetic()
+    );
+    let g1 = counts(
+        r#"#[statics(urdf = "tests/robots/corpus/g1_29dof_rev_1_0.urdf", base = floating)] struct G1;"#,
+    );
+    let g = get(&g1, "floating_gravity_torque");
+    assert_eq!(g.sin_cos, 29);
+    let fixed = get(&g1, "gravity_torque").arithmetic();
+    assert!(
+        g.arithmetic() <= fixed,
+        "G1 floating g: {} operations, fixed-base g {fixed}",
+        g.arithmetic()
+    );
+}
