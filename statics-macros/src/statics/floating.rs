@@ -14,7 +14,9 @@
 //! Everything is built from the fixed-base quantities (the base frame standing for the world):
 //! a point `x` of the robot is at `p_b + R_b x`, and a derivative along the base twist is read
 //! off the gradient in `R_b` and `p_b` (`∂/∂v_b = R_bᵀ ∂/∂p_b`, and for `∂/∂ω_b` the
-//! antisymmetric part of `R_bᵀ ∂/∂R_b`).
+//! antisymmetric part of `R_bᵀ ∂/∂R_b`). The weight's part of `g` is the exception: it is built
+//! by a pass down and a pass up the tree in link axes (`weight_torque`), several times
+//! cheaper than that gradient.
 
 use super::energy::{spring_energy, weight_energy};
 use super::frames::{cross, dot, FrameSym};
