@@ -9,7 +9,7 @@
 //! (the frame's own costs one more rotation product), which halves what the compiler reads for
 //! a long chain; once inlined, the part a caller does not use is removed by the optimiser.
 
-use super::codegen::{usize_lit, Codegen, Inputs};
+use super::codegen::{usize_lit, Codegen, Inputs, Layout};
 use super::methods::FramePart;
 use super::recursive::{jacobian_body, pose_body};
 use crate::sym::Id;
@@ -133,7 +133,12 @@ impl Codegen<'_> {
         for (&f, name) in public.iter().zip(&frame_names) {
             let jacobian = frames[f].jacobian.concat();
             let fname = format!("{prefix}frame_jacobian({name})");
-            let straight = self.matrix(&fname, jacobian, 6, n, none);
+            let layout = if floating {
+                Layout::Columns
+            } else {
+                Layout::Rows
+            };
+            let straight = self.matrix_in(&fname, jacobian, (6, n, layout), none);
             jacobians.push(match which {
                 Poses::Fixed => self
                     .recursive_instead(&fname, straight, |t| Some(jacobian_body(t, &t.chains[f]))),
