@@ -56,7 +56,12 @@ fn a_long_chain_gets_loops_where_its_functions_are_large() {
 #[test]
 fn form_forces_either_way() {
     let short = chain(8, ", form = recursive");
-    assert!(function(&short, "gravity_torque").contains("recursive::gravity_torque"));
+    let g = function(&short, "gravity_torque");
+    assert!(g.contains("recursive::gravity_torque"));
+    // Dense random axes: every joint after the first is a Denavit–Hartenberg twist of the
+    // one before; the first is placed on the base by a general step.
+    assert_eq!(g.matches("Step::Twist").count(), 7, "{g}");
+    assert_eq!(g.matches("Step::General").count(), 1, "{g}");
     assert!(function(&short, "__frame_jacobian_1").contains("recursive::frame_jacobian"));
     let default = chain(8, "");
     assert!(!default.contains("recursive::"));
