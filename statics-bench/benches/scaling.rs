@@ -25,10 +25,10 @@ use std::fmt::Write as _;
 use std::hint::black_box;
 use std::path::PathBuf;
 
-// Each chain twice: as the derive writes it by default (`form` chosen by size: straight-line
-// code up to 16 joints, loops over tables from 32) and in the other form, forced.
+// Each chain three times: as the derive writes it by default (`form` chosen per function by
+// size) and in each form, forced.
 macro_rules! chains {
-    ($($(#[$cfg:meta])* $auto:ident, $other:ident = $file:literal, $form:ident;)*) => {
+    ($($(#[$cfg:meta])* $auto:ident, $straight:ident, $recursive:ident = $file:literal;)*) => {
         $(
             $(#[$cfg])*
             #[derive(ConstrainedStatics)]
@@ -37,21 +37,26 @@ macro_rules! chains {
 
             $(#[$cfg])*
             #[derive(ConstrainedStatics)]
-            #[statics(urdf = $file, form = $form)]
-            struct $other;
+            #[statics(urdf = $file, form = straight)]
+            struct $straight;
+
+            $(#[$cfg])*
+            #[derive(ConstrainedStatics)]
+            #[statics(urdf = $file, form = recursive)]
+            struct $recursive;
         )*
     };
 }
 
 chains! {
-    Chain2, Chain2Recursive = "robots/chain_2.urdf", recursive;
-    Chain4, Chain4Recursive = "robots/chain_4.urdf", recursive;
-    Chain8, Chain8Recursive = "robots/chain_8.urdf", recursive;
-    Chain16, Chain16Recursive = "robots/chain_16.urdf", recursive;
+    Chain2, Chain2Straight, Chain2Recursive = "robots/chain_2.urdf";
+    Chain4, Chain4Straight, Chain4Recursive = "robots/chain_4.urdf";
+    Chain8, Chain8Straight, Chain8Recursive = "robots/chain_8.urdf";
+    Chain16, Chain16Straight, Chain16Recursive = "robots/chain_16.urdf";
     #[cfg(feature = "large-chains")]
-    Chain32, Chain32Straight = "robots/chain_32.urdf", straight;
+    Chain32, Chain32Straight, Chain32Recursive = "robots/chain_32.urdf";
     #[cfg(feature = "large-chains")]
-    Chain48, Chain48Straight = "robots/chain_48.urdf", straight;
+    Chain48, Chain48Straight, Chain48Recursive = "robots/chain_48.urdf";
 }
 
 const SIZES: [usize; 6] = [2, 4, 8, 16, 32, 48];
@@ -281,21 +286,15 @@ fn main() {
     }
     #[allow(unused_mut)]
     let mut counts = generated![
-        "generated": Chain2,
-        "recursive": Chain2Recursive,
-        "generated": Chain4,
-        "recursive": Chain4Recursive,
-        "generated": Chain8,
-        "recursive": Chain8Recursive,
-        "generated": Chain16,
-        "recursive": Chain16Recursive,
+        "generated": Chain2, "straight": Chain2Straight, "recursive": Chain2Recursive,
+        "generated": Chain4, "straight": Chain4Straight, "recursive": Chain4Recursive,
+        "generated": Chain8, "straight": Chain8Straight, "recursive": Chain8Recursive,
+        "generated": Chain16, "straight": Chain16Straight, "recursive": Chain16Recursive,
     ];
     #[cfg(feature = "large-chains")]
     counts.extend(generated![
-        "generated": Chain32,
-        "straight": Chain32Straight,
-        "generated": Chain48,
-        "straight": Chain48Straight,
+        "generated": Chain32, "straight": Chain32Straight, "recursive": Chain32Recursive,
+        "generated": Chain48, "straight": Chain48Straight, "recursive": Chain48Recursive,
     ]);
     for n in SIZES {
         bench_numeric(&mut c, &session, n);
@@ -309,29 +308,19 @@ fn main() {
         "dynibo_jac",
         "reference_g",
         "reference_jac",
+        "straight_g",
+        "straight_jac",
+        "recursive_g",
+        "recursive_jac",
     ];
     let mut csv = String::from(
-        "n,g_arith,g_sin_cos,g_trig,jac_arith,jac_sin_cos,jac_trig,all_jac_arith,stiffness_arith,generated_g_ns,generated_jac_ns,dynibo_g_ns,dynibo_jac_ns,reference_g_ns,reference_jac_ns,form,other_form,other_g_arith,other_jac_arith,other_g_ns,other_jac_ns\n",
+        "n,g_arith,g_sin_cos,g_trig,jac_arith,jac_sin_cos,jac_trig,all_jac_arith,stiffness_arith,generated_g_ns,generated_jac_ns,dynibo_g_ns,dynibo_jac_ns,reference_g_ns,reference_jac_ns,straight_g_ns,straight_jac_ns,recursive_g_ns,recursive_jac_ns,g_form,jac_form,straight_g_arith,straight_jac_arith,recursive_g_arith,recursive_jac_arith\n",
     );
     let mut series: Vec<Vec<(usize, f64)>> = vec![Vec::new(); sides.len() + 2];
     println!("\n==== scaling: operation counts and medians per call (ns) ====");
     println!(
-        "{:>3} {:>9} {:>7} {:>7} | {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} | {:>9} {:>7} {:>7} {:>9} {:>9}",
-        "n",
-        "form",
-        "g ops",
-        "J ops",
-        "gen g",
-        "gen J",
-        "dynibo g",
-        "dynibo J",
-        "ref g",
-        "ref J",
-        "other",
-        "g ops",
-        "J ops",
-        "g",
-        "J"
+        "{:>3} | {:>9} {:>7} {:>9} | {:>9} {:>7} {:>9} | {:>9} {:>9} | straight {:>6} {:>6} {:>9} {:>9} | recursive {:>6} {:>6} {:>9} {:>9}",
+        "n", "g form", "ops", "ns", "J form", "ops", "ns", "dynibo g", "dynibo J", "g ops", "J ops", "g", "J", "g ops", "J ops", "g", "J"
     );
     let arithmetic =
         |o: Option<OperationCount>| o.map(|o| o.arithmetic().to_string()).unwrap_or_default();
@@ -340,8 +329,8 @@ fn main() {
             .iter()
             .map(|s| session.median_ns(&group(n), s).unwrap_or(f64::NAN))
             .collect();
-        let found = counts.iter().find(|c| c.n == n && c.side == "generated");
-        let other = counts.iter().find(|c| c.n == n && c.side != "generated");
+        let side = |name: &str| counts.iter().find(|c| c.n == n && c.side == name);
+        let (found, straight, recursive) = (side("generated"), side("straight"), side("recursive"));
         let (g, j) = found.map(|c| (c.g, c.jac)).unwrap_or((None, None));
         let all_j = found
             .map(|c| c.all_jacobians.to_string())
@@ -350,16 +339,16 @@ fn main() {
             .and_then(|c| c.stiffness)
             .map(|s| s.to_string())
             .unwrap_or_default();
-        // The derive's own choice: the forced form when it counts the same, else the other.
-        let other_form = other.map(|o| o.side.as_str()).unwrap_or("");
-        let form = match (found, other) {
-            (Some(f), Some(o)) if f.g == o.g => other_form,
-            (Some(_), Some(_)) if other_form == "straight" => "recursive",
-            (Some(_), Some(_)) => "straight",
+        // Which form the derive chose for each function: the forced form with its count.
+        let form = |ours: Option<OperationCount>, of: fn(&Counts) -> Option<OperationCount>| match (
+            ours,
+            recursive.and_then(of),
+        ) {
+            (Some(a), Some(b)) if a == b => "recursive",
+            (Some(_), _) => "straight",
             _ => "",
         };
-        let other_t = [format!("{other_form}_g"), format!("{other_form}_jac")]
-            .map(|side| session.median_ns(&group(n), &side).unwrap_or(f64::NAN));
+        let (g_form, j_form) = (form(g, |c| c.g), form(j, |c| c.jac));
         let cell = |o: Option<OperationCount>, f: fn(&OperationCount) -> u32| {
             o.map(|o| f(&o).to_string()).unwrap_or_default()
         };
@@ -383,28 +372,27 @@ fn main() {
         for v in &t {
             let _ = write!(csv, ",{}", ns(*v));
         }
-        let _ = writeln!(
-            csv,
-            ",{form},{other_form},{},{},{},{}",
-            arithmetic(other.and_then(|o| o.g)),
-            arithmetic(other.and_then(|o| o.jac)),
-            ns(other_t[0]),
-            ns(other_t[1])
-        );
+        let counts_of = |c: Option<&Counts>| {
+            (
+                arithmetic(c.and_then(|c| c.g)),
+                arithmetic(c.and_then(|c| c.jac)),
+            )
+        };
+        let (sg, sj) = counts_of(straight);
+        let (rg, rj) = counts_of(recursive);
+        let _ = writeln!(csv, ",{g_form},{j_form},{sg},{sj},{rg},{rj}");
         println!(
-            "{n:>3} {form:>9} {:>7} {:>7} | {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1} | {other_form:>9} {:>7} {:>7} {:>9.1} {:>9.1}",
+            "{n:>3} | {g_form:>9} {:>7} {:>9.1} | {j_form:>9} {:>7} {:>9.1} | {:>9.1} {:>9.1} | straight {sg:>6} {sj:>6} {:>9.1} {:>9.1} | recursive {rg:>6} {rj:>6} {:>9.1} {:>9.1}",
             cell(g, OperationCount::arithmetic),
-            cell(j, OperationCount::arithmetic),
             t[0],
+            cell(j, OperationCount::arithmetic),
             t[1],
             t[2],
             t[3],
-            t[4],
-            t[5],
-            arithmetic(other.and_then(|o| o.g)),
-            arithmetic(other.and_then(|o| o.jac)),
-            other_t[0],
-            other_t[1]
+            t[6],
+            t[7],
+            t[8],
+            t[9]
         );
         if let Some(g) = g {
             series[0].push((n, g.arithmetic() as f64));

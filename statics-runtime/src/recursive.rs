@@ -5,11 +5,8 @@
 //! 8.6× faster than a general recursive library. A dense 48-joint chain's `gravity_torque` is
 //! 76 KB of machine code, and half of it loads the random constants; there a loop that reads
 //! the same constants from a table runs from a few hundred bytes of code. The derive folds
-//! fixed joints and gives every moving joint's link a frame whose `z` is the joint axis, at
-//! compile time. Along a chain it places those frames as Denavit and Hartenberg did (the `x`
-//! axis on the common normal to the next joint's axis, modified convention), so most steps are
-//! a [`Step::Twist`]: a shift and a turn about `x`, then the joint's turn about `z` — half the
-//! arithmetic of a general rotation product.
+//! fixed joints, and turns every moving joint's frame so that its axis is `z`, at compile time,
+//! so each step of the loop is one constant rotation product and one rotation about `z`.
 //!
 //! The conventions are the straight-line code's (see the crate docs): world axes, `g = ∂V/∂q`
 //! with `V = −Σ mᵢ g⃗·cᵢ`, Jacobian rows `[linear; angular]` at the frame's origin, and a joint's
@@ -23,7 +20,7 @@
 //!
 //! ```
 //! use statics_runtime::nalgebra::SVector;
-//! use statics_runtime::recursive::{gravity_torque, Body, Joint, Step, Tree, BASE};
+//! use statics_runtime::recursive::{gravity_torque, Body, Joint, Tree, BASE};
 //!
 //! // A pendulum: one revolute joint about y (turned to z by the joint's rotation), 2 kg at
 //! // 0.5 m below the joint, gravity −9.81 z.
@@ -35,10 +32,8 @@
 //!         multiplier: 1.0,
 //!         offset: 0.0,
 //!         // Columns of the joint frame in the parent's axes: x, then y = −z of the parent…
-//!         step: Step::General {
-//!             rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
-//!             translation: [0.0, 0.0, 0.0],
-//!         },
+//!         rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+//!         translation: [0.0, 0.0, 0.0],
 //!     }],
 //!     // …so the centre of mass, at −0.5 along the parent's z, is at +0.5 along the joint's y.
 //!     bodies: [Body { mass_moment: [0.0, 1.0, 0.0], subtree_mass: 2.0 }],
@@ -59,9 +54,8 @@ pub const BASE: usize = usize::MAX;
 
 /// A moving joint: where its frame sits on its parent's frame, and how it moves.
 ///
-/// The joint's frame has the joint axis as its `z` axis and its origin on the axis; its child
-/// link's frame is the joint frame turned by the angle about `z` (revolute) or moved by it
-/// along `z` (prismatic).
+/// The joint's frame has the joint axis as its `z` axis; its child link's frame is the joint
+/// frame turned by the angle about `z` (revolute) or moved by it along `z` (prismatic).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Joint {
     /// The joint whose child link is this joint's parent link ([`BASE`] for the base); it comes
@@ -75,34 +69,11 @@ pub struct Joint {
     pub multiplier: f64,
     /// See `multiplier`.
     pub offset: f64,
-    /// The joint frame in the parent's frame.
-    pub step: Step,
-}
-
-/// Where a joint's frame is on its parent's frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Step {
-    /// Any placement.
-    General {
-        /// The rotation parent ← joint: row `r` holds entries `(r, 0..3)`.
-        rotation: [[f64; 3]; 3],
-        /// The joint frame's origin in the parent's frame.
-        translation: [f64; 3],
-    },
-    /// A revolute joint placed as in the modified Denavit–Hartenberg convention: the parent's
-    /// frame shifted by `a` along its `x` axis and turned by `α` about it; after the joint's
-    /// turn about `z`, the child's origin is `d` further along `z`. (The constant turn `θ₀`
-    /// about `z` is in the joint's `offset`.)
-    Twist {
-        /// The shift along the parent's `x` (the common normal's length), metres.
-        a: f64,
-        /// `cos α`, of the turn about the parent's `x` that brings its `z` onto this axis.
-        cos_alpha: f64,
-        /// `sin α`.
-        sin_alpha: f64,
-        /// The child's origin along this axis, from the common normal's foot, metres.
-        d: f64,
-    },
+    /// The joint frame's axes in the parent's frame: row `r` holds entries `(r, 0..3)` of the
+    /// rotation parent ← joint.
+    pub rotation: [[f64; 3]; 3],
+    /// The joint frame's origin in the parent's frame.
+    pub translation: [f64; 3],
 }
 
 /// The mass a moving joint carries in its own child link (with every link fixed to it).
@@ -130,12 +101,62 @@ pub struct Tree<const J: usize> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Chain<const K: usize> {
     /// The moving joints from the base outwards; each one's parent is the one before it
-    /// (`parent` says only whether it is the base: [`BASE`] for the first).
+    /// (`parent` is not read).
     pub joints: [Joint; K],
     /// The frame's axes in the last link's frame (row-major rotation link ← frame).
     pub frame_rotation: [[f64; 3]; 3],
     /// The frame's origin in the last link's frame.
     pub frame_translation: [f64; 3],
+}
+
+/// What a joint does at the current `q`: the child link's axes in the parent's,
+/// `K Rz(θ)` (revolute) or `K` (prismatic), and its displacement along the joint axis.
+///
+/// Formed for every joint first, from the constants and `sin_cos` alone, so the passes along
+/// the tree multiply by one matrix per joint: their chains of dependent products are half as
+/// long as turning the axes after the constant rotation.
+#[derive(Clone, Copy)]
+struct Motion<T> {
+    rotation: Matrix3<T>,
+    displacement: T,
+}
+
+/// Every joint's angle (or displacement) and its sine and cosine, from one `sin_cos_array`.
+fn angles<T: Real, const N: usize, const J: usize>(
+    joints: &[Joint; J],
+    q: &SVector<T, N>,
+) -> [(T, T, T); J] {
+    let angle: [T; J] = core::array::from_fn(|i| {
+        let j = &joints[i];
+        let x = q.as_slice().get(j.coord).copied().unwrap_or_else(T::zero);
+        x * num(j.multiplier) + num(j.offset)
+    });
+    let (s, c) = sin_cos_array(angle);
+    core::array::from_fn(|i| (angle[i], s[i], c[i]))
+}
+
+impl<T: Real> Motion<T> {
+    /// The joint's motion at `(angle, sin, cos)`.
+    #[inline(always)]
+    fn of(j: &Joint, (angle, s, c): (T, T, T)) -> Motion<T> {
+        let k = matrix::<T>(&j.rotation);
+        if j.revolute {
+            let (x, y) = (k.column(0), k.column(1));
+            Motion {
+                rotation: Matrix3::from_columns(&[
+                    x * c + y * s,
+                    y * c - x * s,
+                    k.column(2).into_owned(),
+                ]),
+                displacement: T::zero(),
+            }
+        } else {
+            Motion {
+                rotation: k,
+                displacement: angle,
+            }
+        }
+    }
 }
 
 /// A link's world pose: rotation (columns are its axes) and origin.
@@ -153,62 +174,18 @@ impl<T: Real> Pose<T> {
         }
     }
 
-    /// The child link's world pose, and the joint's world axis and a point of it, from this
-    /// (the parent's) pose and the joint's `(angle, sin, cos)`.
+    /// The child link's pose, and the joint's world axis and origin.
     #[inline(always)]
-    fn child(&self, j: &Joint, (angle, s, c): (T, T, T)) -> (Pose<T>, Vector3<T>, Vector3<T>) {
-        let r = &self.rotation;
-        match &j.step {
-            Step::Twist {
-                a,
-                cos_alpha,
-                sin_alpha,
-                d,
-            } => {
-                let (ca, sa): (T, T) = (num(*cos_alpha), num(*sin_alpha));
-                let (x, y, z) = (r.column(0), r.column(1), r.column(2));
-                let y1 = y * ca + z * sa;
-                let axis = z * ca - y * sa;
-                let on_axis = self.origin + x * num::<T>(*a);
-                let rotation = Matrix3::from_columns(&[x * c + y1 * s, y1 * c - x * s, axis]);
-                let origin = on_axis + axis * num::<T>(*d);
-                (Pose { rotation, origin }, axis, on_axis)
-            }
-            Step::General {
-                rotation,
-                translation,
-            } => {
-                let k = matrix::<T>(rotation);
-                let (frame, on_axis) = if j.parent == BASE {
-                    (k, vector::<T>(translation))
-                } else {
-                    (r * k, self.origin + r * vector::<T>(translation))
-                };
-                let (x, y, axis) = (frame.column(0), frame.column(1), frame.column(2));
-                let axis = axis.into_owned();
-                if j.revolute {
-                    let rotation = Matrix3::from_columns(&[x * c + y * s, y * c - x * s, axis]);
-                    (
-                        Pose {
-                            rotation,
-                            origin: on_axis,
-                        },
-                        axis,
-                        on_axis,
-                    )
-                } else {
-                    let origin = on_axis + axis * angle;
-                    (
-                        Pose {
-                            rotation: frame,
-                            origin,
-                        },
-                        axis,
-                        on_axis,
-                    )
-                }
-            }
-        }
+    fn child(&self, j: &Joint, m: &Motion<T>) -> (Pose<T>, Vector3<T>, Vector3<T>) {
+        let joint_origin = self.origin + self.rotation * vector::<T>(&j.translation);
+        let rotation = self.rotation * m.rotation;
+        let axis = rotation.column(2).into_owned();
+        let origin = if j.revolute {
+            joint_origin
+        } else {
+            joint_origin + axis * m.displacement
+        };
+        (Pose { rotation, origin }, axis, joint_origin)
     }
 }
 
@@ -222,35 +199,10 @@ fn vector<T: Real>(v: &[f64; 3]) -> Vector3<T> {
     Vector3::new(num(v[0]), num(v[1]), num(v[2]))
 }
 
-/// Every joint's angle (or displacement) and its sine and cosine, from one `sin_cos_array`.
-fn angles<T: Real, const N: usize, const J: usize>(
-    joints: &[Joint; J],
-    q: &SVector<T, N>,
-) -> [(T, T, T); J] {
-    let angle: [T; J] = core::array::from_fn(|i| {
-        let j = &joints[i];
-        let x = q.as_slice().get(j.coord).copied().unwrap_or_else(T::zero);
-        x * num(j.multiplier) + num(j.offset)
-    });
-    let (s, c) = sin_cos_array(angle);
-    core::array::from_fn(|i| (angle[i], s[i], c[i]))
-}
-
-/// `v` turned by `Rz(θ)`, or back by its transpose.
-#[inline(always)]
-fn turn_z<T: Real>(v: &Vector3<T>, s: T, c: T) -> Vector3<T> {
-    Vector3::new(v.x * c - v.y * s, v.x * s + v.y * c, v.z)
-}
-
-#[inline(always)]
-fn turn_z_back<T: Real>(v: &Vector3<T>, s: T, c: T) -> Vector3<T> {
-    Vector3::new(v.x * c + v.y * s, v.y * c - v.x * s, v.z)
-}
-
 /// `g(q) = ∂V/∂q` of the tree, in each link's own axes (no world rotation is ever formed):
-/// one pass out carries gravity into every link's frame, `γ_child = (step · Rz(θ))ᵀ γ_parent`;
-/// one pass in gathers every subtree's mass moment about its link's origin, `S`, into its
-/// parent's (moved by the step). A revolute joint's row is `e_z · (γ × S) = γₓ S_y − γ_y Sₓ`
+/// one pass out carries gravity into every link's frame, `γ_child = Rz(θ)ᵀ Kᵀ γ_parent`; one
+/// pass in gathers every subtree's mass moment about its link's origin, `S`, into its parent's,
+/// `S_parent += K (Rz(θ) S) + M t`. A revolute joint's row is `e_z · (γ × S) = γₓ S_y − γ_y Sₓ`
 /// (the world `a · (g⃗ × (S − M o))`), a prismatic one's `−M γ_z`, times its multiplier.
 pub fn gravity_torque<T: Real, const N: usize, const J: usize>(
     tree: &Tree<J>,
@@ -259,73 +211,32 @@ pub fn gravity_torque<T: Real, const N: usize, const J: usize>(
     let angles = angles(&tree.joints, q);
     let base: Vector3<T> = vector(&tree.gravity);
     let mut gravity = [base; J];
+    let mut motion = [Motion {
+        rotation: Matrix3::identity(),
+        displacement: T::zero(),
+    }; J];
     for (i, j) in tree.joints.iter().enumerate() {
         let parent = gravity.get(j.parent).copied().unwrap_or(base);
-        let (_, s, c) = angles[i];
-        let in_joint = match &j.step {
-            Step::Twist {
-                cos_alpha,
-                sin_alpha,
-                ..
-            } => {
-                let (ca, sa): (T, T) = (num(*cos_alpha), num(*sin_alpha));
-                let (y, z) = (parent.y, parent.z);
-                Vector3::new(parent.x, y * ca + z * sa, z * ca - y * sa)
-            }
-            Step::General { rotation, .. } => matrix::<T>(rotation).tr_mul(&parent),
-        };
-        gravity[i] = if j.revolute {
-            turn_z_back(&in_joint, s, c)
-        } else {
-            in_joint
-        };
+        motion[i] = Motion::of(j, angles[i]);
+        gravity[i] = motion[i].rotation.tr_mul(&parent);
     }
     let mut moments: [Vector3<T>; J] =
         core::array::from_fn(|i| vector(&tree.bodies[i].mass_moment));
     let mut g = SVector::<T, N>::zeros();
     for (i, j) in tree.joints.iter().enumerate().rev() {
-        let (moment, gamma, (angle, s, c)) = (moments[i], gravity[i], angles[i]);
+        let (moment, gamma, m) = (moments[i], gravity[i], &motion[i]);
         let mass: T = num(tree.bodies[i].subtree_mass);
-        let row = if j.revolute {
-            gamma.x * moment.y - gamma.y * moment.x
+        let (row, about_joint) = if j.revolute {
+            (gamma.x * moment.y - gamma.y * moment.x, moment)
         } else {
-            -(gamma.z * mass)
+            let shifted = Vector3::new(moment.x, moment.y, moment.z + mass * m.displacement);
+            (-(gamma.z * mass), shifted)
         };
         if let Some(out) = g.as_mut_slice().get_mut(j.coord) {
             *out += row * num(j.multiplier);
         }
-        let Some(up) = moments.get_mut(j.parent) else {
-            continue;
-        };
-        match &j.step {
-            Step::Twist {
-                a,
-                cos_alpha,
-                sin_alpha,
-                d,
-            } => {
-                // About the joint frame's origin, in its axes; then in the parent's.
-                let mut v = moment;
-                v.z += mass * num::<T>(*d);
-                let w = turn_z(&v, s, c);
-                let (ca, sa): (T, T) = (num(*cos_alpha), num(*sin_alpha));
-                *up += Vector3::new(
-                    w.x + mass * num::<T>(*a),
-                    w.y * ca - w.z * sa,
-                    w.y * sa + w.z * ca,
-                );
-            }
-            Step::General {
-                rotation,
-                translation,
-            } => {
-                let about_joint = if j.revolute {
-                    turn_z(&moment, s, c)
-                } else {
-                    Vector3::new(moment.x, moment.y, moment.z + mass * angle)
-                };
-                *up += matrix::<T>(rotation) * about_joint + vector::<T>(translation) * mass;
-            }
+        if let Some(up) = moments.get_mut(j.parent) {
+            *up += m.rotation * about_joint + vector::<T>(&j.translation) * mass;
         }
     }
     g
@@ -339,7 +250,7 @@ pub fn frame_pose<T: Real, const N: usize, const K: usize>(
     let angles = angles(&chain.joints, q);
     let mut link = Pose::base();
     for (j, &a) in chain.joints.iter().zip(&angles) {
-        link = link.child(j, a).0;
+        link = link.child(j, &Motion::of(j, a)).0;
     }
     (
         link.rotation * matrix::<T>(&chain.frame_rotation),
@@ -358,7 +269,7 @@ pub fn frame_jacobian<T: Real, const N: usize, const K: usize>(
     let mut link = Pose::base();
     let mut axes = [(Vector3::zeros(), Vector3::zeros()); K];
     for ((j, &a), axis) in chain.joints.iter().zip(&angles).zip(&mut axes) {
-        let (child, z, o) = link.child(j, a);
+        let (child, z, o) = link.child(j, &Motion::of(j, a));
         link = child;
         *axis = (z, o);
     }

@@ -116,15 +116,12 @@ impl Codegen<'_> {
         let Some((_, ops)) = self.ops.iter_mut().find(|(n, _)| n == fname) else {
             return straight;
         };
-        if !chosen(self.model.form, ops) {
-            return straight;
-        }
         match recursive(tables) {
-            Some((body, count)) => {
+            Some((body, count)) if chosen(self.model.form, ops, &count) => {
                 *ops = count;
                 body
             }
-            None => straight,
+            _ => straight,
         }
     }
 

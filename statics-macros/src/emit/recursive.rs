@@ -1,31 +1,37 @@
 //! The recursive form's bodies: a `const` table and one call into
 //! `statics_runtime::recursive`, for `gravity_torque` and a fixed base's frame functions when
-//! `form = recursive`, or when the straight-line body would be larger than
-//! [`RECURSIVE_ABOVE_OPERATIONS`].
+//! `form = recursive`, or by size without `form` (see [`chosen`]).
 //!
 //! Their `OPERATION_COUNTS` are what the runtime's loops do, counted per joint below.
 
 use super::codegen::usize_lit;
 use super::constant::plain;
 use super::counts::OpCount;
-use crate::geometry::snap;
 use crate::model::Form;
-use crate::recursive::{Iso, Masses, TableChain, TableJoint, TableStep, Tables};
+use crate::recursive::{Iso, Masses, TableChain, TableJoint, Tables};
 use proc_macro2::TokenStream;
 use quote::quote;
 
-/// Above this many operations (of the straight-line body), `form = auto` writes a loop.
-///
-/// Measured on dense random chains (`docs/performance.md` §3): the straight-line code is the
-/// faster below about 2 500 operations (n ≤ 16 joints), the loops above.
-pub const RECURSIVE_ABOVE_OPERATIONS: usize = 4_000;
+/// Without `form`, a function is a loop when the loop does at most this fraction of the
+/// straight-line body's operations: a loop's operation costs more than straight-line code's
+/// (it reads its constants from the table and cannot drop zeros), by 1.3–1.6× on the dense
+/// chains of `docs/performance.md` §3.
+pub const RECURSIVE_AT_MOST: f64 = 0.6;
 
-/// Whether a function whose straight-line body has `ops` operations is written as a loop.
-pub fn chosen(form: Form, ops: &OpCount) -> bool {
+/// Without `form`, a function is also a loop when the straight-line body is larger than this
+/// and the loop does fewer operations: straight-line code of this size stops fitting the
+/// instruction cache (a dense 32-joint chain's `g` and last Jacobian).
+pub const STRAIGHT_AT_MOST_OPERATIONS: usize = 4_000;
+
+/// Whether a function is written as a loop, from the operations of its two forms.
+pub fn chosen(form: Form, straight: &OpCount, recursive: &OpCount) -> bool {
+    let (s, r) = (straight.arithmetic(), recursive.arithmetic());
     match form {
         Form::Recursive => true,
         Form::Straight => false,
-        Form::Auto => ops.arithmetic() > RECURSIVE_ABOVE_OPERATIONS,
+        Form::Auto => {
+            (r as f64) <= RECURSIVE_AT_MOST * s as f64 || (s > STRAIGHT_AT_MOST_OPERATIONS && r < s)
+        }
     }
 }
 
@@ -47,10 +53,17 @@ pub fn gravity_body(tables: &Tables, masses: &Masses) -> (TokenStream, OpCount) 
         };
         __cs::recursive::gravity_torque(&TREE, q)
     };
-    let mut ops = OpCount::default();
-    for j in &tables.joints {
-        ops.add(&gravity_step_ops(j));
-    }
+    let (revolute, prismatic) = kinds(tables.joints.iter());
+    let with_parent = tables.joints.iter().filter(|j| j.parent.is_some()).count();
+    let ops = sum(&[
+        (ANGLE, count),
+        (MOTION, revolute),
+        (GRAVITY_INTO_LINK, count),
+        (REVOLUTE_ROW, revolute),
+        (PRISMATIC_ROW, prismatic),
+        (SHIFT_MOMENT, prismatic),
+        (ADD_TO_PARENT, with_parent),
+    ]);
     (body, ops)
 }
 
@@ -72,17 +85,19 @@ pub fn jacobian_body(tables: &Tables, chain: &TableChain) -> (TokenStream, OpCou
         #table
         __cs::recursive::frame_jacobian(&CHAIN, q)
     };
-    let mut ops = chain_ops(tables, chain);
-    ops.add(&FRAME_ORIGIN);
-    for j in chain.joints.iter().map(|&k| &tables.joints[k]) {
-        ops.add(&COLUMN);
-        if j.multiplier != 1.0 {
-            ops.add(&MULTIPLIED);
-        }
-        if j.revolute {
-            ops.add(&LEVER_ARM);
-        }
-    }
+    let (revolute, _) = kinds(chain.joints.iter().map(|&k| &tables.joints[k]));
+    let multiplied = chain
+        .joints
+        .iter()
+        .filter(|&&k| tables.joints[k].multiplier != 1.0)
+        .count();
+    let ops = sum(&[
+        (chain_ops(tables, chain), 1),
+        (FRAME_ORIGIN, 1),
+        (COLUMN, chain.joints.len()),
+        (MULTIPLIED, multiplied),
+        (LEVER_ARM, revolute),
+    ]);
     (body, ops)
 }
 
@@ -101,46 +116,16 @@ fn chain_table(tables: &Tables, chain: &TableChain) -> TokenStream {
     }
 }
 
-/// The loop over a chain: each joint's step to its child's world pose.
+/// The loop over a chain (as in `gravity_body`).
 fn chain_ops(tables: &Tables, chain: &TableChain) -> OpCount {
-    let mut total = OpCount::default();
-    for j in chain.joints.iter().map(|&k| &tables.joints[k]) {
-        total.add(&ANGLE);
-        let step = match (&j.step, j.parent, j.revolute) {
-            (TableStep::Twist { .. }, _, _) => TWIST_POSE,
-            (TableStep::General(_), None, true) => TURN,
-            (TableStep::General(_), None, false) => SHIFT,
-            (TableStep::General(_), Some(_), true) => sum(&[(GENERAL_POSE, 1), (TURN, 1)]),
-            (TableStep::General(_), Some(_), false) => sum(&[(GENERAL_POSE, 1), (SHIFT, 1)]),
-        };
-        total.add(&step);
-    }
-    total
-}
-
-/// One joint's share of `gravity_torque`: its angle, gravity carried into its link, its row,
-/// and its subtree's moment carried into its parent's.
-fn gravity_step_ops(j: &TableJoint) -> OpCount {
-    let twist = matches!(j.step, TableStep::Twist { .. });
-    let mut steps = vec![(ANGLE, 1)];
-    steps.push(if twist {
-        (TWIST_BACK, 1)
-    } else {
-        (GENERAL_BACK, 1)
-    });
-    if j.revolute {
-        steps.extend([(TURN_BACK, 1), (REVOLUTE_ROW, 1)]);
-    } else {
-        steps.push((PRISMATIC_ROW, 1));
-    }
-    if j.parent.is_some() {
-        steps.push(match (twist, j.revolute) {
-            (true, _) => (TWIST_MOMENT, 1),
-            (false, true) => (GENERAL_TURNED_MOMENT, 1),
-            (false, false) => (GENERAL_SHIFTED_MOMENT, 1),
-        });
-    }
-    sum(&steps)
+    let (revolute, prismatic) = kinds(chain.joints.iter().map(|&k| &tables.joints[k]));
+    let joints = revolute + prismatic;
+    sum(&[
+        (ANGLE, joints),
+        (MOTION, revolute),
+        (CHILD_POSE, joints),
+        (SHIFT, prismatic),
+    ])
 }
 
 /// The operations of the runtime's loops, step by step (multiplies, adds, negations): what
@@ -162,30 +147,22 @@ const ANGLE: OpCount = OpCount {
     sin_cos: 1,
     ..ops(1, 1, 0)
 };
-/// A twist's child pose: `Rx(α)`, the shift `a x`, the turn `Rz(θ)` and `d z`.
-const TWIST_POSE: OpCount = ops(12 + 3 + 12 + 3, 6 + 3 + 6 + 3, 0);
-/// A general step after a moving parent: `R K` and `p + R t`.
-const GENERAL_POSE: OpCount = ops(27 + 9, 18 + 6 + 3, 0);
-/// A revolute joint's turn of two axes.
-const TURN: OpCount = ops(12, 6, 0);
+/// A revolute joint's `K Rz(θ)`: two columns turned.
+const MOTION: OpCount = ops(12, 6, 0);
+/// A link's world pose from its parent's: `R (K Rz)` and `p + R t`.
+const CHILD_POSE: OpCount = ops(27 + 9, 18 + 6 + 3, 0);
 /// A prismatic joint's origin: `o + d z`.
 const SHIFT: OpCount = ops(3, 3, 0);
-/// Gravity into a twist's frame, `Rx(α)ᵀ γ`.
-const TWIST_BACK: OpCount = ops(4, 2, 0);
-/// Gravity into a general step's frame, `Kᵀ γ`.
-const GENERAL_BACK: OpCount = ops(9, 6, 0);
-/// Gravity turned back by the joint, `Rz(θ)ᵀ γ`.
-const TURN_BACK: OpCount = ops(4, 2, 0);
+/// Gravity in the child's axes, `(K Rz)ᵀ γ`.
+const GRAVITY_INTO_LINK: OpCount = ops(9, 6, 0);
 /// `γₓ S_y − γ_y Sₓ`, times the multiplier, added to its row.
 const REVOLUTE_ROW: OpCount = ops(2 + 1, 1 + 1, 0);
 /// `−γ_z M`, times the multiplier, added to its row.
 const PRISMATIC_ROW: OpCount = ops(1 + 1, 1, 1);
-/// A twist's subtree moment into the parent's: `d`, `Rz(θ)`, `Rx(α)`, `a`, added.
-const TWIST_MOMENT: OpCount = ops(1 + 4 + 4 + 1, 1 + 2 + 2 + 1 + 3, 0);
-/// A general revolute step's: `K Rz(θ) S + M t`, added.
-const GENERAL_TURNED_MOMENT: OpCount = ops(4 + 9 + 3, 2 + 6 + 3 + 3, 0);
-/// A general prismatic step's: `K (S + M d e_z) + M t`, added.
-const GENERAL_SHIFTED_MOMENT: OpCount = ops(1 + 9 + 3, 1 + 6 + 3 + 3, 0);
+/// A subtree's moment about the joint's origin, `S + M d e_z`.
+const SHIFT_MOMENT: OpCount = ops(1, 1, 0);
+/// The subtree's moment added to its parent's: `(K Rz) S + M t`.
+const ADD_TO_PARENT: OpCount = ops(9 + 3, 6 + 3 + 3, 0);
 /// The frame's rotation and origin from the last link's.
 const FRAME_POSE: OpCount = ops(27 + 9, 18 + 6 + 3, 0);
 /// The frame's origin alone.
@@ -208,6 +185,19 @@ fn sum(steps: &[(OpCount, usize)]) -> OpCount {
     total
 }
 
+fn kinds<'a>(joints: impl Iterator<Item = &'a TableJoint>) -> (usize, usize) {
+    joints.fold(
+        (0, 0),
+        |(r, p), j| {
+            if j.revolute {
+                (r + 1, p)
+            } else {
+                (r, p + 1)
+            }
+        },
+    )
+}
+
 /// One `recursive::Joint`.
 fn joint(j: &TableJoint) -> TokenStream {
     let parent = match j.parent {
@@ -219,17 +209,7 @@ fn joint(j: &TableJoint) -> TokenStream {
     };
     let (revolute, coord) = (j.revolute, usize_lit(j.coord));
     let (multiplier, offset) = (plain(j.multiplier), plain(j.offset));
-    let step = match &j.step {
-        TableStep::General(Iso { r, t }) => {
-            let (r, t) = (mat3(r), vec3(t));
-            quote!(__cs::recursive::Step::General { rotation: #r, translation: #t })
-        }
-        TableStep::Twist { a, alpha, d } => {
-            let (sa, ca) = alpha.sin_cos();
-            let (a, ca, sa, d) = (plain(*a), plain(snap(ca)), plain(snap(sa)), plain(*d));
-            quote!(__cs::recursive::Step::Twist { a: #a, cos_alpha: #ca, sin_alpha: #sa, d: #d })
-        }
-    };
+    let (r, t) = (mat3(&j.placement.r), vec3(&j.placement.t));
     quote! {
         __cs::recursive::Joint {
             parent: #parent,
@@ -237,7 +217,8 @@ fn joint(j: &TableJoint) -> TokenStream {
             coord: #coord,
             multiplier: #multiplier,
             offset: #offset,
-            step: #step,
+            rotation: #r,
+            translation: #t,
         }
     }
 }

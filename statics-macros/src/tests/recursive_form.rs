@@ -1,6 +1,6 @@
 //! `form`: which functions the derive writes as loops over tables. By default it chooses per
-//! function by the straight-line body's size, so on a long dense chain the frames near the
-//! base keep their straight-line code and the far ones get loops.
+//! function from the operations of both forms (`emit::recursive::chosen`), so on a long dense
+//! chain the frames near the base keep their straight-line code and the far ones get loops.
 
 use super::expand_pretty;
 
@@ -40,7 +40,8 @@ fn function<'a>(code: &'a str, name: &str) -> &'a str {
 fn a_long_chain_gets_loops_where_its_functions_are_large() {
     let code = chain(32, "");
     let loops = |name: &str| function(&code, name).contains("recursive::");
-    // 5 370 operations of straight-line g, 4 972 for the last link's Jacobian (above 4 000).
+    // 5 370 operations of straight-line g (1 992 as a loop), 4 972 for the last link's
+    // Jacobian (above 4 000; 3 250 as a loop).
     assert!(loops("gravity_torque"));
     assert!(loops("__frame_jacobian_32"));
     assert!(loops("__frame_pose_32"));
@@ -56,15 +57,14 @@ fn a_long_chain_gets_loops_where_its_functions_are_large() {
 #[test]
 fn form_forces_either_way() {
     let short = chain(8, ", form = recursive");
-    let g = function(&short, "gravity_torque");
-    assert!(g.contains("recursive::gravity_torque"));
-    // Dense random axes: every joint after the first is a Denavit–Hartenberg twist of the
-    // one before; the first is placed on the base by a general step.
-    assert_eq!(g.matches("Step::Twist").count(), 7, "{g}");
-    assert_eq!(g.matches("Step::General").count(), 1, "{g}");
+    assert!(function(&short, "gravity_torque").contains("recursive::gravity_torque"));
     assert!(function(&short, "__frame_jacobian_1").contains("recursive::frame_jacobian"));
+    // By default, per function: the 8-joint chain's `g` takes 488 operations as a loop against
+    // 1 227 straight (at most 0.6 of them: a loop), its last Jacobian 826 against 1 114 (more
+    // than 0.6: straight-line).
     let default = chain(8, "");
-    assert!(!default.contains("recursive::"));
+    assert!(function(&default, "gravity_torque").contains("recursive::"));
+    assert!(!function(&default, "__frame_jacobian_8").contains("recursive::"));
     let straight = chain(32, ", form = straight");
     assert!(!straight.contains("recursive::"));
 }
