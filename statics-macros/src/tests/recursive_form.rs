@@ -68,3 +68,13 @@ fn form_forces_either_way() {
     let straight = chain(32, ", form = straight");
     assert!(!straight.contains("recursive::"));
 }
+
+#[test]
+fn the_panda_keeps_straight_line_code() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/robots/panda.urdf");
+    let code = expand_pretty(&format!(
+        "#[statics(urdf = {:?})] struct Panda;",
+        path.display().to_string()
+    ));
+    assert!(!code.contains("recursive::"));
+}
