@@ -157,7 +157,7 @@ fn attribute_robot_with_tilted_axes() {
             "arm",
             "bracket",
             [0.5, 0.0, 0.0],
-            [0.0, 1.5707963267948966, 0.0],
+            [0.0, std::f64::consts::FRAC_PI_2, 0.0],
             [1.0, 0.0, 0.0],
         ))
         .joint(joint(

@@ -205,7 +205,7 @@ pub fn probe_reference_jac(r: &RefRobot, qs: &[Vec<f64>]) {
 }
 
 /// Every case: (name, whether it is generated code).
-pub const CASES: [(&str, bool); 18] = [
+pub const CASES: [(&str, bool); 20] = [
     ("2r_generated", true),
     ("2r_hand", false),
     ("2r_numeric", false),
