@@ -22,6 +22,9 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..")
 ALLOWED = {"sincos", "sin", "cos", "sqrt", "pow", "powi"}
+# What the loops of the recursive form may call besides: the compiler's own copies and fills
+# of their small arrays (they cannot panic or allocate).
+ALLOWED_IN_RUNTIME = {"memcpy", "memset"}
 
 
 def target_dir():
@@ -39,12 +42,19 @@ def jump_table_stays_inside(binary, body, jump_line):
     every one of its K + 1 table entries targets an address inside the function."""
     lines = body.splitlines()
     i = lines.index(jump_line)
-    window = "\n".join(lines[max(0, i - 3):i + 1])
-    m = re.search(r"lea\s+\S+\(%rip\),(%\w+)\s+# ([0-9a-f]+).*\n.*movslq\s+\(\1,%\w+,4\),(%\w+)"
-                  r"\n.*add\s+\1,\3\n.*jmp\s+\*\3", window)
+    # (The scheduler may put an unrelated instruction or two between the steps, and hoist the
+    # table's `lea` out of a loop: it is looked for anywhere before.)
+    window = "\n".join(lines[max(0, i - 6):i + 1])
+    m = re.search(r"movslq\s+\((%\w+),%\w+,4\),(%\w+)"
+                  r"\n(?:.*\n){0,2}.*add\s+\1,\2\n(?:.*\n){0,2}.*jmp\s+\*\2", window)
     if not m:
         return False
-    table = int(m[2], 16)
+    leas = [re.search(r"lea\s+\S+\(%rip\)," + re.escape(m[1]) + r"\s+# ([0-9a-f]+)", l)
+            for l in lines[:i]]
+    leas = [x for x in leas if x]
+    if not leas:
+        return False
+    table = int(leas[-1][1], 16)
     bound = None
     for l in reversed(lines[:i]):
         c = re.search(r"\bcmp[wlq]?\s+\$0x([0-9a-f]+),", l)
@@ -143,7 +153,8 @@ def main():
                         seen.add(key)
                         work.append(at[address])
         callees = {c for c in callees if not c.startswith("statics_runtime::")}
-        bad = sorted(c for c in callees if c not in ALLOWED)
+        allowed = ALLOWED | (ALLOWED_IN_RUNTIME if len(seen) > 1 else set())
+        bad = sorted(c for c in callees if c not in allowed)
         verdict = "ok" if not bad and not indirect_unresolved else "FAIL"
         if verdict != "ok":
             failures += 1
@@ -158,7 +169,8 @@ def main():
         )
     if failures:
         sys.exit(f"{failures} generated function(s) can reach something other than libm")
-    print("no generated function calls anything but libm: no panicking branch")
+    print("no generated function calls anything but libm (and, inside the loops of the "
+          "recursive form, memcpy/memset): no panicking branch")
 
 
 if __name__ == "__main__":
