@@ -40,7 +40,7 @@ fn function<'a>(code: &'a str, name: &str) -> &'a str {
 fn a_long_chain_gets_loops_where_its_functions_are_large() {
     let code = chain(32, "");
     let loops = |name: &str| function(&code, name).contains("recursive::");
-    // 5 370 operations of straight-line g (1 992 as a loop), 4 972 for the last link's
+    // 5 370 operations of straight-line g (2 024 as a loop), 4 972 for the last link's
     // Jacobian (above 4 000; 3 250 as a loop).
     assert!(loops("gravity_torque"));
     assert!(loops("__frame_jacobian_32"));
