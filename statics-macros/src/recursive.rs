@@ -8,34 +8,9 @@
 //! link carries (its centres of mass, its children's origins, its frames). Built only when
 //! every number is a constant; the emitter writes the tables as `const` items.
 
-use crate::geometry::{rpy_matrix, snap};
+use crate::geometry::snap;
+pub use crate::geometry::Iso;
 use crate::model::{Expr, JointKind, Model};
-
-/// A rigid transform, numerically: `x ↦ r x + t` (row-major `r`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Iso {
-    pub r: [[f64; 3]; 3],
-    pub t: [f64; 3],
-}
-
-impl Iso {
-    const IDENTITY: Iso = Iso {
-        r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-        t: [0.0; 3],
-    };
-
-    /// `self · other`.
-    fn then(&self, other: &Iso) -> Iso {
-        Iso {
-            r: mat_mat(&self.r, &other.r),
-            t: add(&mat_vec(&self.r, &other.t), &self.t),
-        }
-    }
-
-    fn rotation(r: [[f64; 3]; 3]) -> Iso {
-        Iso { r, t: [0.0; 3] }
-    }
-}
 
 /// A moving joint of the tables (`recursive::Joint`).
 #[derive(Clone, Debug, PartialEq)]
@@ -100,10 +75,7 @@ pub fn tables(model: &Model) -> Option<Tables> {
     let mut joints: Vec<TableJoint> = Vec::new();
     for j in &model.joints {
         let (anchor, on_anchor) = anchors[j.parent];
-        let origin = Iso {
-            r: rpy_matrix(constants(&j.rpy)).map(|row| row.map(snap)),
-            t: constants(&j.xyz),
-        };
+        let origin = Iso::origin(constants(&j.xyz), constants(&j.rpy));
         let placed = on_anchor.then(&origin);
         anchors[j.child] = match (&j.motion, j.kind) {
             (Some(m), JointKind::Revolute | JointKind::Prismatic) => {
@@ -127,10 +99,7 @@ pub fn tables(model: &Model) -> Option<Tables> {
             Some(i) => {
                 let fr = &model.frames[i];
                 let (a, on) = anchors[fr.link];
-                let placement = Iso {
-                    r: rpy_matrix(constants(&fr.rpy)).map(|row| row.map(snap)),
-                    t: constants(&fr.xyz),
-                };
+                let placement = Iso::origin(constants(&fr.xyz), constants(&fr.rpy));
                 (a, on.then(&placement))
             }
         }
@@ -157,7 +126,7 @@ pub fn tables(model: &Model) -> Option<Tables> {
             // A link fixed to the base does not move: it adds nothing to `g`.
             let Some(k) = anchor else { continue };
             let m = l.mass.as_constant().unwrap_or(0.0);
-            let c = add(&mat_vec(&on.r, &constants(&l.com)), &on.t);
+            let c = on.apply(constants(&l.com));
             let b = &mut bodies[*k];
             b.mass += m;
             b.mass_moment = add(&b.mass_moment, &c.map(|x| m * x));
@@ -204,14 +173,6 @@ fn axis_to_z(axis: [f64; 3]) -> [[f64; 3]; 3] {
     let y = cross(&z, &x).map(snap);
     // Columns x, y, z.
     std::array::from_fn(|r| [x[r], y[r], z[r]])
-}
-
-fn mat_mat(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    std::array::from_fn(|r| std::array::from_fn(|c| (0..3).map(|k| a[r][k] * b[k][c]).sum()))
-}
-
-fn mat_vec(a: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|r| dot(&a[r], v))
 }
 
 fn transpose(a: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {

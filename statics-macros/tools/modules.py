@@ -9,9 +9,8 @@ in a child module, not in the `mod.rs`), and whether a stage uses a later one; w
     python3 statics-macros/tools/modules.py --longest 5  # also the five longest functions
 
 Stages, earliest first (a module may import from its own stage and from earlier ones):
-shared helpers (ctxt, geometry) < parse < urdf, mjcf, model < check, sym < kinematics < statics,
-regressor
-< emit. `src/tests/` (compiled only for `cargo test`) is left out. Exits 1 on a cycle or an
+shared helpers (ctxt, geometry) < parse < urdf, mjcf, model < check, sym < kinematics,
+recursive (the loops' numeric tables, from the model alone) < statics, regressor < emit. `src/tests/` (compiled only for `cargo test`) is left out. Exits 1 on a cycle or an
 import against the stage order.
 """
 
@@ -21,7 +20,7 @@ import sys
 
 SRC = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src")
 STAGE = {"ctxt": 0, "geometry": 0, "parse": 1, "urdf": 2, "mjcf": 2, "model": 2, "check": 3, "sym": 3,
-         "kinematics": 4, "regressor": 5, "statics": 5, "emit": 6}
+         "kinematics": 4, "recursive": 4, "regressor": 5, "statics": 5, "emit": 6}
 
 
 def modules():

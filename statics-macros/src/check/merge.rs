@@ -7,49 +7,8 @@
 //! one's mass is symbolic, see `urdf_mass`). The potential then has one term per group instead
 //! of one per link. Links with a symbolic mass keep their own term; all links stay frames.
 
-use crate::geometry::{rpy_matrix, snap};
+use crate::geometry::Iso;
 use crate::model::{Expr, Joint, JointKind, Link};
-
-/// A constant rigid transform: `x ↦ r·x + t`.
-#[derive(Clone, Copy, Debug)]
-struct Iso {
-    r: [[f64; 3]; 3],
-    t: [f64; 3],
-}
-
-const IDENTITY: Iso = Iso {
-    r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-    t: [0.0; 3],
-};
-
-impl Iso {
-    fn apply(&self, v: [f64; 3]) -> [f64; 3] {
-        let mut out = self.t;
-        for (i, o) in out.iter_mut().enumerate() {
-            *o += (0..3).map(|k| self.r[i][k] * v[k]).sum::<f64>();
-        }
-        out
-    }
-
-    fn then(&self, inner: &Iso) -> Iso {
-        let mut r = [[0.0; 3]; 3];
-        for (i, row) in r.iter_mut().enumerate() {
-            for (j, x) in row.iter_mut().enumerate() {
-                *x = (0..3).map(|k| self.r[i][k] * inner.r[k][j]).sum();
-            }
-        }
-        Iso {
-            r,
-            t: self.apply(inner.t),
-        }
-    }
-
-    /// `rᵀ (v − t)`.
-    fn apply_inverse(&self, v: [f64; 3]) -> [f64; 3] {
-        let d = [v[0] - self.t[0], v[1] - self.t[1], v[2] - self.t[2]];
-        [0, 1, 2].map(|j| (0..3).map(|k| self.r[k][j] * d[k]).sum())
-    }
-}
 
 fn constants(v: &[Expr; 3]) -> Option<[f64; 3]> {
     Some([
@@ -75,7 +34,7 @@ pub fn merge_fixed(links: &mut [Link], joints: &[Joint], root: usize) -> Vec<Mer
     let n = links.len();
     // Top link of each link's group, and the link's pose in the top link's frame.
     let mut top: Vec<usize> = (0..n).collect();
-    let mut in_top = vec![IDENTITY; n];
+    let mut in_top = vec![Iso::IDENTITY; n];
     let mut order = vec![root];
     for j in joints {
         order.push(j.child);
@@ -84,10 +43,7 @@ pub fn merge_fixed(links: &mut [Link], joints: &[Joint], root: usize) -> Vec<Mer
                 continue;
             };
             // Snapped like the kinematics' constant rotations.
-            let origin = Iso {
-                r: rpy_matrix(rpy).map(|row| row.map(snap)),
-                t: xyz,
-            };
+            let origin = Iso::origin(xyz, rpy);
             top[j.child] = top[j.parent];
             in_top[j.child] = in_top[j.parent].then(&origin);
         }

@@ -4,12 +4,11 @@
 //!
 //! Their `OPERATION_COUNTS` are what the runtime's loops do, counted per joint below.
 
-use super::codegen::usize_lit;
 use super::constant::plain;
 use super::counts::OpCount;
 use crate::model::Form;
 use crate::recursive::{Iso, Masses, TableChain, TableJoint, Tables};
-use proc_macro2::TokenStream;
+use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 /// Without `form`, a function is a loop when the loop does at most this fraction of the
@@ -38,7 +37,7 @@ pub fn chosen(form: Form, straight: &OpCount, recursive: &OpCount) -> bool {
 /// `gravity_torque` as a loop over the tree, with its operation count.
 pub fn gravity_body(tables: &Tables, masses: &Masses) -> (TokenStream, OpCount) {
     let count = tables.joints.len();
-    let j = usize_lit(count);
+    let j = Literal::usize_unsuffixed(count);
     let joints = tables.joints.iter().map(joint);
     let bodies = masses.bodies.iter().map(|b| {
         let (c, s) = (vec3(&b.mass_moment), plain(b.subtree_mass));
@@ -103,7 +102,7 @@ pub fn jacobian_body(tables: &Tables, chain: &TableChain) -> (TokenStream, OpCou
 
 /// `const CHAIN: Chain<K> = ...;`
 fn chain_table(tables: &Tables, chain: &TableChain) -> TokenStream {
-    let k = usize_lit(chain.joints.len());
+    let k = Literal::usize_unsuffixed(chain.joints.len());
     let joints = chain.joints.iter().map(|&i| joint(&tables.joints[i]));
     let Iso { r, t } = &chain.placement;
     let (r, t) = (mat3(r), vec3(t));
@@ -202,12 +201,12 @@ fn kinds<'a>(joints: impl Iterator<Item = &'a TableJoint>) -> (usize, usize) {
 fn joint(j: &TableJoint) -> TokenStream {
     let parent = match j.parent {
         Some(p) => {
-            let p = usize_lit(p);
+            let p = Literal::usize_unsuffixed(p);
             quote!(#p)
         }
         None => quote!(__cs::recursive::BASE),
     };
-    let (revolute, coord) = (j.revolute, usize_lit(j.coord));
+    let (revolute, coord) = (j.revolute, Literal::usize_unsuffixed(j.coord));
     let (multiplier, offset) = (plain(j.multiplier), plain(j.offset));
     let (r, t) = (mat3(&j.placement.r), vec3(&j.placement.t));
     quote! {
