@@ -21,6 +21,12 @@
 //!   forearm's axis) on a vertical wall (normal horizontal, −y) with friction μ = 0.5. The wall
 //!   plane is placed through the hand's position, computed from the derived `frame_position`.
 //!
+//! The answer is checked again with the same file read with a **free pelvis**
+//! (`base = floating`, [`FloatingBase`](constrained_statics::FloatingBase)), turned about the
+//! vertical and placed elsewhere in the world: with the contact wrenches moved to the frames'
+//! origins and turned into world axes, `floating_actuator_torque` must leave its six base rows
+//! (what the contacts fail to balance) at zero and give the same joint torques.
+//!
 //! Forces are those the robot exerts on the floor and the wall (`constrained_statics::contact`'s
 //! convention): a foot pushes down, the hand pushes into the wall (+y). The distribution is the
 //! one with the largest slip margin on the inscribed pyramids (`distribute`, an LP): its answer
@@ -35,13 +41,22 @@ use constrained_statics::contact::{
     com_region, com_region_cells, distribute, ComRegion, Contact, ContactProblem, Distribution,
     JointRows, Load, Objective, PointContact, RegionOptions, SoleContact, Workspace,
 };
-use constrained_statics::nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector2, Vector3};
+use constrained_statics::nalgebra::{
+    Isometry3, Matrix3, Rotation3, SMatrix, SVector, Translation3, UnitQuaternion, Vector2, Vector3,
+};
 use constrained_statics::{ConstrainedStatics, SolveError, Wrench};
 use plotters::prelude::*;
 
 #[derive(ConstrainedStatics)]
 #[statics(urdf = "tests/robots/corpus/talos_reduced.urdf")]
 struct Talos;
+
+/// The same file with the pelvis free; the contacts' frames are wrench sites, in the order of
+/// [`stance`]'s contacts.
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "tests/robots/corpus/talos_reduced.urdf", base = floating)]
+#[statics(wrench(left_sole_link, right_sole_link, gripper_left_base_link))]
+struct TalosFree;
 
 /// Joint coordinates.
 type Q = SVector<f64, 32>;
@@ -187,6 +202,40 @@ fn solve(
         objective,
         &mut Workspace::new(&mut cells, &mut index),
         out,
+    )
+}
+
+/// The answer seen by the free-pelvis description ([`TalosFree`]): the pelvis turned 0.6 rad
+/// about the vertical (gravity stays along −z) and moved; each contact wrench (pelvis axes,
+/// about the contact's reference point) moved to its frame's origin and turned into world
+/// axes. Returns the largest base row of `floating_actuator_torque` over the weight, and the
+/// largest difference of its joint rows from `tau`.
+fn free_pelvis_check(q: &Q, s: &Stance, out: &[Wrench], tau: &[f64]) -> (f64, f64) {
+    let turn = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.6);
+    let pelvis = Isometry3::from_parts(Translation3::new(2.0, -0.5, 1.1), turn);
+    let frames = [
+        "left_sole_link",
+        "right_sole_link",
+        "gripper_left_base_link",
+    ];
+    let mut wrenches = [Wrench::zero(); 3];
+    for ((w, c), (site, frame)) in out
+        .iter()
+        .zip(&s.contacts)
+        .zip(wrenches.iter_mut().zip(frames))
+    {
+        let f = Talos::frame(frame).expect("a contact frame");
+        let lever = c.reference() - Talos.frame_position(f, q);
+        let moment = w.moment + lever.cross(&w.force);
+        *site = Wrench::exerted_by_robot(turn * w.force, turn * moment);
+    }
+    let t = TalosFree.floating_actuator_torque(&pelvis, q, &wrenches, &SVector::zeros());
+    let weight = TalosFree.total_mass::<f64>() * GRAVITY;
+    let joints = t.fixed_rows::<32>(6);
+    let apart = joints.iter().zip(tau).map(|(a, b)| (a - b).abs());
+    (
+        t.fixed_rows::<6>(0).amax() / weight,
+        apart.fold(0.0, f64::max),
     )
 }
 
@@ -407,9 +456,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (0..32).all(|j| (tau[j] - direct[j]).abs() <= 1e-9 * (1.0 + limit[j])),
         "JointRows::torque against g + Σ Jᵀ w"
     );
+    let (unbalanced, joints_apart) = free_pelvis_check(&q, &s, &out, &tau);
+    assert!(
+        unbalanced <= 1e-9
+            && joints_apart <= 1e-9 * (1.0 + limit.iter().copied().fold(0.0, f64::max))
+    );
     println!(
         "  checked: balance about the centre of mass to {:.1e} of the weight; every force in its cone, both centres of pressure in their soles; all 32 |τ| within limits; τ from JointRows = g + Σ Jᵀ w; g = −M J_comᵀ g⃗",
         residual / weight
+    );
+    println!(
+        "  free pelvis: base rows of τ = g + Σ Jᵀw {unbalanced:.1e} of the weight, joint rows {joints_apart:.1e} N·m from the above"
     );
 
     // The support polygon of the feet, and the centre-of-mass regions.

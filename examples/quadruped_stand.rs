@@ -10,6 +10,13 @@
 //! ground. Forces are those the feet exert on the ground (`constrained_statics::contact`'s
 //! convention): a foot standing pushes down.
 //!
+//! Every answer is then checked with the same file read with a **free trunk**
+//! (`base = floating`, [`FloatingBase`](constrained_statics::FloatingBase)): the trunk posed in the world so that the world's
+//! gravity is the field used here, the feet's wrenches turned into world axes, and
+//! `floating_actuator_torque` must leave the six base rows (what the feet fail to balance)
+//! at zero and give the same joint torques. That description's gravity torque comes from its
+//! own recursion over the links, not from the total mass and centre of mass the solver used.
+//!
 //! Run with `cargo run --example quadruped_stand [-- PATH]`: it also draws the support
 //! regions, the centre of mass and the flat-ground foot forces (top view) into `PATH.svg`
 //! (default `target/quadruped_stand.svg`).
@@ -18,13 +25,22 @@ use constrained_statics::contact::{
     com_region, com_region_cells, distribute, Contact, ContactProblem, Distribution, JointRows,
     Load, Objective, PointContact, RegionOptions, Workspace,
 };
-use constrained_statics::nalgebra::{SVector, Vector2, Vector3};
+use constrained_statics::nalgebra::{
+    Isometry3, SVector, Translation3, UnitQuaternion, Vector2, Vector3,
+};
 use constrained_statics::{ConstrainedStatics, SolveError, Wrench};
 use plotters::prelude::*;
 
 #[derive(ConstrainedStatics)]
 #[statics(urdf = "tests/robots/corpus/a1.urdf")]
 struct A1;
+
+/// The same file with the trunk free: its functions take the trunk's pose in the world, and
+/// the feet are wrench sites.
+#[derive(ConstrainedStatics)]
+#[statics(urdf = "tests/robots/corpus/a1.urdf", base = floating)]
+#[statics(wrench(FR_foot, FL_foot, RR_foot, RL_foot))]
+struct A1Free;
 
 /// A foot's position and the wrench it exerts on the ground.
 type FootForce = (Vector3<f64>, Wrench);
@@ -124,8 +140,46 @@ fn stand(
     assert!(d.residual <= 1e-9, "balance residual {}", d.residual);
     assert!(contacts.iter().zip(&out).all(|(c, w)| c.contains(w, 1e-9)));
     assert!(tau.iter().zip(&limit).all(|(t, l)| t.abs() <= *l));
+    let (unbalanced, joints_apart) = free_trunk_check(&q, gravity, standing, &out, &tau);
+    println!(
+        "  free trunk: base rows of τ = g + Σ Jᵀw {unbalanced:.1e} of the weight, joint rows \
+         {joints_apart:.1e} N·m from the above"
+    );
+    assert!(unbalanced <= 1e-9 && joints_apart <= 1e-9);
     let forces = contacts.iter().map(Contact::reference).zip(out).collect();
     Ok((d, forces))
+}
+
+/// The answer seen by the free-trunk description ([`A1Free`]): the trunk turned so that the
+/// world's gravity (the file's `−9.81 z`) is `gravity` in trunk axes, and placed anywhere; the
+/// feet's wrenches (trunk axes, at the feet) turned into world axes. Returns the largest base
+/// row of `floating_actuator_torque` over the weight, and the largest difference of its joint
+/// rows from `tau`.
+fn free_trunk_check(
+    q: &SVector<f64, 12>,
+    gravity: Vector3<f64>,
+    standing: &[usize],
+    out: &[Wrench],
+    tau: &[f64],
+) -> (f64, f64) {
+    let down = Vector3::new(0.0, 0.0, -9.81);
+    let turn = UnitQuaternion::rotation_between(&gravity, &down).expect("gravity is not up");
+    let trunk = Isometry3::from_parts(Translation3::new(0.4, -1.3, 0.32), turn);
+    let wrenches: [Wrench; 4] = core::array::from_fn(|i| {
+        standing
+            .iter()
+            .zip(out)
+            .find(|(&s, _)| s == i)
+            .map_or(Wrench::zero(), |(_, w)| {
+                Wrench::exerted_by_robot(turn * w.force, turn * w.moment)
+            })
+    });
+    let t = A1Free.floating_actuator_torque(&trunk, q, &wrenches, &SVector::zeros());
+    let weight = A1Free.total_mass::<f64>() * gravity.norm();
+    let unbalanced = t.rows(0, 6).amax() / weight;
+    let joints = t.fixed_rows::<12>(6);
+    let apart = joints.iter().zip(tau).map(|(a, b)| (a - b).abs());
+    (unbalanced, apart.fold(0.0, f64::max))
 }
 
 /// The joint part of the gravity torque under `gravity` (trunk axes): the derived robot's
