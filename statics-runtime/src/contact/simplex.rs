@@ -5,7 +5,9 @@
 //! `(m + 2) × (n + 2m + 1)`: `m` rows, the phase-2 and phase-1 objective rows, and the
 //! right-hand side. Phase 1 minimises the sum of the artificials (their optimal values say
 //! which rows cannot be met: the diagnosis of an infeasible problem); phase 2 the cost. The
-//! entering column follows Bland's rule (the lowest index that improves); the leaving row is
+//! entering column is Dantzig's (the most negative reduced cost; the rows are scaled, so the
+//! costs compare), or Bland's (the lowest index that improves) during a long run of
+//! degenerate pivots, where Dantzig's could cycle; the leaving row is
 //! the least ratio, ties to the largest pivot element (for stability: a tiny pivot on a
 //! degenerate row ruins the tableau), then to the lowest index. The pivot budget bounds the
 //! rare cycling that this tie rule allows; callers verify the answer (balance and cones).
@@ -21,6 +23,10 @@ use crate::solve::SolveError;
 
 /// Pivot threshold and reduced-cost tolerance (the rows are scaled to unit size).
 const EPS: f64 = 1e-10;
+
+/// Degenerate pivots in a row (the objective unchanged) after which the entering column
+/// follows Bland's rule, which cannot cycle, instead of Dantzig's.
+const DEGENERATE_RUN: usize = 20;
 
 /// The sense of a row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -313,20 +319,42 @@ impl<'a> Simplex<'a> {
         }
     }
 
-    /// Bland's rule on objective row `obj`, entering columns `0..enter_end`.
+    /// Pivots on objective row `obj`, entering columns `0..enter_end`, until no reduced cost
+    /// improves. The entering column is Dantzig's (the most negative reduced cost: far fewer
+    /// pivots than Bland's lowest index on these LPs), except after [`DEGENERATE_RUN`]
+    /// pivots in a row that left the objective where it was: then Bland's, which cannot
+    /// cycle, until a pivot improves the objective (which no earlier basis can then repeat).
     fn run(&mut self, obj: usize, enter_end: usize) -> Result<(), Outcome> {
         let (m, w) = (self.m, self.width());
         let budget = 50 * (m + w) + 100;
-        while let Some(enter) = (0..enter_end).find(|&c| self.at(obj, c) < -EPS) {
+        let mut stalled = 0;
+        loop {
+            let improving = (0..enter_end).filter(|&c| self.at(obj, c) < -EPS);
+            let enter = if stalled < DEGENERATE_RUN {
+                improving.min_by(|&a, &b| self.at(obj, a).total_cmp(&self.at(obj, b)))
+            } else {
+                improving.min()
+            };
+            let Some(enter) = enter else {
+                return Ok(());
+            };
             let Some(pr) = self.leaving_row(enter) else {
                 return Err(Outcome::Unbounded);
             };
+            let before = self.at(obj, w - 1);
             self.pivot(pr, enter);
+            let after = self.at(obj, w - 1);
+            // The objective row's last entry is −(objective); it grows when the objective
+            // falls.
+            stalled = if after > before + EPS * (1.0 + abs(before)) {
+                0
+            } else {
+                stalled + 1
+            };
             if self.pivots >= budget {
                 return Err(Outcome::Budget(self.pivots));
             }
         }
-        Ok(())
     }
 
     /// The ratio test: among the rows within rounding of the least ratio, the one with the
@@ -394,5 +422,75 @@ impl<'a> Simplex<'a> {
         }
         self.basis[pr] = pc;
         self.pivots += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `minimise cᵀx` over `x ≥ 0` with rows `a x ≤ b`; the optimum and the pivots taken.
+    fn solve_le<const M: usize, const N: usize>(
+        c: [f64; N],
+        a: [[f64; N]; M],
+        b: [f64; M],
+    ) -> (Outcome, [f64; N], usize) {
+        let mut cells = vec![0.0; cells(M, N)];
+        let mut index = vec![0; 2 * M];
+        let mut lp = Simplex::new(&mut cells, &mut index, M, N).expect("workspace");
+        for (r, (row, rhs)) in a.iter().zip(b).enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                lp.set(r, j, *v);
+            }
+            lp.row(r, Sense::Le, rhs);
+        }
+        for (j, v) in c.iter().enumerate() {
+            lp.cost(j, *v);
+        }
+        let outcome = lp.solve();
+        (outcome, core::array::from_fn(|j| lp.value(j)), lp.pivots)
+    }
+
+    /// The textbook LPs on which Dantzig's rule cycles (every pivot at the start is
+    /// degenerate): the fallback to Bland's rule must reach the optimum, which HiGHS
+    /// (`scipy.optimize.linprog`) gives as −5/4 at (1, 0, 1, 0) for Beale's (1955) and −2 at
+    /// (2, 0, 2, 0) for Kuhn's (in Balinski and Tucker, 1969). Without the fallback
+    /// (`DEGENERATE_RUN` unbounded) Kuhn's LP runs out of its pivot budget here.
+    #[test]
+    fn the_cycling_examples_reach_their_optimum() {
+        let (beale, x, pivots) = solve_le(
+            [-0.75, 20.0, -0.5, 6.0],
+            [
+                [0.25, -8.0, -1.0, 9.0],
+                [0.5, -12.0, -0.5, 3.0],
+                [0.0, 0.0, 1.0, 0.0],
+            ],
+            [0.0, 0.0, 1.0],
+        );
+        let Outcome::Optimal(z) = beale else {
+            panic!("Beale's LP: {beale:?}")
+        };
+        assert!((z + 1.25).abs() < 1e-12, "{z}");
+        assert!(x
+            .iter()
+            .zip([1.0, 0.0, 1.0, 0.0])
+            .all(|(a, b)| (a - b).abs() < 1e-12));
+        assert!(pivots < 50, "{pivots} pivots");
+        let (kuhn, x, pivots) = solve_le(
+            [-2.0, -3.0, 1.0, 12.0],
+            [
+                [-2.0, -9.0, 1.0, 9.0],
+                [1.0 / 3.0, 1.0, -1.0 / 3.0, -2.0],
+                [2.0, 3.0, -1.0, -12.0],
+            ],
+            [0.0, 0.0, 2.0],
+        );
+        let Outcome::Optimal(z) = kuhn else {
+            panic!("Kuhn's LP: {kuhn:?}")
+        };
+        assert!((z + 2.0).abs() < 1e-12, "{z}");
+        assert!(pivots < 50, "{pivots} pivots");
+        // Kuhn's optimum is not unique; every optimal x meets the rows.
+        assert!(-2.0 * x[0] - 9.0 * x[1] + x[2] + 9.0 * x[3] <= 1e-12);
     }
 }
