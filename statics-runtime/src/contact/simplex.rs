@@ -214,7 +214,7 @@ impl<'a> Simplex<'a> {
                 }
             }
             match best {
-                Some((r, a)) if a > 1e-9 => self.pivot(r, c),
+                Some((r, a)) if a > 1e-9 => self.pivot(r, c, false),
                 _ => return None,
             }
         }
@@ -342,7 +342,7 @@ impl<'a> Simplex<'a> {
                 return Err(Outcome::Unbounded);
             };
             let before = self.at(obj, w - 1);
-            self.pivot(pr, enter);
+            self.pivot(pr, enter, obj == m + 1);
             let after = self.at(obj, w - 1);
             // The objective row's last entry is −(objective); it grows when the objective
             // falls.
@@ -393,31 +393,44 @@ impl<'a> Simplex<'a> {
         for r in 0..m {
             if self.basis[r] >= n + m {
                 if let Some(c) = (0..n + m).find(|&c| abs(self.at(r, c)) > 1e-9) {
-                    self.pivot(r, c);
+                    self.pivot(r, c, false);
                 }
             }
         }
     }
 
-    fn pivot(&mut self, pr: usize, pc: usize) {
-        let w = self.width();
-        let rows = self.m + 2;
-        let p = self.at(pr, pc);
-        for c in 0..w {
-            let v = self.at(pr, c) / p;
-            self.put(pr, c, v);
+    /// Pivots on `(pr, pc)`. In phase 1 (`phase1`) every row and column; after it, only the
+    /// rows of the constraints and the phase-2 cost, and the columns that can still enter
+    /// (variables and slacks) and the right-hand side: nothing reads the artificial columns
+    /// or the phase-1 row again (a row's violation is the value of its artificial, which is
+    /// read from the right-hand side, and [`Simplex::resolve`] keeps its costs in that row),
+    /// and they are up to half the tableau.
+    fn pivot(&mut self, pr: usize, pc: usize, phase1: bool) {
+        let (m, n, w) = (self.m, self.n, self.width());
+        let (rows, live) = if phase1 { (m + 2, w) } else { (m + 1, n + m) };
+        // Plain loops over contiguous row slices (they vectorise; a chained column iterator
+        // did not, and was twice as slow), then the right-hand side.
+        let (head, rest) = self.t.split_at_mut(pr * w);
+        let (pivot_row, tail) = rest.split_at_mut(w);
+        let p = pivot_row[pc];
+        for v in &mut pivot_row[..live] {
+            *v /= p;
         }
-        for r in 0..rows {
-            if r == pr {
-                continue;
-            }
-            let f = self.at(r, pc);
+        if live < w {
+            pivot_row[w - 1] /= p;
+        }
+        let pivot_row = &*pivot_row;
+        let others = head.chunks_exact_mut(w).chain(tail.chunks_exact_mut(w));
+        for row in others.take(rows - 1) {
+            let f = row[pc];
             if f != 0.0 {
-                for c in 0..w {
-                    let v = self.at(r, c) - f * self.at(pr, c);
-                    self.put(r, c, v);
+                for (v, a) in row[..live].iter_mut().zip(&pivot_row[..live]) {
+                    *v -= f * a;
                 }
-                self.put(r, pc, 0.0);
+                if live < w {
+                    row[w - 1] -= f * pivot_row[w - 1];
+                }
+                row[pc] = 0.0;
             }
         }
         self.basis[pr] = pc;
