@@ -52,9 +52,11 @@ use plotters::prelude::*;
 struct Talos;
 
 /// The same file with the pelvis free; the contacts' frames are wrench sites, in the order of
-/// [`stance`]'s contacts.
+/// [`stance`]'s contacts, and the only frames with frame functions (`frames`: a smaller
+/// expansion).
 #[derive(ConstrainedStatics)]
 #[statics(urdf = "tests/robots/corpus/talos_reduced.urdf", base = floating)]
+#[statics(frames = [left_sole_link, right_sole_link, gripper_left_base_link])]
 #[statics(wrench(left_sole_link, right_sole_link, gripper_left_base_link))]
 struct TalosFree;
 

@@ -36,9 +36,10 @@ use plotters::prelude::*;
 struct A1;
 
 /// The same file with the trunk free: its functions take the trunk's pose in the world, and
-/// the feet are wrench sites.
+/// the feet are wrench sites and the only frames with frame functions.
 #[derive(ConstrainedStatics)]
 #[statics(urdf = "tests/robots/corpus/a1.urdf", base = floating)]
+#[statics(frames = [FR_foot, FL_foot, RR_foot, RL_foot])]
 #[statics(wrench(FR_foot, FL_foot, RR_foot, RL_foot))]
 struct A1Free;
 
