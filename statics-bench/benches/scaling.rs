@@ -2,7 +2,10 @@
 //! with random axes and origins (`robots/chain_N.urdf`, written by `gen_chains.py`). For each:
 //! the operation counts of `gravity_torque` and of the last link's `frame_jacobian` (from
 //! `OPERATION_COUNTS`), and the time of one `g(q)` and one 6×n Jacobian of the last link,
-//! generated vs dynibo vs statics-reference. Writes `results/scaling.csv` (`plot_scaling.py`
+//! generated vs dynibo vs statics-reference. Each round times every side of one chain before
+//! the next round (as `panda.rs` does), so load from another process hits the sides of a round
+//! alike; the speed-ups over dynibo are medians over rounds of the ratio within each round,
+//! with their smallest and largest round. Writes `results/scaling.csv` (`plot_scaling.py`
 //! draws it).
 //!
 //! The generated side covers n ≤ 16 by default. With `--features large-chains` it adds the 32-
@@ -61,6 +64,16 @@ chains! {
 
 const SIZES: [usize; 6] = [2, 4, 8, 16, 32, 48];
 
+/// The generated sides and functions whose speed-up over dynibo the CSV reports.
+const SPEEDUPS: [(&str, &str); 6] = [
+    ("generated", "g"),
+    ("generated", "jac"),
+    ("straight", "g"),
+    ("straight", "jac"),
+    ("recursive", "g"),
+    ("recursive", "jac"),
+];
+
 fn chain_path(n: usize) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("robots")
@@ -88,8 +101,14 @@ fn reference(n: usize) -> RefRobot {
     RefRobot::from_urdf(&text).expect("reference reads the chain")
 }
 
-/// dynibo and the reference on chain `n`: g and the last link's Jacobian.
-fn bench_numeric(c: &mut Criterion, session: &Session, n: usize) {
+/// One timed side of a chain: its criterion name and one batch of calls.
+type Side<'a> = (String, Box<dyn FnMut() + 'a>);
+
+/// Every side of chain `n` in interleaved rounds: dynibo and the reference (g and the last
+/// link's Jacobian), then the `generated` sides, all of them in each round before the next
+/// round starts, so that a burst of load from another process hits every side of the round
+/// alike (a per-round ratio cancels it).
+fn bench_chain(c: &mut Criterion, session: &Session, n: usize, mut generated: Vec<Side<'_>>) {
     let last = format!("link_{n}");
     let mut reference = reference(n);
     let qs = configurations(&reference, n);
@@ -161,23 +180,27 @@ fn bench_numeric(c: &mut Criterion, session: &Session, n: usize) {
                 }
             })
         });
+        for (side, batch) in &mut generated {
+            g.bench_function(BenchmarkId::new(side.as_str(), &round), |b| {
+                b.iter(&mut *batch)
+            });
+        }
         g.finish();
     }
 }
 
 /// The generated g of chain `N` and, when `jacobian` is given, the last link's Jacobian
-/// (checked against the reference first). Returns the operation counts.
-fn bench_generated<R, J, const N: usize>(
-    c: &mut Criterion,
-    session: &Session,
+/// (checked against the reference first), as timed sides for [`bench_chain`]; and the
+/// operation counts.
+fn generated_sides<'a, R, J, const N: usize>(
     side: &str,
-    robot: &R,
+    robot: &'a R,
     op_table: &[(&str, OperationCount)],
     jacobian: Option<J>,
-) -> Counts
+) -> (Counts, Vec<Side<'a>>)
 where
     R: ConstrainedStatics<N, 0, 0>,
-    J: Fn(&R, FrameId<R>, &SVector<f64, N>) -> SMatrix<f64, 6, N> + Copy,
+    J: Fn(&R, FrameId<R>, &SVector<f64, N>) -> SMatrix<f64, 6, N> + Copy + 'a,
 {
     let last = format!("link_{N}");
     let reference = reference(N);
@@ -198,41 +221,40 @@ where
         }
     }
     assert!(worst < 1e-9, "chain_{N}: generated vs reference {worst}");
-    for r in 0..session.rounds() {
-        let round = round_id(r);
-        let mut g = c.benchmark_group(group(N));
-        g.throughput(Throughput::Elements(BATCH as u64));
-        g.bench_function(BenchmarkId::new(format!("{side}_g"), &round), |b| {
-            b.iter(|| {
+    let mut sides: Vec<Side<'a>> = Vec::new();
+    let inputs = qv.clone();
+    sides.push((
+        format!("{side}_g"),
+        Box::new(move || {
+            for q in black_box(&inputs) {
+                black_box(robot.gravity_torque(q));
+            }
+        }),
+    ));
+    if let Some(jac) = jacobian {
+        sides.push((
+            format!("{side}_jac"),
+            Box::new(move || {
                 for q in black_box(&qv) {
-                    black_box(robot.gravity_torque(q));
+                    black_box(jac(robot, f, q));
                 }
-            })
-        });
-        if let Some(jac) = jacobian {
-            g.bench_function(BenchmarkId::new(format!("{side}_jac"), &round), |b| {
-                b.iter(|| {
-                    for q in black_box(&qv) {
-                        black_box(jac(robot, f, q));
-                    }
-                })
-            });
-        }
-        g.finish();
+            }),
+        ));
     }
     let all_jacobians = op_table
         .iter()
         .filter(|(name, _)| name.starts_with("frame_jacobian("))
         .map(|(_, o)| o.arithmetic())
         .sum();
-    Counts {
+    let counts = Counts {
         n: N,
         side: side.to_string(),
         g: ops(op_table, "gravity_torque"),
         jac: ops(op_table, &format!("frame_jacobian({last})")),
         all_jacobians,
         stiffness: ops(op_table, "gravity_stiffness").map(|o| o.arithmetic()),
-    }
+    };
+    (counts, sides)
 }
 
 /// Operation counts of one derived chain.
@@ -269,35 +291,37 @@ fn main() {
     let session = Session::new(rounds(1));
     let mut c = common::criterion(&session);
 
-    // The last link's Jacobian through the trait.
-    macro_rules! generated {
-        ($($side:literal: $robot:ident),* $(,)?) => {
-            vec![$(
-                bench_generated(
-                    &mut c,
-                    &session,
+    // Chain by chain, each with its three derived forms: the last link's Jacobian through the
+    // trait.
+    let mut counts: Vec<Counts> = Vec::new();
+    macro_rules! chain {
+        ($n:literal: $($side:literal: $robot:ident),* $(,)?) => {{
+            let mut sides: Vec<Side<'_>> = Vec::new();
+            $(
+                let (k, s) = generated_sides(
                     $side,
                     &$robot,
                     &$robot::OPERATION_COUNTS,
                     Some(|r: &_, f, q: &_| ConstrainedStatics::frame_jacobian(r, f, q)),
-                )
-            ),*]
-        };
+                );
+                counts.push(k);
+                sides.extend(s);
+            )*
+            bench_chain(&mut c, &session, $n, sides);
+        }};
     }
-    #[allow(unused_mut)]
-    let mut counts = generated![
-        "generated": Chain2, "straight": Chain2Straight, "recursive": Chain2Recursive,
-        "generated": Chain4, "straight": Chain4Straight, "recursive": Chain4Recursive,
-        "generated": Chain8, "straight": Chain8Straight, "recursive": Chain8Recursive,
-        "generated": Chain16, "straight": Chain16Straight, "recursive": Chain16Recursive,
-    ];
+    chain!(2: "generated": Chain2, "straight": Chain2Straight, "recursive": Chain2Recursive);
+    chain!(4: "generated": Chain4, "straight": Chain4Straight, "recursive": Chain4Recursive);
+    chain!(8: "generated": Chain8, "straight": Chain8Straight, "recursive": Chain8Recursive);
+    chain!(16: "generated": Chain16, "straight": Chain16Straight, "recursive": Chain16Recursive);
     #[cfg(feature = "large-chains")]
-    counts.extend(generated![
-        "generated": Chain32, "straight": Chain32Straight, "recursive": Chain32Recursive,
-        "generated": Chain48, "straight": Chain48Straight, "recursive": Chain48Recursive,
-    ]);
-    for n in SIZES {
-        bench_numeric(&mut c, &session, n);
+    {
+        chain!(32: "generated": Chain32, "straight": Chain32Straight, "recursive": Chain32Recursive);
+        chain!(48: "generated": Chain48, "straight": Chain48Straight, "recursive": Chain48Recursive);
+    }
+    #[cfg(not(feature = "large-chains"))]
+    for n in [32, 48] {
+        bench_chain(&mut c, &session, n, Vec::new());
     }
     c.final_summary();
 
@@ -314,14 +338,24 @@ fn main() {
         "recursive_jac",
     ];
     let mut csv = String::from(
-        "n,g_arith,g_sin_cos,g_trig,jac_arith,jac_sin_cos,jac_trig,all_jac_arith,stiffness_arith,generated_g_ns,generated_jac_ns,dynibo_g_ns,dynibo_jac_ns,reference_g_ns,reference_jac_ns,straight_g_ns,straight_jac_ns,recursive_g_ns,recursive_jac_ns,g_form,jac_form,straight_g_arith,straight_jac_arith,recursive_g_arith,recursive_jac_arith\n",
+        "n,g_arith,g_sin_cos,g_trig,jac_arith,jac_sin_cos,jac_trig,all_jac_arith,stiffness_arith,generated_g_ns,generated_jac_ns,dynibo_g_ns,dynibo_jac_ns,reference_g_ns,reference_jac_ns,straight_g_ns,straight_jac_ns,recursive_g_ns,recursive_jac_ns,g_form,jac_form,straight_g_arith,straight_jac_arith,recursive_g_arith,recursive_jac_arith",
     );
+    // dynibo's time over each generated side's: the median over rounds of the ratio within
+    // each round, and its smallest and largest round.
+    for (side, f) in SPEEDUPS {
+        let _ = write!(
+            csv,
+            ",dynibo_over_{side}_{f},dynibo_over_{side}_{f}_min,dynibo_over_{side}_{f}_max"
+        );
+    }
+    csv.push('\n');
     let mut series: Vec<Vec<(usize, f64)>> = vec![Vec::new(); sides.len() + 2];
     println!("\n==== scaling: operation counts and medians per call (ns) ====");
     println!(
         "{:>3} | {:>9} {:>7} {:>9} | {:>9} {:>7} {:>9} | {:>9} {:>9} | straight {:>6} {:>6} {:>9} {:>9} | recursive {:>6} {:>6} {:>9} {:>9}",
         "n", "g form", "ops", "ns", "J form", "ops", "ns", "dynibo g", "dynibo J", "g ops", "J ops", "g", "J", "g ops", "J ops", "g", "J"
     );
+    let mut speedup_lines: Vec<String> = Vec::new();
     let arithmetic =
         |o: Option<OperationCount>| o.map(|o| o.arithmetic().to_string()).unwrap_or_default();
     for n in SIZES {
@@ -380,7 +414,23 @@ fn main() {
         };
         let (sg, sj) = counts_of(straight);
         let (rg, rj) = counts_of(recursive);
-        let _ = writeln!(csv, ",{g_form},{j_form},{sg},{sj},{rg},{rj}");
+        let _ = write!(csv, ",{g_form},{j_form},{sg},{sj},{rg},{rj}");
+        let mut speedups = String::new();
+        for (side, f) in SPEEDUPS {
+            let ours = format!("{side}_{f}");
+            let theirs = format!("dynibo_{f}");
+            let ratio = session.ratio(&group(n), &theirs, &ours);
+            let range = session.ratio_range(&group(n), &theirs, &ours);
+            match (ratio, range) {
+                (Some(x), Some((lo, hi))) => {
+                    let _ = write!(csv, ",{x:.4},{lo:.4},{hi:.4}");
+                    let _ = write!(speedups, " {ours} {x:.2}x ({lo:.2}..{hi:.2})");
+                }
+                _ => csv.push_str(",,,"),
+            }
+        }
+        csv.push('\n');
+        speedup_lines.push(format!("{n:>3} |{speedups}"));
         println!(
             "{n:>3} | {g_form:>9} {:>7} {:>9.1} | {j_form:>9} {:>7} {:>9.1} | {:>9.1} {:>9.1} | straight {sg:>6} {sj:>6} {:>9.1} {:>9.1} | recursive {rg:>6} {rj:>6} {:>9.1} {:>9.1}",
             cell(g, OperationCount::arithmetic),
@@ -403,6 +453,12 @@ fn main() {
         for (k, v) in t.iter().enumerate() {
             series[k + 2].push((n, *v));
         }
+    }
+    println!(
+        "\ndynibo / generated, median over rounds of the per-round ratio (range over rounds):"
+    );
+    for line in &speedup_lines {
+        println!("{line}");
     }
     println!("\nlog-log slope (exponent of n): all n / n >= 8");
     let labels = ["g ops", "J ops"]
