@@ -75,6 +75,16 @@ pub fn sin_cos_array<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     if !SIMD_TRIG {
         return sin_cos_libm(x);
     }
+    sin_cos_lanes(x)
+}
+
+/// [`sin_cos_array`] with the SIMD kernel for `f64` and `f32` entries on every build, AVX or
+/// not (other scalars: [`ComplexField::sin_cos`]). The loops of `recursive` call it for long
+/// chains: on the SSE2 baseline one libm `sincos` of a random angle costs 7–14 ns (the more
+/// angles per call, the more of its data-dependent branches are mispredicted), the kernel
+/// ~7 ns in two-lane halves (48 angles: 350 against 670 ns, `docs/performance.md` §3).
+#[inline]
+pub(crate) fn sin_cos_lanes<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     // The choice of kernel is a type test: `Real: RealField + Copy` makes `T: 'static`, so
     // `Any` can tell whether `[T; M]` is `[f64; M]`. The test compares two constant `TypeId`s
     // and folds away after monomorphisation (no run-time cost), and unlike `transmute_copy`

@@ -46,7 +46,7 @@
 //!
 //! [`num`]: crate::math::num
 
-use crate::math::{num, sin_cos_array, Real};
+use crate::math::{num, sin_cos_array, sin_cos_lanes, Real};
 use nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3};
 
 /// The `parent` of a joint whose parent link is the base.
@@ -121,7 +121,14 @@ struct Motion<T> {
     displacement: T,
 }
 
-/// Every joint's angle (or displacement) and its sine and cosine, from one `sin_cos_array`.
+/// From this many joints on, the loops take their sines and cosines from the SIMD kernel on
+/// every build (`math::sin_cos_lanes`), not only with AVX: measured on the SSE2 baseline
+/// (random chains, `docs/performance.md` §3), the last link's Jacobian of 32 and 48 joints is
+/// 15–25% faster with it, of 8 and 15 joints 5–20% slower.
+const LANES_FROM: usize = 32;
+
+/// Every joint's angle (or displacement) and its sine and cosine, from one `sin_cos_array`
+/// (or, for [`LANES_FROM`] joints or more, the SIMD kernel).
 fn angles<T: Real, const N: usize, const J: usize>(
     joints: &[Joint; J],
     q: &SVector<T, N>,
@@ -131,7 +138,11 @@ fn angles<T: Real, const N: usize, const J: usize>(
         let x = q.as_slice().get(j.coord).copied().unwrap_or_else(T::zero);
         x * num(j.multiplier) + num(j.offset)
     });
-    let (s, c) = sin_cos_array(angle);
+    let (s, c) = if J >= LANES_FROM {
+        sin_cos_lanes(angle)
+    } else {
+        sin_cos_array(angle)
+    };
     core::array::from_fn(|i| (angle[i], s[i], c[i]))
 }
 
@@ -261,14 +272,69 @@ pub fn frame_pose<T: Real, const N: usize, const K: usize>(
 /// The frame's 6 × N geometric Jacobian in world axes, rows `[linear; angular]` at its
 /// origin: a revolute joint adds `[zᵢ × (p − oᵢ); zᵢ]`, a prismatic one `[zᵢ; 0]`, times its
 /// multiplier, to its coordinate's column.
+///
+/// A chain whose joints have consecutive coordinates and no multiplier (a serial arm's) takes
+/// a shorter path: each joint's axis and origin go straight into its own column, which the
+/// second pass turns into the column in place (no array of axes, no sums; 5–8% faster on the
+/// random chains of 15–48 joints).
 pub fn frame_jacobian<T: Real, const N: usize, const K: usize>(
     chain: &Chain<K>,
     q: &SVector<T, N>,
 ) -> SMatrix<T, 6, N> {
     let angles = angles(&chain.joints, q);
+    match in_order(chain, N) {
+        Some(first) => jacobian_in_order(chain, &angles, first),
+        None => jacobian_any(chain, &angles),
+    }
+}
+
+/// [`frame_jacobian`] of a chain whose joint `i` has its own column `first + i`, multiplier 1.
+#[inline(always)]
+fn jacobian_in_order<T: Real, const N: usize, const K: usize>(
+    chain: &Chain<K>,
+    angles: &[(T, T, T); K],
+    first: usize,
+) -> SMatrix<T, 6, N> {
+    let mut columns = [[T::zero(); 6]; N];
+    {
+        // Each joint has a column of its own, in order: the first pass writes its origin and
+        // axis into that column, the second turns them into the column, with neither an
+        // array of axes nor a sum into the columns.
+        let mut link = Link::base();
+        for ((j, &a), col) in chain
+            .joints
+            .iter()
+            .zip(angles)
+            .zip(columns.iter_mut().skip(first))
+        {
+            let (child, z, o) = link.child(j, a);
+            link = child;
+            *col = [o[0], o[1], o[2], z[0], z[1], z[2]];
+        }
+        let origin = add(link.origin, turn(&link.axes, &chain.frame_translation));
+        for (j, col) in chain.joints.iter().zip(columns.iter_mut().skip(first)) {
+            let (o, z) = ([col[0], col[1], col[2]], [col[3], col[4], col[5]]);
+            *col = if j.revolute {
+                let l = cross(z, sub(origin, o));
+                [l[0], l[1], l[2], z[0], z[1], z[2]]
+            } else {
+                [z[0], z[1], z[2], T::zero(), T::zero(), T::zero()]
+            };
+        }
+    }
+    SMatrix::from_array_storage(ArrayStorage(columns))
+}
+
+/// [`frame_jacobian`] of any chain: every column summed into its coordinate's, times the
+/// joint's multiplier.
+#[inline(always)]
+fn jacobian_any<T: Real, const N: usize, const K: usize>(
+    chain: &Chain<K>,
+    angles: &[(T, T, T); K],
+) -> SMatrix<T, 6, N> {
     let mut link = Pose::base();
     let mut axes = [(Vector3::zeros(), Vector3::zeros()); K];
-    for ((j, &a), axis) in chain.joints.iter().zip(&angles).zip(&mut axes) {
+    for ((j, &a), axis) in chain.joints.iter().zip(angles).zip(&mut axes) {
         let (child, z, o) = link.child(j, &Motion::of(j, a));
         link = child;
         *axis = (z, o);
@@ -296,4 +362,106 @@ pub fn frame_jacobian<T: Real, const N: usize, const K: usize>(
         }
     }
     SMatrix::from_array_storage(ArrayStorage(columns))
+}
+
+/// When the chain's joints have consecutive coordinates `first, first + 1, …` within `n`, all
+/// with multiplier 1 (a serial arm's chains), `first` (0 for an empty chain): each joint's
+/// column is then its own, in order. `None` otherwise (a mimic joint, a chain that skips a
+/// coordinate, coordinates out of order).
+fn in_order<const K: usize>(chain: &Chain<K>, n: usize) -> Option<usize> {
+    let first = chain.joints.first().map_or(0, |j| j.coord);
+    let consecutive = chain
+        .joints
+        .iter()
+        .zip(first..)
+        .all(|(j, k)| j.coord == k && j.multiplier == 1.0);
+    (consecutive && first.checked_add(K).is_some_and(|end| end <= n)).then_some(first)
+}
+
+/// A vector as three scalars (what the Jacobian's fast path works in).
+type V3<T> = [T; 3];
+
+/// A link's world pose as three axis columns and an origin: [`Pose`] for the Jacobian's fast
+/// path, whose step is `(R K) Rz(θ)` (the axes turned after the constant rotation, no
+/// [`Motion`]). Written with [`Pose`] and [`Motion`], the same path measured up to 15% slower
+/// (32 joints: 1 000 against 860 ns per Jacobian on the SSE2 baseline).
+#[derive(Clone, Copy)]
+struct Link<T> {
+    axes: [V3<T>; 3],
+    origin: V3<T>,
+}
+
+impl<T: Real> Link<T> {
+    fn base() -> Self {
+        let (o, l) = (T::zero(), T::one());
+        Link {
+            axes: [[l, o, o], [o, l, o], [o, o, l]],
+            origin: [o, o, o],
+        }
+    }
+
+    /// The child link's pose, and the joint's world axis and origin.
+    #[inline(always)]
+    fn child(&self, j: &Joint, (angle, s, c): (T, T, T)) -> (Link<T>, V3<T>, V3<T>) {
+        let k = &j.rotation;
+        let joint_origin = add(self.origin, turn(&self.axes, &j.translation));
+        // R K, column by column: column c of K is (k[0][c], k[1][c], k[2][c]).
+        // (not `[0, 1, 2].map(..)`: measured slower, as `array::from_fn` is.)
+        let x = turn(&self.axes, &[k[0][0], k[1][0], k[2][0]]);
+        let y = turn(&self.axes, &[k[0][1], k[1][1], k[2][1]]);
+        let z = turn(&self.axes, &[k[0][2], k[1][2], k[2][2]]);
+        if j.revolute {
+            let link = Link {
+                axes: [axpy(scale(x, c), s, y), axpy(scale(y, c), -s, x), z],
+                origin: joint_origin,
+            };
+            (link, z, joint_origin)
+        } else {
+            let link = Link {
+                axes: [x, y, z],
+                origin: axpy(joint_origin, angle, z),
+            };
+            (link, z, joint_origin)
+        }
+    }
+}
+
+/// `R v` for a constant `v` and `R` given by its columns.
+#[inline(always)]
+fn turn<T: Real>(r: &[V3<T>; 3], v: &[f64; 3]) -> V3<T> {
+    axpy(
+        axpy(scale(r[0], num(v[0])), num(v[1]), r[1]),
+        num(v[2]),
+        r[2],
+    )
+}
+
+/// `a + k b`.
+#[inline(always)]
+fn axpy<T: Real>(a: V3<T>, k: T, b: V3<T>) -> V3<T> {
+    [a[0] + b[0] * k, a[1] + b[1] * k, a[2] + b[2] * k]
+}
+
+#[inline(always)]
+fn scale<T: Real>(b: V3<T>, k: T) -> V3<T> {
+    [b[0] * k, b[1] * k, b[2] * k]
+}
+
+#[inline(always)]
+fn add<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+#[inline(always)]
+fn sub<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+#[inline(always)]
+fn cross<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
