@@ -79,10 +79,10 @@ pub fn sin_cos_array<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
 }
 
 /// [`sin_cos_array`] with the SIMD kernel for `f64` and `f32` entries on every build, AVX or
-/// not (other scalars: [`ComplexField::sin_cos`]). The loops of `recursive` call it for long
-/// chains: on the SSE2 baseline one libm `sincos` of a random angle costs 7–14 ns (the more
-/// angles per call, the more of its data-dependent branches are mispredicted), the kernel
-/// ~7 ns in two-lane halves (48 angles: 350 against 670 ns, `docs/performance.md` §3).
+/// not (other scalars: [`ComplexField::sin_cos`]). The loops of `recursive` call it from 4
+/// angles on: on the SSE2 baseline one libm `sincos` of a random angle costs 7–14 ns (the
+/// more angles per call, the more of its data-dependent branches are mispredicted), the kernel
+/// ~7 ns in two-lane halves (48 angles: 350 against 670 ns).
 #[inline]
 pub(crate) fn sin_cos_lanes<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     // The choice of kernel is a type test: `Real: RealField + Copy` makes `T: 'static`, so
@@ -154,19 +154,21 @@ fn write_back<T: 'static, U: 'static, const M: usize>(out: &mut [T; M], v: [U; M
 fn sin_cos_f64<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
     let mut s = [0.0; M];
     let mut c = [0.0; M];
-    for ((xc, sc), cc) in x.chunks(4).zip(s.chunks_mut(4)).zip(c.chunks_mut(4)) {
-        if xc.len() <= 2 {
-            let mut lanes = [0.0; 2];
-            copy(&mut lanes, xc);
-            let (vs, vc) = kernel_x2(f64x2::new(lanes));
-            copy(sc, &vs.to_array());
-            copy(cc, &vc.to_array());
+    // Chunks of 4 (the last of 1 or 2 in 2 lanes), moved lane by lane at a constant length:
+    // copying the slices of `chunks(4)` made a last chunk of 3 (M = 7, 11, …, 47) a loop of
+    // variable-length `memset`/`memcpy` calls, 2–3× the time of M + 1 angles on SSE2.
+    let mut at = 0;
+    while at < M {
+        if M - at <= 2 {
+            let (vs, vc) = kernel_x2(f64x2::new(lanes(&x, at)));
+            put(&mut s, at, &vs.to_array());
+            put(&mut c, at, &vc.to_array());
+            at += 2;
         } else {
-            let mut lanes = [0.0; 4];
-            copy(&mut lanes, xc);
-            let (vs, vc) = kernel_x4(f64x4::new(lanes));
-            copy(sc, &vs.to_array());
-            copy(cc, &vc.to_array());
+            let (vs, vc) = kernel_x4(f64x4::new(lanes(&x, at)));
+            put(&mut s, at, &vs.to_array());
+            put(&mut c, at, &vc.to_array());
+            at += 4;
         }
     }
     // Outside the tested range (and for ±∞, NaN): libm, element by element.
@@ -274,11 +276,23 @@ where
 kernel!(kernel_x2, f64x2);
 kernel!(kernel_x4, f64x4);
 
-/// Copies the common prefix of `from` into `to` (no bounds check to panic).
+/// `x[at..at + L]`, zero past the end (no bounds check to panic).
 #[inline(always)]
-fn copy(to: &mut [f64], from: &[f64]) {
-    for (t, f) in to.iter_mut().zip(from) {
-        *t = *f;
+fn lanes<const M: usize, const L: usize>(x: &[f64; M], at: usize) -> [f64; L] {
+    let mut v = [0.0; L];
+    for (i, l) in v.iter_mut().enumerate() {
+        *l = x.get(at + i).copied().unwrap_or(0.0);
+    }
+    v
+}
+
+/// Stores `v` into `out[at..]`, as far as `out` goes (no bounds check to panic).
+#[inline(always)]
+fn put<const M: usize, const L: usize>(out: &mut [f64; M], at: usize, v: &[f64; L]) {
+    for (i, x) in v.iter().enumerate() {
+        if let Some(o) = out.get_mut(at + i) {
+            *o = *x;
+        }
     }
 }
 

@@ -122,13 +122,15 @@ struct Motion<T> {
 }
 
 /// From this many joints on, the loops take their sines and cosines from the SIMD kernel on
-/// every build (`math::sin_cos_lanes`), not only with AVX: measured on the SSE2 baseline
-/// (random chains, `docs/performance.md` §3), the last link's Jacobian of 32 and 48 joints is
-/// 15–25% faster with it, of 8 and 15 joints 5–20% slower.
-const LANES_FROM: usize = 32;
+/// every build (`math::sin_cos_lanes`), not only with AVX. Measured on the SSE2 baseline with
+/// random angles (tables of the random chains, `docs/performance.md` §3): libm's `sincos`
+/// costs 7–14 ns an angle (more when a call has many: its data-dependent branches mispredict),
+/// the kernel ~7 ns; the last link's Jacobian is 5–7% faster with it at 8–16 joints, 15–25%
+/// at 31–48. Below 4 angles libm is as fast or faster (1 angle: 7 against 12 ns).
+const LANES_FROM: usize = 4;
 
 /// Every joint's angle (or displacement) and its sine and cosine, from one `sin_cos_array`
-/// (or, for [`LANES_FROM`] joints or more, the SIMD kernel).
+/// (for [`LANES_FROM`] joints or more, from the SIMD kernel).
 fn angles<T: Real, const N: usize, const J: usize>(
     joints: &[Joint; J],
     q: &SVector<T, N>,
