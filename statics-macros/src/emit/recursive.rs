@@ -90,14 +90,33 @@ pub fn jacobian_body(tables: &Tables, chain: &TableChain) -> (TokenStream, OpCou
         .iter()
         .filter(|&&k| tables.joints[k].multiplier != 1.0)
         .count();
+    // A chain whose joints have consecutive coordinates and no multiplier writes each column
+    // once (`recursive::frame_jacobian`'s path for it); any other sums into its columns.
+    let summed = if in_order(tables, chain) {
+        0
+    } else {
+        chain.joints.len()
+    };
     let ops = sum(&[
         (chain_ops(tables, chain), 1),
         (FRAME_ORIGIN, 1),
-        (COLUMN, chain.joints.len()),
+        (COLUMN, summed),
         (MULTIPLIED, multiplied),
         (LEVER_ARM, revolute),
     ]);
     (body, ops)
+}
+
+/// Whether the chain's joints have consecutive coordinates, all with multiplier 1: the case
+/// in which `recursive::frame_jacobian` gives each joint its own column (its `in_order`; the
+/// coordinates are valid, so they end within `N`).
+fn in_order(tables: &Tables, chain: &TableChain) -> bool {
+    let first = chain.joints.first().map_or(0, |&k| tables.joints[k].coord);
+    chain
+        .joints
+        .iter()
+        .zip(first..)
+        .all(|(&k, c)| tables.joints[k].coord == c && tables.joints[k].multiplier == 1.0)
 }
 
 /// `const CHAIN: Chain<K> = ...;`
@@ -166,7 +185,8 @@ const ADD_TO_PARENT: OpCount = ops(9 + 3, 6 + 3 + 3, 0);
 const FRAME_POSE: OpCount = ops(27 + 9, 18 + 6 + 3, 0);
 /// The frame's origin alone.
 const FRAME_ORIGIN: OpCount = ops(9, 6 + 3, 0);
-/// A column's six entries added (times the multiplier, when it is not 1: counted apart).
+/// A column's six entries added into its coordinate's (times the multiplier, when it is not
+/// 1: counted apart); not counted for a chain in order, whose columns are written once.
 const COLUMN: OpCount = ops(0, 6, 0);
 /// A column times a multiplier that is not 1.
 const MULTIPLIED: OpCount = ops(6, 0, 0);

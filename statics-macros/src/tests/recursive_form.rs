@@ -41,7 +41,8 @@ fn a_long_chain_gets_loops_where_its_functions_are_large() {
     let code = chain(32, "");
     let loops = |name: &str| function(&code, name).contains("recursive::");
     // 5 370 operations of straight-line g (2 024 as a loop), 4 972 for the last link's
-    // Jacobian (above 4 000; 3 250 as a loop).
+    // Jacobian (above 4 000; 3 058 as a loop, whose columns are written once: the chain's
+    // coordinates are in order).
     assert!(loops("gravity_torque"));
     assert!(loops("__frame_jacobian_32"));
     assert!(loops("__frame_pose_32"));
@@ -60,7 +61,7 @@ fn form_forces_either_way() {
     assert!(function(&short, "gravity_torque").contains("recursive::gravity_torque"));
     assert!(function(&short, "__frame_jacobian_1").contains("recursive::frame_jacobian"));
     // By default, per function: the 8-joint chain's `g` takes 488 operations as a loop against
-    // 1 227 straight (at most 0.6 of them: a loop), its last Jacobian 826 against 1 114 (more
+    // 1 227 straight (at most 0.6 of them: a loop), its last Jacobian 778 against 1 114 (more
     // than 0.6: straight-line).
     let default = chain(8, "");
     assert!(function(&default, "gravity_torque").contains("recursive::"));
@@ -77,4 +78,22 @@ fn the_panda_keeps_straight_line_code() {
         path.display().to_string()
     ));
     assert!(!code.contains("recursive::"));
+}
+
+#[test]
+fn a_chain_in_order_counts_its_columns_written_once() {
+    // `OPERATION_COUNTS` of the loops is what `recursive::frame_jacobian` does: a chain whose
+    // coordinates are in order, without multipliers, writes each column once (no six sums per
+    // joint): 3 250 − 6 · 32 for the 32-joint chain's last link, 826 − 6 · 8 for the 8-joint
+    // chain's.
+    for (n, expected) in [(32, 3_058), (8, 778)] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../statics-bench/robots/chain_{n}.urdf"));
+        let ops = super::operation_counts::counts(&format!(
+            "#[statics(urdf = {:?}, form = recursive)] struct Chain;",
+            path.display().to_string()
+        ));
+        let jac = super::operation_counts::get(&ops, &format!("frame_jacobian(link_{n})"));
+        assert_eq!(jac.arithmetic(), expected, "chain_{n}");
+    }
 }
