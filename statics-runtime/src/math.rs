@@ -78,13 +78,10 @@ pub fn sin_cos_array<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     sin_cos_lanes(x)
 }
 
-/// [`sin_cos_array`] with the SIMD kernel for `f64` and `f32` entries on every build, AVX or
-/// not (other scalars: [`ComplexField::sin_cos`]). The loops of `recursive` call it from 4
-/// angles on: on the SSE2 baseline one libm `sincos` of a random angle costs 7–14 ns (the
-/// more angles per call, the more of its data-dependent branches are mispredicted), the kernel
-/// ~7 ns in two-lane halves (48 angles: 350 against 670 ns).
+/// [`sin_cos_array`] with the SIMD kernel for `f64` and `f32` entries on every build
+/// ([`kernel::sin_cos_array`]).
 #[inline]
-pub(crate) fn sin_cos_lanes<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
+fn sin_cos_lanes<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     // The choice of kernel is a type test: `Real: RealField + Copy` makes `T: 'static`, so
     // `Any` can tell whether `[T; M]` is `[f64; M]`. The test compares two constant `TypeId`s
     // and folds away after monomorphisation (no run-time cost), and unlike `transmute_copy`
@@ -313,6 +310,52 @@ pub fn sin<T: Real>(x: T) -> T {
 #[inline]
 pub fn cos<T: Real>(x: T) -> T {
     sin_cos(x).1
+}
+
+/// The trigonometry of [`sin_cos_array`], [`sin_cos`], [`sin`] and [`cos`] taken from the SIMD
+/// kernel on **every** build (AVX or not), for `f64` and `f32` (other scalars:
+/// [`ComplexField::sin_cos`], as there).
+///
+/// The derive writes these instead of the functions above in every function of a robot any of
+/// whose functions is a loop over tables ([`crate::recursive`]): a loop computes all its angles
+/// at once, where the kernel is about twice as fast as libm's `sincos` on the SSE2 baseline
+/// (48 angles: ~350 against ~670 ns), while straight-line code overlaps libm's calls with its
+/// arithmetic. One robot's functions then share one kernel, so an angle's sine has the same
+/// bits in all of them (in `g` and in every Jacobian); with AVX both paths are the kernel.
+///
+/// ```
+/// use statics_runtime::math::{kernel, sin_cos_simd};
+/// let (s, c) = kernel::sin_cos_array([0.5_f64, 2.0]);
+/// assert_eq!((s, c), sin_cos_simd([0.5, 2.0]));
+/// assert_eq!(kernel::sin(2.0_f64).to_bits(), s[1].to_bits());
+/// ```
+pub mod kernel {
+    use super::Real;
+
+    /// `(sin xᵢ, cos xᵢ)` of every entry, from the SIMD kernel.
+    #[inline]
+    pub fn sin_cos_array<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
+        super::sin_cos_lanes(x)
+    }
+
+    /// `(sin x, cos x)` from the SIMD kernel.
+    #[inline]
+    pub fn sin_cos<T: Real>(x: T) -> (T, T) {
+        let ([s], [c]) = sin_cos_array([x]);
+        (s, c)
+    }
+
+    /// `sin x` from the SIMD kernel (the bits of [`sin_cos`]).
+    #[inline]
+    pub fn sin<T: Real>(x: T) -> T {
+        sin_cos(x).0
+    }
+
+    /// `cos x` from the SIMD kernel (the bits of [`sin_cos`]).
+    #[inline]
+    pub fn cos<T: Real>(x: T) -> T {
+        sin_cos(x).1
+    }
 }
 
 /// `√x`.

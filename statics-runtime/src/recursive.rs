@@ -46,7 +46,7 @@
 //!
 //! [`num`]: crate::math::num
 
-use crate::math::{num, sin_cos_array, sin_cos_lanes, Real};
+use crate::math::{kernel, num, Real};
 use nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3};
 
 /// The `parent` of a joint whose parent link is the base.
@@ -121,16 +121,13 @@ struct Motion<T> {
     displacement: T,
 }
 
-/// From this many joints on, the loops take their sines and cosines from the SIMD kernel on
-/// every build (`math::sin_cos_lanes`), not only with AVX. Measured on the SSE2 baseline with
-/// random angles (tables of the random chains, `docs/performance.md` §3): libm's `sincos`
-/// costs 7–14 ns an angle (more when a call has many: its data-dependent branches mispredict),
-/// the kernel ~7 ns; the last link's Jacobian is 5–7% faster with it at 8–16 joints, 15–25%
-/// at 31–48. Below 4 angles libm is as fast or faster (1 angle: 7 against 12 ns).
-const LANES_FROM: usize = 4;
-
-/// Every joint's angle (or displacement) and its sine and cosine, from one `sin_cos_array`
-/// (for [`LANES_FROM`] joints or more, from the SIMD kernel).
+/// Every joint's angle (or displacement) and its sine and cosine, from the SIMD kernel on
+/// every build ([`kernel::sin_cos_array`]): measured on the SSE2 baseline with random angles
+/// (tables of the random chains, `docs/performance.md` §3), libm's `sincos` costs 7–14 ns an
+/// angle (more when a call has many: its data-dependent branches mispredict), the kernel ~7 ns;
+/// the last link's Jacobian is 5–7% faster with it at 8–16 joints, 15–25% at 31–48. The derive
+/// then takes every other function of the robot's trigonometry from the kernel too, so that
+/// all of them agree bit for bit.
 fn angles<T: Real, const N: usize, const J: usize>(
     joints: &[Joint; J],
     q: &SVector<T, N>,
@@ -140,11 +137,7 @@ fn angles<T: Real, const N: usize, const J: usize>(
         let x = q.as_slice().get(j.coord).copied().unwrap_or_else(T::zero);
         x * num(j.multiplier) + num(j.offset)
     });
-    let (s, c) = if J >= LANES_FROM {
-        sin_cos_lanes(angle)
-    } else {
-        sin_cos_array(angle)
-    };
+    let (s, c) = kernel::sin_cos_array(angle);
     core::array::from_fn(|i| (angle[i], s[i], c[i]))
 }
 

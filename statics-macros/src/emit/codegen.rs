@@ -44,6 +44,9 @@ pub struct Codegen<'a> {
     pub generic_struct: bool,
     /// The recursive form's tables (`None` for `form = straight` or variable kinematics).
     pub tables: Option<Tables>,
+    /// Whether a function was written as a loop over the tables (then every function takes
+    /// its trigonometry from `math::kernel`, as the loops do: see `trig`).
+    pub loops: bool,
 }
 
 /// A `usize` literal without suffix.
@@ -119,6 +122,7 @@ impl Codegen<'_> {
         match recursive(tables) {
             Some((body, count)) if chosen(self.model.form, ops, &count) => {
                 *ops = count;
+                self.loops = true;
                 body
             }
             _ => straight,

@@ -6,7 +6,7 @@
 //! expressions into straight-line code with common subexpressions bound by `let` in
 //! topological order (`plan` chooses the bindings, `terms` the shape of sums and products,
 //! `constant` the numbers, `counts` the operation counts); `formulas` prints the same plan as
-//! text and LaTeX; `report` writes `MODEL_REPORT`; `names` makes identifiers of user names; `dummy` writes the placeholder
+//! text and LaTeX; `report` writes `MODEL_REPORT`; `trig` takes a robot's trigonometry from the SIMD kernel when it has a loop; `names` makes identifiers of user names; `dummy` writes the placeholder
 //! impls after an error.
 
 pub mod block;
@@ -25,3 +25,4 @@ mod recursive;
 mod report;
 pub mod robot;
 pub mod terms;
+mod trig;

@@ -43,8 +43,15 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
         tables: (model.form != Form::Straight)
             .then(|| crate::recursive::tables(model))
             .flatten(),
+        loops: false,
     };
     let tokens = impls(&mut code, name, (&text, &latex));
+    // Written after every body: whether any is a loop is known only then.
+    let tokens = if code.loops {
+        super::trig::from_kernel(tokens)
+    } else {
+        tokens
+    };
     Generated {
         tokens,
         ops: code.ops,

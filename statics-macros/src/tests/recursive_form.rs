@@ -53,6 +53,25 @@ fn a_long_chain_gets_loops_where_its_functions_are_large() {
     assert!(!loops("gravity_stiffness"));
     // OPERATION_COUNTS reports the loops' operations.
     assert!(code.contains("recursive::Tree<32>"));
+    // The loops take their sines and cosines from the SIMD kernel on every build, and so does
+    // every straight-line function of the robot (one kernel: the same bits in all of them).
+    assert!(function(&code, "__frame_jacobian_3").contains("math::kernel::"));
+    assert!(function(&code, "gravity_stiffness").contains("math::kernel::"));
+    for plain in [
+        "math::sin_cos_array(",
+        "math::sin_cos(",
+        "math::sin(",
+        "math::cos(",
+    ] {
+        assert!(!code.contains(plain), "{plain} in a robot with loops");
+    }
+}
+
+#[test]
+fn a_robot_without_loops_keeps_the_builds_trigonometry() {
+    let code = chain(8, ", form = straight");
+    assert!(code.contains("math::sin_cos_array("));
+    assert!(!code.contains("math::kernel::"));
 }
 
 #[test]
