@@ -12,9 +12,11 @@
 //! `compile_error!`s, never panic, and its output must parse as a `syn::File` (outputs whose
 //! token structure, string literals aside, already parsed are not parsed again: parsing costs
 //! twice the expansion). Panics are reported with their input and backtrace, grouped by
-//! location. Seeds are drawn with weights inversely proportional to their expansion time.
+//! location. Seeds are drawn with weights inversely proportional to the size of their
+//! expansion.
 //!
-//! The RNG is SplitMix64 with a fixed seed: a run is reproducible.
+//! The RNG is SplitMix64 with a fixed seed and the weights are sizes, not times: a run is
+//! reproducible.
 //!
 //! There is no exemption: every output that does not parse fails the run, whatever the input.
 //!
@@ -101,21 +103,31 @@ pub(super) fn base_dir() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// Cumulative weights for drawing seeds: inversely proportional to the time of one expansion
-/// and check of the seed, so that large robots (the URDF arms take 10–20 ms) are drawn less
-/// often and the run stays short, while every seed is still drawn.
+/// Cumulative weights for drawing seeds: inversely proportional to the size of the seed's
+/// expansion (its tokens, at least 1 000), so that large robots (the URDF arms take 10–20 ms
+/// to expand) are drawn less often and the run stays short, while every seed is still drawn.
+/// A size, not a time: the weights were once the measured expansion times, so a run under load
+/// drew other seeds than a quiet one, and a finding could come and go.
 fn weights(seeds: &[syn::DeriveInput]) -> Vec<f64> {
     let mut acc = 0.0;
     seeds
         .iter()
         .map(|d| {
-            let t = std::time::Instant::now();
             let out = crate::expand(d, Some(&base_dir()));
-            let _ = syn::parse2::<syn::File>(out);
-            acc += 1.0 / t.elapsed().as_secs_f64().max(1e-4);
+            acc += 1.0 / (tokens(out) as f64).max(1e3);
             acc
         })
         .collect()
+}
+
+/// The number of token trees in `ts`, counting inside groups.
+fn tokens(ts: proc_macro2::TokenStream) -> usize {
+    ts.into_iter()
+        .map(|t| match t {
+            proc_macro2::TokenTree::Group(g) => 1 + tokens(g.stream()),
+            _ => 1,
+        })
+        .sum()
 }
 
 /// A panic caught during a case: message, location and (for the first few) a backtrace.
