@@ -75,11 +75,10 @@ pub fn sin_cos_array<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     if !SIMD_TRIG {
         return sin_cos_libm(x);
     }
-    sin_cos_lanes(x)
+    kernel::sin_cos_array(x)
 }
 
-/// [`sin_cos_array`] with the SIMD kernel for `f64` and `f32` entries on every build
-/// ([`kernel::sin_cos_array`]).
+/// The body of [`kernel::sin_cos_array`] (here for the kernel's private helpers).
 #[inline]
 fn sin_cos_lanes<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     // The choice of kernel is a type test: `Real: RealField + Copy` makes `T: 'static`, so
@@ -293,24 +292,32 @@ fn put<const M: usize, const L: usize>(out: &mut [f64; M], at: usize, v: &[f64; 
     }
 }
 
-/// `(sin x, cos x)` in one call (the kernel of [`sin_cos_array`], one angle).
-#[inline]
-pub fn sin_cos<T: Real>(x: T) -> (T, T) {
-    let ([s], [c]) = sin_cos_array([x]);
-    (s, c)
+/// `sin_cos`, `sin` and `cos` of one angle as the one entry of `$array` (so the three agree with
+/// it, and each other, bit for bit): written once for `math` and for [`kernel`].
+macro_rules! one_angle {
+    ($array:ident) => {
+        /// `(sin x, cos x)` in one call: one entry of the array function of this module.
+        #[inline]
+        pub fn sin_cos<T: Real>(x: T) -> (T, T) {
+            let ([s], [c]) = $array([x]);
+            (s, c)
+        }
+
+        /// `sin x` (the bits of [`sin_cos`]).
+        #[inline]
+        pub fn sin<T: Real>(x: T) -> T {
+            sin_cos(x).0
+        }
+
+        /// `cos x` (the bits of [`sin_cos`]).
+        #[inline]
+        pub fn cos<T: Real>(x: T) -> T {
+            sin_cos(x).1
+        }
+    };
 }
 
-/// `sin x` (the kernel of [`sin_cos_array`], so that it agrees with [`sin_cos`] bit for bit).
-#[inline]
-pub fn sin<T: Real>(x: T) -> T {
-    sin_cos(x).0
-}
-
-/// `cos x` (the kernel of [`sin_cos_array`], so that it agrees with [`sin_cos`] bit for bit).
-#[inline]
-pub fn cos<T: Real>(x: T) -> T {
-    sin_cos(x).1
-}
+one_angle!(sin_cos_array);
 
 /// The trigonometry of [`sin_cos_array`], [`sin_cos`], [`sin`] and [`cos`] taken from the SIMD
 /// kernel on **every** build (AVX or not), for `f64` and `f32` (other scalars:
@@ -338,24 +345,7 @@ pub mod kernel {
         super::sin_cos_lanes(x)
     }
 
-    /// `(sin x, cos x)` from the SIMD kernel.
-    #[inline]
-    pub fn sin_cos<T: Real>(x: T) -> (T, T) {
-        let ([s], [c]) = sin_cos_array([x]);
-        (s, c)
-    }
-
-    /// `sin x` from the SIMD kernel (the bits of [`sin_cos`]).
-    #[inline]
-    pub fn sin<T: Real>(x: T) -> T {
-        sin_cos(x).0
-    }
-
-    /// `cos x` from the SIMD kernel (the bits of [`sin_cos`]).
-    #[inline]
-    pub fn cos<T: Real>(x: T) -> T {
-        sin_cos(x).1
-    }
+    one_angle!(sin_cos_array);
 }
 
 /// `√x`.
