@@ -27,7 +27,7 @@ use constrained_statics::nalgebra::{DVector, SVector, Vector3};
 use constrained_statics::FrameId;
 use criterion::{BenchmarkGroup, BenchmarkId, SamplingMode, Throughput};
 use statics_bench::panda::{reference, Panda};
-use statics_bench::report::{median, round_id, rounds, Comparison, Session, Summary};
+use statics_bench::report::{keep, median, round_id, rounds, Comparison, Session, Summary};
 use statics_reference::SplitMix64;
 use std::hint::black_box;
 
@@ -240,17 +240,17 @@ fn main() {
         g.sampling_mode(SamplingMode::Flat);
         timed(&mut g, "gravity_torque", round, || {
             for q in black_box(&qs) {
-                black_box(Panda.gravity_torque(q));
+                keep(Panda.gravity_torque(q));
             }
         });
         timed(&mut g, "frame_jacobian", round, || {
             for q in black_box(&qs) {
-                black_box(Panda.frame_jacobian(payload.tcp, q));
+                keep(Panda.frame_jacobian(payload.tcp, q));
             }
         });
         timed(&mut g, "frame_rotation", round, || {
             for q in black_box(&qs) {
-                black_box(Panda.frame_rotation(payload.tcp, q));
+                keep(Panda.frame_rotation(payload.tcp, q));
             }
         });
         timed(&mut g, "payload_capacity", round, || {

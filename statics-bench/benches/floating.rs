@@ -41,7 +41,7 @@ use constrained_statics::nalgebra::{
 };
 use constrained_statics::{ConstrainedStatics, FloatingBase, FrameId};
 use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
-use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
+use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
 use statics_reference::SplitMix64;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
@@ -298,12 +298,12 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for x in black_box(&a1_in) {
-                black_box(A1.floating_gravity_torque(&x.base, &x.q));
+                keep(A1.floating_gravity_torque(&x.base, &x.q));
             }
         });
         timed(&mut g, "generated_fixed", round, || {
             for x in black_box(&a1_in) {
-                black_box(A1.gravity_torque(&x.q));
+                keep(A1.gravity_torque(&x.q));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -321,7 +321,7 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for x in black_box(&a1_in) {
-                black_box(A1.floating_frame_jacobian(a1_foot, &x.base, &x.q));
+                keep(A1.floating_frame_jacobian(a1_foot, &x.base, &x.q));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -339,12 +339,12 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for x in black_box(&g1_in) {
-                black_box(G1.floating_gravity_torque(&x.base, &x.q));
+                keep(G1.floating_gravity_torque(&x.base, &x.q));
             }
         });
         timed(&mut g, "generated_fixed", round, || {
             for x in black_box(&g1_in) {
-                black_box(G1.gravity_torque(&x.q));
+                keep(G1.gravity_torque(&x.q));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -362,7 +362,7 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for x in black_box(&g1_in) {
-                black_box(G1.floating_frame_jacobian(g1_foot, &x.base, &x.q));
+                keep(G1.floating_frame_jacobian(g1_foot, &x.base, &x.q));
             }
         });
         timed(&mut g, "dynibo", round, || {

@@ -19,7 +19,7 @@ use statics_bench::panda::{
     evaluate_by_pieces, flange, flange_nomimic, kernel_floor, panda_inputs, reference,
     tcp_on_plane, trig_floor, Panda, PandaInput, PandaNoMimic, PandaOnPlane,
 };
-use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
+use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
 use std::hint::black_box;
 
 fn timed<F: FnMut()>(
@@ -165,12 +165,12 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for x in black_box(&inputs) {
-                black_box(Panda.gravity_torque(&x.q));
+                keep(Panda.gravity_torque(&x.q));
             }
         });
         timed(&mut g, "generated_nomimic", round, || {
             for x in black_box(&inputs) {
-                black_box(PandaNoMimic.gravity_torque(&x.q));
+                keep(PandaNoMimic.gravity_torque(&x.q));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -184,27 +184,27 @@ fn main() {
         });
         timed(&mut g, "reference", round, || {
             for q in black_box(&reference_q) {
-                black_box(reference.gravity_torque(q));
+                keep(reference.gravity_torque(q));
             }
         });
         timed(&mut g, "generated_libm", round, || {
             for x in black_box(&inputs) {
-                black_box(gravity_torque_libm(&x.q));
+                keep(gravity_torque_libm(&x.q));
             }
         });
         timed(&mut g, "generated_lanes", round, || {
             for q in black_box(&lanes) {
-                black_box(Panda.gravity_torque(q));
+                keep(Panda.gravity_torque(q));
             }
         });
         timed(&mut g, "trig_floor", round, || {
             for x in black_box(&inputs) {
-                black_box(trig_floor(&x.q));
+                keep(trig_floor(&x.q));
             }
         });
         timed(&mut g, "kernel_floor", round, || {
             for x in black_box(&inputs) {
-                black_box(kernel_floor(&x.q));
+                keep(kernel_floor(&x.q));
             }
         });
         g.finish();
@@ -213,22 +213,22 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for x in black_box(&inputs) {
-                black_box(Panda.frame_jacobian(fl, &x.q));
+                keep(Panda.frame_jacobian(fl, &x.q));
             }
         });
         timed(&mut g, "generated_nomimic", round, || {
             for x in black_box(&inputs) {
-                black_box(PandaNoMimic.frame_jacobian(fl_nm, &x.q));
+                keep(PandaNoMimic.frame_jacobian(fl_nm, &x.q));
             }
         });
         timed(&mut g, "generated_libm", round, || {
             for x in black_box(&inputs) {
-                black_box(flange_jacobian_libm(&x.q));
+                keep(flange_jacobian_libm(&x.q));
             }
         });
         timed(&mut g, "generated_lanes", round, || {
             for q in black_box(&lanes) {
-                black_box(Panda.frame_jacobian(fl, q));
+                keep(Panda.frame_jacobian(fl, q));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -242,7 +242,7 @@ fn main() {
         });
         timed(&mut g, "reference", round, || {
             for q in black_box(&reference_q) {
-                black_box(reference.frame_jacobian("panda_link8", q).expect("flange"));
+                keep(reference.frame_jacobian("panda_link8", q).expect("flange"));
             }
         });
         g.finish();
@@ -251,12 +251,12 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for x in black_box(&inputs) {
-                black_box(Panda.actuator_torque(&x.q, &x.wrenches, &no_lambda));
+                keep(Panda.actuator_torque(&x.q, &x.wrenches, &no_lambda));
             }
         });
         timed(&mut g, "generated_nomimic", round, || {
             for x in black_box(&inputs) {
-                black_box(PandaNoMimic.actuator_torque(&x.q, &x.wrenches, &no_lambda));
+                keep(PandaNoMimic.actuator_torque(&x.q, &x.wrenches, &no_lambda));
             }
         });
         timed(&mut g, "dynibo", round, || {
@@ -274,12 +274,12 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for x in black_box(&inputs) {
-                black_box(Panda.gravity_stiffness(&x.q));
+                keep(Panda.gravity_stiffness(&x.q));
             }
         });
         timed(&mut g, "reference_fd", round, || {
             for q in black_box(&reference_q) {
-                black_box(reference.gravity_stiffness_fd(q));
+                keep(reference.gravity_stiffness_fd(q));
             }
         });
         g.finish();
@@ -288,17 +288,17 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "evaluate", round, || {
             for x in black_box(&inputs) {
-                black_box(PandaOnPlane.evaluate(&x.q, &x.wrenches, &x.lambda));
+                keep(PandaOnPlane.evaluate(&x.q, &x.wrenches, &x.lambda));
             }
         });
         timed(&mut g, "pieces_inlined", round, || {
             for x in black_box(&inputs) {
-                black_box(evaluate_by_pieces(&PandaOnPlane, tcp, x));
+                keep(evaluate_by_pieces(&PandaOnPlane, tcp, x));
             }
         });
         timed(&mut g, "pieces_separate", round, || {
             for x in black_box(&inputs) {
-                black_box(pieces_separately(&PandaOnPlane, tcp, x));
+                keep(pieces_separately(&PandaOnPlane, tcp, x));
             }
         });
         g.finish();

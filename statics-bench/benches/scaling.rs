@@ -22,7 +22,7 @@ mod support;
 use constrained_statics::nalgebra::{SMatrix, SVector};
 use constrained_statics::{ConstrainedStatics, FrameId, OperationCount};
 use criterion::{BenchmarkId, Criterion, Throughput};
-use statics_bench::report::{round_id, rounds, write_results, Session, BATCH};
+use statics_bench::report::{keep, round_id, rounds, write_results, Session, BATCH};
 use statics_reference::{RefRobot, SplitMix64};
 use std::fmt::Write as _;
 use std::hint::black_box;
@@ -169,14 +169,14 @@ fn bench_chain(c: &mut Criterion, session: &Session, n: usize, mut generated: Ve
         g.bench_function(BenchmarkId::new("reference_g", &round), |b| {
             b.iter(|| {
                 for q in black_box(&qs) {
-                    black_box(reference.gravity_torque(q));
+                    keep(reference.gravity_torque(q));
                 }
             })
         });
         g.bench_function(BenchmarkId::new("reference_jac", &round), |b| {
             b.iter(|| {
                 for q in black_box(&qs) {
-                    black_box(reference.frame_jacobian(&last, q).expect("last link"));
+                    keep(reference.frame_jacobian(&last, q).expect("last link"));
                 }
             })
         });
@@ -227,7 +227,7 @@ where
         format!("{side}_g"),
         Box::new(move || {
             for q in black_box(&inputs) {
-                black_box(robot.gravity_torque(q));
+                keep(robot.gravity_torque(q));
             }
         }),
     ));
@@ -236,7 +236,7 @@ where
             format!("{side}_jac"),
             Box::new(move || {
                 for q in black_box(&qv) {
-                    black_box(jac(robot, f, q));
+                    keep(jac(robot, f, q));
                 }
             }),
         ));

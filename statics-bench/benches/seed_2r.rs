@@ -8,7 +8,7 @@ mod common;
 
 use criterion::{BenchmarkId, Throughput};
 use statics_bench::planar::{agreement, hand_written, planar_inputs, seed_numeric, SEED_ARM};
-use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
+use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
 use std::hint::black_box;
 
 const GROUP: &str = "seed_2r";
@@ -30,21 +30,21 @@ fn main() {
         g.bench_function(BenchmarkId::new("generated", &round), |b| {
             b.iter(|| {
                 for x in black_box(&inputs) {
-                    black_box(SEED_ARM.actuator_torque(&x.q, &x.wrenches, &x.lambda));
+                    keep(SEED_ARM.actuator_torque(&x.q, &x.wrenches, &x.lambda));
                 }
             })
         });
         g.bench_function(BenchmarkId::new("hand_written", &round), |b| {
             b.iter(|| {
                 for x in black_box(&inputs) {
-                    black_box(hand_written(&SEED_ARM, &x.q, &x.wrenches[0], x.lambda[0]));
+                    keep(hand_written(&SEED_ARM, &x.q, &x.wrenches[0], x.lambda[0]));
                 }
             })
         });
         g.bench_function(BenchmarkId::new("seed_numeric", &round), |b| {
             b.iter(|| {
                 for x in black_box(&inputs) {
-                    black_box(seed_numeric::actuator_torque(
+                    keep(seed_numeric::actuator_torque(
                         &SEED_ARM,
                         &x.q,
                         &x.wrenches[0],

@@ -16,7 +16,7 @@ use constrained_statics::nalgebra::SVector;
 use constrained_statics::OperationCount;
 use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
 use statics_bench::panda::{panda_inputs, Panda};
-use statics_bench::report::{round_id, rounds, Comparison, Session, Summary, BATCH};
+use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
 use statics_bench::sympy_panda::{
     gravity_torque_sympy, gravity_torque_sympy_default, hand_tcp_jacobian_sympy,
     hand_tcp_jacobian_sympy_default, OPERATION_COUNTS,
@@ -78,17 +78,17 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for q in black_box(&qs) {
-                black_box(Panda.gravity_torque(q));
+                keep(Panda.gravity_torque(q));
             }
         });
         timed(&mut g, "sympy_basic", round, || {
             for q in black_box(&qs) {
-                black_box(gravity_torque_sympy(q));
+                keep(gravity_torque_sympy(q));
             }
         });
         timed(&mut g, "sympy_default", round, || {
             for q in black_box(&qs) {
-                black_box(gravity_torque_sympy_default(q));
+                keep(gravity_torque_sympy_default(q));
             }
         });
         g.finish();
@@ -97,17 +97,17 @@ fn main() {
         g.throughput(Throughput::Elements(BATCH as u64));
         timed(&mut g, "generated", round, || {
             for q in black_box(&qs) {
-                black_box(Panda.frame_jacobian(tcp, q));
+                keep(Panda.frame_jacobian(tcp, q));
             }
         });
         timed(&mut g, "sympy_basic", round, || {
             for q in black_box(&qs) {
-                black_box(hand_tcp_jacobian_sympy(q));
+                keep(hand_tcp_jacobian_sympy(q));
             }
         });
         timed(&mut g, "sympy_default", round, || {
             for q in black_box(&qs) {
-                black_box(hand_tcp_jacobian_sympy_default(q));
+                keep(hand_tcp_jacobian_sympy_default(q));
             }
         });
         g.finish();
