@@ -10,20 +10,25 @@
 //! which a generated function calls once with all the distinct angles whose sine and cosine it
 //! needs (`sin_cos`, `sin` and `cos` call it with one angle). Built with AVX
 //! ([`SIMD_TRIG`]: `-C target-cpu=native` on a recent x86-64, or `-C target-feature=+avx`), it
-//! runs the SIMD kernel [`sin_cos_simd`] for `f64` and `f32`; on the SSE2 baseline the kernel
-//! measured 4–19% slower than libm's per-angle `sincos` (two lanes are not enough; see
-//! `docs/performance.md` §7), so there every angle is libm's, as before the kernel existed.
+//! runs the SIMD kernel [`sin_cos_simd`] for `f64` and `f32`; on the SSE2 baseline every angle
+//! is libm's, as before the kernel existed. There the kernel (even in the 4 AVX lanes it finds
+//! at run time) is faster alone, but not in place in straight-line code, whose arithmetic
+//! overlaps libm's calls: the Panda's `g` took 0.85 of the time, but its hand Jacobian 1.06,
+//! the A1's foot Jacobian 1.10 and the G1's ankle Jacobian 1.21 (`docs/performance.md` §7).
 //! Either way one build gives one answer per angle, in every function and every call.
 //!
 //! The kernel (for `f64`, and `f32` evaluated in `f64` and rounded) evaluates the angles in
-//! SIMD lanes by the `wide`
-//! crate's vector types (which pick the instructions at compile time from `target_feature`:
-//! 4 lanes with AVX, 2 × 2 lanes with the SSE2 baseline, NEON on aarch64, scalar code
-//! elsewhere) running fdlibm's algorithm: a Cody–Waite reduction by π/2 in four parts into a
-//! double-double, then fdlibm's minimax polynomials. Lane-wise these are the same IEEE
-//! operations, never fused, so an angle gets the same bits whichever lane, array or function
-//! it is computed in, and whatever the target features: `g(q)` and the Jacobians share their
-//! terms exactly, and every call gives the same bits.
+//! SIMD lanes by the `wide` crate's vector types (which pick the instructions at compile time
+//! from `target_feature`: 4 lanes with AVX, 2 × 2 lanes with the SSE2 baseline, NEON on
+//! aarch64, scalar code elsewhere) running fdlibm's algorithm: a Cody–Waite reduction by π/2 in
+//! four parts into a double-double, then fdlibm's minimax polynomials (evaluated by Estrin's
+//! scheme, for a shorter chain of dependent operations). On an x86-64 `std` build without AVX
+//! in its target features (the default build), a machine found at run time to have AVX runs the
+//! same kernel in 4-lane AVX registers instead (`math/x86.rs`, as glibc's `sincos` picks its
+//! FMA variant at run time): 1.2–1.4× faster than 2 lanes from 12 angles on. Lane-wise these
+//! are the same IEEE operations, never fused, so an angle gets the same bits whichever lane,
+//! array or function it is computed in, and whatever the target features or the machine:
+//! `g(q)` and the Jacobians share their terms exactly, and every call gives the same bits.
 //!
 //! Accuracy: at most 1 ulp over |x| ≤ [`TRIG_KERNEL_BOUND`] (measured against a double-double
 //! reference by `statics-runtime/tests/trig_accuracy.rs`; the figure and the command are in
@@ -143,29 +148,18 @@ fn write_back<T: 'static, U: 'static, const M: usize>(out: &mut [T; M], v: [U; M
     }
 }
 
-/// The f64 kernel: lanes of 4 (`f64x4`: one AVX register, or two SSE2/NEON registers), a rest
-/// of 1 or 2 in `f64x2`; the same operations lane by lane, so the same bits for an angle
-/// whatever its position.
+/// The f64 kernel: in the widest lanes the machine has (see `x86`), else in the build's lanes
+/// ([`build_lanes`]); libm for the entries beyond [`TRIG_KERNEL_BOUND`].
 #[inline]
 fn sin_cos_f64<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
     let mut s = [0.0; M];
     let mut c = [0.0; M];
-    // Chunks of 4 (the last of 1 or 2 in 2 lanes), moved lane by lane at a constant length:
-    // copying the slices of `chunks(4)` made a last chunk of 3 (M = 7, 11, …, 47) a loop of
-    // variable-length `memset`/`memcpy` calls, 2–3× the time of M + 1 angles on SSE2.
-    let mut at = 0;
-    while at < M {
-        if M - at <= 2 {
-            let (vs, vc) = kernel_x2(f64x2::new(lanes(&x, at)));
-            put(&mut s, at, &vs.to_array());
-            put(&mut c, at, &vc.to_array());
-            at += 2;
-        } else {
-            let (vs, vc) = kernel_x4(f64x4::new(lanes(&x, at)));
-            put(&mut s, at, &vs.to_array());
-            put(&mut c, at, &vc.to_array());
-            at += 4;
-        }
+    #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx")))]
+    let wider = x86::sin_cos(&x, &mut s, &mut c);
+    #[cfg(not(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))))]
+    let wider = false;
+    if !wider {
+        build_lanes(&x, &mut s, &mut c);
     }
     // Outside the tested range (and for ±∞, NaN): libm, element by element.
     for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
@@ -174,6 +168,40 @@ fn sin_cos_f64<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
         }
     }
     (s, c)
+}
+
+/// The kernel in the build's own lanes, never in wider ones found at run time, and without
+/// the libm fallback beyond [`TRIG_KERNEL_BOUND`]: for `statics-bench`'s comparison of the two
+/// (`benches/trig.rs`).
+#[doc(hidden)]
+pub fn sin_cos_build_lanes<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
+    let (mut s, mut c) = ([0.0; M], [0.0; M]);
+    build_lanes(&x, &mut s, &mut c);
+    (s, c)
+}
+
+/// The kernel in the build's lanes: chunks of 4 (`f64x4`: one AVX register, or two SSE2/NEON
+/// registers), a rest of 1 or 2 in `f64x2`; the same operations lane by lane, so the same bits
+/// for an angle whatever its position.
+#[inline]
+fn build_lanes<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
+    // Chunks of 4 (the last of 1 or 2 in 2 lanes), moved lane by lane at a constant length:
+    // copying the slices of `chunks(4)` made a last chunk of 3 (M = 7, 11, …, 47) a loop of
+    // variable-length `memset`/`memcpy` calls, 2–3× the time of M + 1 angles on SSE2.
+    let mut at = 0;
+    while at < M {
+        if M - at <= 2 {
+            let (vs, vc) = kernel_x2(f64x2::new(lanes(x, at)));
+            put(s, at, &vs.to_array());
+            put(c, at, &vc.to_array());
+            at += 2;
+        } else {
+            let (vs, vc) = kernel_x4(f64x4::new(lanes(x, at)));
+            put(s, at, &vs.to_array());
+            put(c, at, &vc.to_array());
+            at += 4;
+        }
+    }
 }
 
 // π/2 in three parts of 33 significant bits and a tail (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`,
@@ -212,9 +240,16 @@ const C6: f64 = -1.1359647557788195e-11;
 /// double-double (exact products, error-free sums), as in fdlibm's `__ieee754_rem_pio2`, and
 /// fdlibm's kernels use its low part.
 macro_rules! kernel {
-    ($name:ident, $v:ty) => {
+    ($(#[$attr:meta])* unsafe $name:ident, $v:ty) => {
+        kernel!(@body [$(#[$attr])*] [unsafe] $name, $v);
+    };
+    ($(#[$attr:meta])* $name:ident, $v:ty) => {
+        kernel!(@body [$(#[$attr])*] [] $name, $v);
+    };
+    (@body [$(#[$attr:meta])*] [$($unsafe:tt)?] $name:ident, $v:ty) => {
         #[inline]
-        fn $name(x: $v) -> ($v, $v) {
+        $(#[$attr])*
+        $($unsafe)? fn $name(x: $v) -> ($v, $v) {
             let splat = <$v>::splat;
             let xa = x.abs();
             // k = round(|x| · 2/π) and its quadrant k mod 4, both exact small integers.
@@ -234,13 +269,17 @@ macro_rules! kernel {
             // sin(hi + lo) and cos(hi + lo) on |hi| ≤ π/4 (fdlibm's kernels).
             let z = hi * hi;
             let v = z * hi;
-            let rs =
-                splat(S2) + z * (splat(S3) + z * (splat(S4) + z * (splat(S5) + z * splat(S6))));
+            // The polynomials by Estrin's scheme (pairs, then powers z², z⁴), not Horner's:
+            // the kernel is one chain of dependent operations for all its lanes, so its
+            // latency is its cost when a function has few angles.
+            let z2 = z * z;
+            let z4 = z2 * z2;
+            let rs = (splat(S2) + z * splat(S3))
+                + z2 * ((splat(S4) + z * splat(S5)) + z2 * splat(S6));
             let sr = hi - ((z * (splat(0.5) * lo - v * rs) - lo) - v * splat(S1));
             let rc = z
-                * (splat(C1)
-                    + z * (splat(C2)
-                        + z * (splat(C3) + z * (splat(C4) + z * (splat(C5) + z * splat(C6))))));
+                * (((splat(C1) + z * splat(C2)) + z2 * (splat(C3) + z * splat(C4)))
+                    + z4 * (splat(C5) + z * splat(C6)));
             let hz = splat(0.5) * z;
             let w = splat(1.0) - hz;
             let cr = w + (((splat(1.0) - w) - hz) + (z * rc - hi * lo));
@@ -271,6 +310,9 @@ where
 
 kernel!(kernel_x2, f64x2);
 kernel!(kernel_x4, f64x4);
+
+#[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx")))]
+mod x86;
 
 /// `x[at..at + L]`, zero past the end (no bounds check to panic).
 #[inline(always)]
@@ -325,9 +367,9 @@ one_angle!(sin_cos_array);
 ///
 /// The derive writes these instead of the functions above in every function of a robot any of
 /// whose functions is a loop over tables ([`crate::recursive`]): a loop computes all its angles
-/// at once, where the kernel is about twice as fast as libm's `sincos` on the SSE2 baseline
-/// (48 angles: ~350 against ~670 ns), while straight-line code overlaps libm's calls with its
-/// arithmetic. One robot's functions then share one kernel, so an angle's sine has the same
+/// at once, where the kernel is 2–3× as fast as libm's `sincos` on the default build (29
+/// angles: 170 against 335 ns, 48: 277 against 668 ns, `benches/trig.rs`), while
+/// straight-line code overlaps libm's calls with its arithmetic. One robot's functions then share one kernel, so an angle's sine has the same
 /// bits in all of them (in `g` and in every Jacobian); with AVX both paths are the kernel.
 ///
 /// ```

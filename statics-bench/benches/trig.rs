@@ -1,0 +1,110 @@
+//! The sine-and-cosine kernel (`math::sin_cos_simd`, what generated loops and AVX builds call)
+//! against libm's `sincos` per angle and against the kernel in the build's own lanes only
+//! (`math::sin_cos_build_lanes`: 2 on the SSE2 baseline), for arrays of 3, 6, 12, 29 and 48
+//! angles, the sizes of an A1 foot, the Panda, an A1, a G1 and the longest chain of the scaling
+//! bench. On an x86-64 `std` build for the baseline the kernel runs in 4 lanes (AVX) or, from
+//! 16 angles, 8 (AVX-512F) when the machine has them (`statics-runtime/src/math/x86.rs`).
+//!
+//! Inputs: 256 arrays of angles uniform in ±π (SplitMix64, fixed seed); each side produces
+//! the same bits on both kernel sides (checked before timing). Interleaved rounds as in every
+//! bench here.
+//!
+//! `cargo bench -p statics-bench --bench trig` (rounds: `STATICS_BENCH_ROUNDS`, default 7).
+
+mod common;
+
+use constrained_statics::math::{sin_cos_build_lanes, sin_cos_simd};
+use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
+use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
+use statics_reference::SplitMix64;
+use std::hint::black_box;
+
+fn timed<F: FnMut()>(
+    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    side: &str,
+    round: &str,
+    mut f: F,
+) {
+    g.bench_function(BenchmarkId::new(side, round), |b| b.iter(&mut f));
+}
+
+fn libm<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
+    let (mut s, mut c) = ([0.0; M], [0.0; M]);
+    for i in 0..M {
+        (s[i], c[i]) = x[i].sin_cos();
+    }
+    (s, c)
+}
+
+fn inputs<const M: usize>(seed: u64) -> Vec<[f64; M]> {
+    let mut rng = SplitMix64::new(seed);
+    let x: Vec<[f64; M]> = (0..BATCH)
+        .map(|_| core::array::from_fn(|_| (rng.next_f64() * 2.0 - 1.0) * core::f64::consts::PI))
+        .collect();
+    for a in &x {
+        assert_eq!(sin_cos_simd(*a), sin_cos_build_lanes(*a), "kernel bits");
+    }
+    x
+}
+
+fn group<const M: usize>(c: &mut criterion::Criterion, name: &str, round: &str, x: &[[f64; M]]) {
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(BATCH as u64));
+    timed(&mut g, "kernel", round, || {
+        for a in black_box(x) {
+            keep(sin_cos_simd(*a));
+        }
+    });
+    timed(&mut g, "build_lanes", round, || {
+        for a in black_box(x) {
+            keep(sin_cos_build_lanes(*a));
+        }
+    });
+    timed(&mut g, "libm", round, || {
+        for a in black_box(x) {
+            keep(libm(*a));
+        }
+    });
+    g.finish();
+}
+
+fn main() {
+    let session = Session::new(rounds(7));
+    let mut c = common::criterion(&session);
+    let (x3, x6, x12) = (inputs::<3>(3), inputs::<6>(6), inputs::<12>(12));
+    let (x29, x48) = (inputs::<29>(29), inputs::<48>(48));
+    for r in 0..session.rounds() {
+        let round = round_id(r);
+        group(&mut c, "trig_3", &round, &x3);
+        group(&mut c, "trig_6", &round, &x6);
+        group(&mut c, "trig_12", &round, &x12);
+        group(&mut c, "trig_29", &round, &x29);
+        group(&mut c, "trig_48", &round, &x48);
+    }
+    c.final_summary();
+
+    let mut s = Summary::new();
+    let groups = [
+        ("trig_3", "3 angles"),
+        ("trig_6", "6 angles"),
+        ("trig_12", "12 angles"),
+        ("trig_29", "29 angles"),
+        ("trig_48", "48 angles"),
+    ];
+    for (group, what) in groups {
+        for (baseline, label) in [("libm", "libm"), ("build_lanes", "build's lanes")] {
+            let what = format!("{what}: kernel / {label}");
+            s.compare(
+                &session,
+                &Comparison {
+                    group,
+                    what: &what,
+                    side: "kernel",
+                    baseline,
+                    target: "-",
+                },
+            );
+        }
+    }
+    s.finish("trig");
+}

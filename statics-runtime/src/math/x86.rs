@@ -1,0 +1,230 @@
+//! The kernel in wider lanes than the build's target features allow, chosen at run time: 4
+//! lanes (AVX) on an x86-64 `std` build for the SSE2 baseline (the default build), where the
+//! build's own lanes are 2.
+//!
+//! glibc does the same for its own `sincos`, which the baseline build calls: on a machine with
+//! FMA it runs `__sincos_fma`. The kernel is the same text as for the build's own lanes (the
+//! `kernel!` macro of the parent module) on two more vector types, so every lane does the same
+//! IEEE operations, never fused: an angle gets the same bits from 2, 4 or 8 lanes, whichever
+//! the machine has (the unit tests below compare them bit for bit, and
+//! `tests/trig_accuracy.rs` checks every lane position).
+//!
+//! A feature test is one load of a flag that `std` caches after its first `cpuid`. The lanes run
+//! in a function compiled for the feature, which cannot be inlined into its caller: one call
+//! per array. Measured (`cargo bench -p statics-bench --bench trig`, `docs/performance.md` §7):
+//! 3, 6, 12, 29 and 48 angles in 0.62, 0.96, 0.80, 0.54 and 0.50 of the time of two lanes.
+//!
+//! Not 8 lanes (AVX-512F): its intrinsics need Rust 1.89, above the workspace's 1.85; and one
+//! 8-lane vector is one chain of dependent operations, which for 6 angles took 45 ns against
+//! 36 ns for two independent 4-lane vectors (it won from about 16 angles: 29 in 130 against
+//! 169 ns).
+
+use super::{lanes, put, two_sum};
+use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER};
+use super::{S1, S2, S3, S4, S5, S6};
+use core::arch::x86_64::*;
+use core::ops::{Add, BitOr, Mul, Neg, Sub};
+
+/// Computes `(sin, cos)` of every entry of `x` into `s` and `c` in lanes wider than the
+/// build's, if this machine has them, and says whether it did (otherwise the caller's lanes
+/// do it).
+#[inline]
+pub(super) fn sin_cos<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
+    if !cfg!(target_feature = "avx") && std::is_x86_feature_detected!("avx") {
+        // SAFETY: the machine has AVX, the only feature `sin_cos_x4` is compiled for.
+        unsafe { sin_cos_x4(x, s, c) };
+        true
+    } else {
+        false
+    }
+}
+
+/// # Safety
+/// The machine must have AVX.
+#[target_feature(enable = "avx")]
+unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
+    let mut at = 0;
+    while at < M {
+        // SAFETY: this function's caller guarantees AVX.
+        let (vs, vc) = unsafe { kernel_x4(X4::load(lanes(x, at))) };
+        put(s, at, &vs.store());
+        put(c, at, &vc.store());
+        at += 4;
+    }
+}
+
+// The kernel, compiled for AVX. The operations of `X4` below are `inline(always)` functions
+// without the feature: they are only ever inlined into it.
+kernel!(
+    #[target_feature(enable = "avx")]
+    unsafe kernel_x4,
+    X4
+);
+
+/// Four lanes in one AVX register.
+#[derive(Clone, Copy)]
+struct X4(__m256d);
+
+// SAFETY (every `unsafe` block from here on): these are AVX intrinsics, and `X4` is private
+// to this module, whose only user is `kernel_x4`, compiled for AVX and called only after the
+// machine was found to have it.
+
+impl X4 {
+    #[inline(always)]
+    fn splat(v: f64) -> X4 {
+        X4(unsafe { _mm256_set1_pd(v) })
+    }
+    #[inline(always)]
+    fn load(v: [f64; 4]) -> X4 {
+        // Lane by lane: the caller has just stored the angles one by one, and one wide load of
+        // several narrow stores cannot be forwarded from the store buffer (a stall).
+        X4(unsafe { _mm256_set_pd(v[3], v[2], v[1], v[0]) })
+    }
+    #[inline(always)]
+    fn store(self) -> [f64; 4] {
+        let mut v = [0.0; 4];
+        unsafe { _mm256_storeu_pd(v.as_mut_ptr(), self.0) };
+        v
+    }
+    #[inline(always)]
+    fn xor(self, o: X4) -> X4 {
+        X4(unsafe { _mm256_xor_pd(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn abs(self) -> X4 {
+        X4(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
+    }
+    #[inline(always)]
+    fn simd_eq(self, o: X4) -> X4 {
+        X4(unsafe { _mm256_cmp_pd::<_CMP_EQ_OQ>(self.0, o.0) })
+    }
+    /// `if_true` where this mask's lanes are set, `if_false` elsewhere.
+    #[inline(always)]
+    fn select(self, if_true: X4, if_false: X4) -> X4 {
+        X4(unsafe { _mm256_blendv_pd(if_false.0, if_true.0, self.0) })
+    }
+    /// This value with its signs flipped where `sign`'s are negative (`wide`'s `flip_signs`).
+    #[inline(always)]
+    fn flip_signs(self, sign: X4) -> X4 {
+        self.xor(X4(unsafe { _mm256_and_pd(sign.0, _mm256_set1_pd(-0.0)) }))
+    }
+}
+
+impl BitOr for X4 {
+    type Output = X4;
+    #[inline(always)]
+    fn bitor(self, o: X4) -> X4 {
+        X4(unsafe { _mm256_or_pd(self.0, o.0) })
+    }
+}
+
+impl Neg for X4 {
+    type Output = X4;
+    /// The sign bit flipped, as `wide`'s negation (so `−0` from `+0`).
+    #[inline(always)]
+    fn neg(self) -> X4 {
+        self.xor(X4::splat(-0.0))
+    }
+}
+
+/// `+`, `−` and `×` of two lane types, by their intrinsics.
+macro_rules! arithmetic {
+    ($v:ident, $add:ident, $sub:ident, $mul:ident) => {
+        impl Add for $v {
+            type Output = $v;
+            #[inline(always)]
+            fn add(self, o: $v) -> $v {
+                $v(unsafe { $add(self.0, o.0) })
+            }
+        }
+        impl Sub for $v {
+            type Output = $v;
+            #[inline(always)]
+            fn sub(self, o: $v) -> $v {
+                $v(unsafe { $sub(self.0, o.0) })
+            }
+        }
+        impl Mul for $v {
+            type Output = $v;
+            #[inline(always)]
+            fn mul(self, o: $v) -> $v {
+                $v(unsafe { $mul(self.0, o.0) })
+            }
+        }
+    };
+}
+
+arithmetic!(X4, _mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd);
+
+#[cfg(test)]
+mod tests {
+    use super::super::{build_lanes, TRIG_KERNEL_BOUND};
+    use super::sin_cos_x4;
+    use core::f64::consts::FRAC_PI_2;
+
+    /// Random angles over the kernel's range, the floating-point neighbours of multiples of
+    /// π/2 (where the reduction cancels), signed zeros, tiny values and the bound itself.
+    fn arguments() -> Vec<f64> {
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+        let mut v: Vec<f64> = (0..20_000)
+            .map(|_| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+            })
+            .map(|u| u * TRIG_KERNEL_BOUND)
+            .collect();
+        // Not k = 0: its neighbours are the tiny values below (and 0 has no lower bit pattern).
+        for k in (-6400..=6400_i32).filter(|k| *k != 0) {
+            let m = f64::from(k) * FRAC_PI_2;
+            v.extend([
+                m,
+                f64::from_bits(m.to_bits() + 1),
+                f64::from_bits(m.to_bits() - 1),
+            ]);
+        }
+        v.extend([
+            0.0,
+            -0.0,
+            1e-300,
+            -1e-20,
+            TRIG_KERNEL_BOUND,
+            -TRIG_KERNEL_BOUND,
+        ]);
+        v
+    }
+
+    /// Every argument through `lanes` in arrays of `M` (so in every lane position) and
+    /// through the build's lanes: the same bits.
+    fn same_bits<const M: usize>(lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M])) {
+        let args = arguments();
+        for (i, chunk) in args.chunks(M).enumerate() {
+            let mut x = [0.5; M];
+            // Rotate the chunk by its index so every argument visits several positions.
+            for (j, a) in chunk.iter().enumerate() {
+                x[(j + i) % M] = *a;
+            }
+            let (mut s, mut c) = ([0.0; M], [0.0; M]);
+            let (mut s2, mut c2) = ([0.0; M], [0.0; M]);
+            lanes(&x, &mut s, &mut c);
+            build_lanes(&x, &mut s2, &mut c2);
+            for j in 0..M {
+                assert_eq!(s[j].to_bits(), s2[j].to_bits(), "sin {:e}", x[j]);
+                assert_eq!(c[j].to_bits(), c2[j].to_bits(), "cos {:e}", x[j]);
+            }
+        }
+    }
+
+    #[test]
+    fn four_lanes_give_the_bits_of_the_builds_lanes() {
+        if !std::is_x86_feature_detected!("avx") {
+            eprintln!("this machine has no AVX: nothing to compare");
+            return;
+        }
+        // SAFETY (every call): the machine has AVX.
+        same_bits::<3>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+        same_bits::<7>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+        same_bits::<29>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+    }
+}
