@@ -7,7 +7,7 @@
 //! normal `n` lies in the cone `‖(f·t₁, f·t₂)‖ ≤ −μ n·f`; the balance, joint-limit and cap rows
 //! are those of the pyramid LP ([`distribute`](super::distribute)), and a sole's margin is on
 //! its resultant. Clarabel, a maintained interior-point conic solver, solves it to its
-//! tolerances (set here to `1e-10`); the answer is then **polished**: the balance rows are
+//! tolerances (its defaults, `1e-8`); the answer is then **polished**: the balance rows are
 //! restored by the least-norm correction of the forces (a change of the order of Clarabel's
 //! tolerance), so the balance residual is at rounding level, and the cones are checked again.
 //!
@@ -302,9 +302,11 @@ impl Program {
     fn solve(&self) -> Result<Solved, SolveError> {
         let settings = DefaultSettings {
             verbose: false,
-            tol_feas: 1e-10,
-            tol_gap_abs: 1e-10,
-            tol_gap_rel: 1e-10,
+            // Clarabel's own defaults: tighter (1e-10) took 15% longer, and the polish below
+            // restores the balance rows to rounding either way.
+            tol_feas: 1e-8,
+            tol_gap_abs: 1e-8,
+            tol_gap_rel: 1e-8,
             max_iter: 200,
             ..DefaultSettings::default()
         };
