@@ -97,7 +97,8 @@ pub struct Tree<const J: usize> {
 }
 
 /// The moving joints from the base to a frame, and the frame's place on the last joint's child
-/// link (or on the base, when no joint moves it): what the frame functions read.
+/// link (or on the base, when no joint moves it): what the frame functions read. Made by
+/// [`Chain::new`], a `const fn`, so generated code's `const` tables carry what it works out.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Chain<const K: usize> {
     /// The moving joints from the base outwards; each one's parent is the one before it
@@ -107,6 +108,26 @@ pub struct Chain<const K: usize> {
     pub frame_rotation: [[f64; 3]; 3],
     /// The frame's origin in the last link's frame.
     pub frame_translation: [f64; 3],
+    /// [`in_order`] of the joints, worked out once by [`Chain::new`] (at compile time for a
+    /// `const` table) instead of on every [`frame_jacobian`] call.
+    in_order: Option<usize>,
+}
+
+impl<const K: usize> Chain<K> {
+    /// The chain of `joints` (from the base outwards) to a frame at `frame_rotation`,
+    /// `frame_translation` on the last joint's child link.
+    pub const fn new(
+        joints: [Joint; K],
+        frame_rotation: [[f64; 3]; 3],
+        frame_translation: [f64; 3],
+    ) -> Self {
+        Chain {
+            in_order: in_order(&joints),
+            joints,
+            frame_rotation,
+            frame_translation,
+        }
+    }
 }
 
 /// What a joint does at the current `q`: the child link's axes in the parent's,
@@ -277,7 +298,11 @@ pub fn frame_jacobian<T: Real, const N: usize, const K: usize>(
     q: &SVector<T, N>,
 ) -> SMatrix<T, 6, N> {
     let angles = angles(&chain.joints, q);
-    match in_order(chain, N) {
+    // In order, and the columns within the N of `q`.
+    match chain
+        .in_order
+        .filter(|first| first.checked_add(K).is_some_and(|end| end <= N))
+    {
         Some(first) => jacobian_in_order(chain, &angles, first),
         None => jacobian_any(chain, &angles),
     }
@@ -359,18 +384,25 @@ fn jacobian_any<T: Real, const N: usize, const K: usize>(
     SMatrix::from_array_storage(ArrayStorage(columns))
 }
 
-/// When the chain's joints have consecutive coordinates `first, first + 1, …` within `n`, all
-/// with multiplier 1 (a serial arm's chains), `first` (0 for an empty chain): each joint's
-/// column is then its own, in order. `None` otherwise (a mimic joint, a chain that skips a
-/// coordinate, coordinates out of order).
-fn in_order<const K: usize>(chain: &Chain<K>, n: usize) -> Option<usize> {
-    let first = chain.joints.first().map_or(0, |j| j.coord);
-    let consecutive = chain
-        .joints
-        .iter()
-        .zip(first..)
-        .all(|(j, k)| j.coord == k && j.multiplier == 1.0);
-    (consecutive && first.checked_add(K).is_some_and(|end| end <= n)).then_some(first)
+/// When the joints have consecutive coordinates `first, first + 1, …`, all with multiplier 1
+/// (a serial arm's chains), `first` (0 for an empty chain): each joint's column is then its
+/// own, in order. `None` otherwise (a mimic joint, a chain that skips a coordinate,
+/// coordinates out of order). The derive's operation counts follow the same rule
+/// (`statics-macros/src/emit/recursive.rs`, `in_order`).
+const fn in_order<const K: usize>(joints: &[Joint; K]) -> Option<usize> {
+    let Some(first) = joints.first() else {
+        return Some(0);
+    };
+    let first = first.coord;
+    let mut i = 0;
+    while i < K {
+        let j = &joints[i];
+        match first.checked_add(i) {
+            Some(k) if j.coord == k && j.multiplier == 1.0 => i += 1,
+            _ => return None,
+        }
+    }
+    Some(first)
 }
 
 /// A vector as three scalars (what the Jacobian's fast path works in).

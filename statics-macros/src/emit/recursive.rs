@@ -108,8 +108,10 @@ pub fn jacobian_body(tables: &Tables, chain: &TableChain) -> (TokenStream, OpCou
 }
 
 /// Whether the chain's joints have consecutive coordinates, all with multiplier 1: the case
-/// in which `recursive::frame_jacobian` gives each joint its own column (its `in_order`; the
-/// coordinates are valid, so they end within `N`).
+/// in which `recursive::frame_jacobian` gives each joint its own column (the rule of the
+/// runtime's `in_order`, which `Chain::new` applies when the table is compiled; the macro
+/// cannot call it, and needs it here only to count the operations; the coordinates are
+/// valid, so they end within `N`).
 fn in_order(tables: &Tables, chain: &TableChain) -> bool {
     let first = chain.joints.first().map_or(0, |&k| tables.joints[k].coord);
     chain
@@ -126,11 +128,8 @@ fn chain_table(tables: &Tables, chain: &TableChain) -> TokenStream {
     let Iso { r, t } = &chain.placement;
     let (r, t) = (mat3(r), vec3(t));
     quote! {
-        const CHAIN: __cs::recursive::Chain<#k> = __cs::recursive::Chain {
-            joints: [#(#joints),*],
-            frame_rotation: #r,
-            frame_translation: #t,
-        };
+        const CHAIN: __cs::recursive::Chain<#k> =
+            __cs::recursive::Chain::new([#(#joints),*], #r, #t);
     }
 }
 

@@ -255,6 +255,7 @@ impl Graph {
             return plain(self);
         }
         merged.retain(|&(_, c)| c != 0.0);
+        self.pythagoras(&mut merged);
         // Canonical order: by term index, the constant (index 1) first.
         merged.sort_by_key(|&(t, _)| t);
         let mut acc = Self::ZERO;
@@ -271,6 +272,92 @@ impl Graph {
             };
         }
         acc
+    }
+
+    /// `k·sin²θ·R + k·cos²θ·R = k·R` among the collected terms of a sum, until no such pair
+    /// is left. A chain's rotation products leave these pairs (an A1 foot's Jacobian had
+    /// `−0.2 c₁(c₁c₂₃) − 0.2 s₁(s₁c₂₃)`, which is `−0.2 c₂₃`).
+    fn pythagoras(&mut self, merged: &mut Vec<(Id, f64)>) {
+        while let Some((i, j, rest)) = self.pythagorean_pair(merged) {
+            let c = merged[i].1;
+            // j > i: remove the later one first.
+            merged.remove(j);
+            merged.remove(i);
+            let t = rest.into_iter().fold(Self::ONE, |acc, f| self.mul(acc, f));
+            // The common factors may carry a constant (which `mul` put in front).
+            let (c, t) = match self.as_const(t) {
+                Some(v) => (c * v, Self::ONE),
+                None => {
+                    let (k, t) = self.split_coefficient(t);
+                    (c * k, t)
+                }
+            };
+            match merged.iter_mut().find(|(u, _)| *u == t) {
+                Some(entry) => entry.1 += c,
+                None => merged.push((t, c)),
+            }
+            merged.retain(|&(_, c)| c != 0.0);
+        }
+    }
+
+    /// Two terms `k·X·a·a` and `k·X·b·b` with `{a, b} = {sin θ, cos θ}`: their positions and
+    /// the common factors `X`.
+    fn pythagorean_pair(&self, merged: &[(Id, f64)]) -> Option<(usize, usize, Vec<Id>)> {
+        let factored: Vec<(usize, Vec<Id>)> = merged
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &(t, _))| self.squared_trig_factors(t).map(|f| (i, f)))
+            .collect();
+        for (x, (i, fi)) in factored.iter().enumerate() {
+            for (j, fj) in &factored[x + 1..] {
+                if merged[*i].1 != merged[*j].1 {
+                    continue;
+                }
+                let (only_i, only_j, common) = multiset_split(fi, fj);
+                if self.sin_cos_squares(&only_i, &only_j) || self.sin_cos_squares(&only_j, &only_i)
+                {
+                    return Some((*i, *j, common));
+                }
+            }
+        }
+        None
+    }
+
+    /// The factors of a product (sorted), when there are at most eight and one of them is a
+    /// sine or cosine that appears twice; `None` otherwise (the test is cheap for the sums
+    /// that have no such term, which are nearly all).
+    fn squared_trig_factors(&self, t: Id) -> Option<Vec<Id>> {
+        if !matches!(self.node(t), Node::Mul(..) | Node::Powi(_, 2)) {
+            return None;
+        }
+        let mut factors = Vec::new();
+        let mut stack = vec![t];
+        while let Some(id) = stack.pop() {
+            match self.node(id) {
+                Node::Mul(a, b) => stack.extend([a, b]),
+                Node::Powi(a, 2) => stack.extend([a, a]),
+                _ => factors.push(id),
+            }
+            if factors.len() + stack.len() > 8 {
+                return None;
+            }
+        }
+        factors.sort();
+        let squared = factors
+            .windows(2)
+            .any(|w| w[0] == w[1] && matches!(self.node(w[0]), Node::Sin(_) | Node::Cos(_)));
+        squared.then_some(factors)
+    }
+
+    /// Whether `a` is `[sin θ, sin θ]` and `b` is `[cos θ, cos θ]` for one θ.
+    fn sin_cos_squares(&self, a: &[Id], b: &[Id]) -> bool {
+        match (a, b) {
+            ([s1, s2], [c1, c2]) if s1 == s2 && c1 == c2 => matches!(
+                (self.node(*s1), self.node(*c1)),
+                (Node::Sin(x), Node::Cos(y)) if x == y
+            ),
+            _ => false,
+        }
     }
 
     /// `a + b` without opening either sum (zeros and constants still folded): for running sums
@@ -495,4 +582,37 @@ impl Graph {
         }
         seen
     }
+}
+
+/// `(a − b, b − a, a ∩ b)` of two sorted multisets.
+fn multiset_split(a: &[Id], b: &[Id]) -> (Vec<Id>, Vec<Id>, Vec<Id>) {
+    let (mut only_a, mut only_b, mut common) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() || j < b.len() {
+        match (a.get(i), b.get(j)) {
+            (Some(x), Some(y)) if x == y => {
+                common.push(*x);
+                i += 1;
+                j += 1;
+            }
+            (Some(x), Some(y)) if x < y => {
+                only_a.push(*x);
+                i += 1;
+            }
+            (Some(_), Some(y)) => {
+                only_b.push(*y);
+                j += 1;
+            }
+            (Some(x), None) => {
+                only_a.push(*x);
+                i += 1;
+            }
+            (None, Some(y)) => {
+                only_b.push(*y);
+                j += 1;
+            }
+            (None, None) => break,
+        }
+    }
+    (only_a, only_b, common)
 }

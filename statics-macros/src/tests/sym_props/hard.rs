@@ -304,3 +304,52 @@ fn division_by_vanishing_expressions() {
         .iter()
         .all(|v| v.is_finite()));
 }
+
+/// `k·sin²θ·R + k·cos²θ·R` is `k·R` (the pair an A1 foot's Jacobian had: `−0.2 c₁(c₁c₂₃) −
+/// 0.2 s₁(s₁c₂₃)`), whatever the grouping of the products and with the rest of the sum kept;
+/// pairs with different coefficients, angles or remaining factors are left alone.
+#[test]
+fn sine_squared_plus_cosine_squared_is_one() {
+    let mut g = Graph::new();
+    let (q1, q2, q3) = (g.var(VarId(0)), g.var(VarId(1)), g.var(VarId(2)));
+    let (s1, c1) = (g.sin(q1), g.cos(q1));
+    let q23 = g.add(q2, q3);
+    let c23 = g.cos(q23);
+    let k = g.constant(-0.2);
+    // −0.2 c₁(c₁c₂₃) − 0.2 s₁(s₁c₂₃) + q₂ = −0.2 c₂₃ + q₂
+    let cc = g.mul(c1, c23);
+    let cc = g.mul(c1, cc);
+    let ss = g.mul(s1, c23);
+    let ss = g.mul(s1, ss);
+    let (kcc, kss) = (g.mul(k, cc), g.mul(k, ss));
+    let sum = g.add(kcc, q2);
+    let sum = g.add(sum, kss);
+    let kc23 = g.mul(k, c23);
+    assert_eq!(sum, g.add(kc23, q2));
+    // s² + c² = 1, also as powers.
+    let (s2, c2) = (g.powi(s1, 2), g.powi(c1, 2));
+    assert_eq!(g.add(s2, c2), Graph::ONE);
+    let three = g.constant(3.0);
+    let (s2x3, c2x3) = (g.mul(three, s2), g.mul(three, c2));
+    assert_eq!(g.add(s2x3, c2x3), three);
+    // Different coefficients: 2 s² + 3 c² stays a sum of two terms.
+    let two = g.constant(2.0);
+    let s2x2 = g.mul(two, s2);
+    let mixed = g.add(s2x2, c2x3);
+    assert!(matches!(g.node(mixed), Node::Add(..)));
+    // Different angles: sin²q₁ + cos²q₂ stays.
+    let c2b = g.cos(q2);
+    let c2b = g.powi(c2b, 2);
+    let other = g.add(s2, c2b);
+    assert!(matches!(g.node(other), Node::Add(..)));
+    // Different remaining factors: s₁²c₂₃ + c₁²q₂ stays.
+    let cq = g.mul(c1, q2);
+    let cq = g.mul(c1, cq);
+    let other = g.add(ss, cq);
+    assert!(matches!(g.node(other), Node::Add(..)));
+    // The value is kept where the identity applies.
+    let at = [0.7_f64, -1.3, 0.4];
+    let value = eval_graph(&g, &[sum], &at)[0];
+    let expected = -0.2 * (at[1] + at[2]).cos() + at[1];
+    assert!((value - expected).abs() < 1e-15, "{value} vs {expected}");
+}
