@@ -21,11 +21,13 @@
 
 mod common;
 
+use common::timed;
+
 use constrained_statics::capacity::{payload_capacity, CapacityError, CapacityOptions};
 use constrained_statics::map;
 use constrained_statics::nalgebra::{DVector, SVector, Vector3};
 use constrained_statics::FrameId;
-use criterion::{BenchmarkGroup, BenchmarkId, SamplingMode, Throughput};
+use criterion::{SamplingMode, Throughput};
 use statics_bench::panda::{reference, Panda};
 use statics_bench::report::{keep, median, round_id, rounds, Comparison, Session, Summary};
 use statics_reference::SplitMix64;
@@ -41,15 +43,6 @@ const INFEASIBLE: f64 = f64::NAN;
 const GROUP: &str = "panda_capacity_map";
 
 type Q = SVector<f64, 8>;
-
-fn timed<F: FnMut()>(
-    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
-    side: &str,
-    round: &str,
-    mut f: F,
-) {
-    g.bench_function(BenchmarkId::new(side, round), |b| b.iter(&mut f));
-}
 
 /// The map's quantity: the largest payload (kg) at the TCP, or [`INFEASIBLE`].
 #[derive(Clone, Copy)]

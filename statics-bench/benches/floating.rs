@@ -36,11 +36,13 @@
 
 mod common;
 
+use common::timed;
+
 use constrained_statics::nalgebra::{
     Isometry3, Matrix3, SMatrix, SVector, Translation3, UnitQuaternion, Vector3,
 };
 use constrained_statics::{ConstrainedStatics, FloatingBase, FrameId};
-use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
+use criterion::Throughput;
 use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
 use statics_reference::SplitMix64;
 use std::hint::black_box;
@@ -55,15 +57,6 @@ struct A1;
 #[statics(urdf = "../tests/robots/corpus/g1_29dof_rev_1_0.urdf", base = floating)]
 #[statics(gravity = [0.0, 0.0, -9.80665])]
 struct G1;
-
-fn timed<F: FnMut()>(
-    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
-    side: &str,
-    round: &str,
-    mut f: F,
-) {
-    g.bench_function(BenchmarkId::new(side, round), |b| b.iter(&mut f));
-}
 
 fn corpus(file: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -9,11 +9,13 @@
 //! `cargo bench -p statics-bench --bench panda` (rounds: `STATICS_BENCH_ROUNDS`, default 7).
 
 mod common;
+
+use common::timed;
 mod support;
 
 use constrained_statics::nalgebra::SVector;
 use constrained_statics::{Evaluation, F64x4, FrameId, Wrench};
-use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
+use criterion::Throughput;
 use statics_bench::libm_copy::{flange_jacobian_libm, gravity_torque_libm};
 use statics_bench::panda::{
     evaluate_by_pieces, flange, flange_nomimic, kernel_floor, panda_inputs, reference,
@@ -21,15 +23,6 @@ use statics_bench::panda::{
 };
 use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
 use std::hint::black_box;
-
-fn timed<F: FnMut()>(
-    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
-    side: &str,
-    round: &str,
-    mut f: F,
-) {
-    g.bench_function(BenchmarkId::new(side, round), |b| b.iter(&mut f));
-}
 
 // The pieces of `evaluate` as calls the optimiser cannot merge (as when they are made from
 // different places of a program).

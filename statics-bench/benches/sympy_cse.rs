@@ -12,9 +12,11 @@
 
 mod common;
 
+use common::timed;
+
 use constrained_statics::nalgebra::SVector;
 use constrained_statics::OperationCount;
-use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
+use criterion::Throughput;
 use statics_bench::panda::{panda_inputs, Panda};
 use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
 use statics_bench::sympy_panda::{
@@ -22,15 +24,6 @@ use statics_bench::sympy_panda::{
     hand_tcp_jacobian_sympy_default, OPERATION_COUNTS,
 };
 use std::hint::black_box;
-
-fn timed<F: FnMut()>(
-    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
-    side: &str,
-    round: &str,
-    mut f: F,
-) {
-    g.bench_function(BenchmarkId::new(side, round), |b| b.iter(&mut f));
-}
 
 /// The 1-, 5- and 15-minute load averages, if the system says.
 fn load() -> Option<String> {

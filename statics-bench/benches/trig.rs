@@ -13,20 +13,13 @@
 
 mod common;
 
+use common::timed;
+
 use constrained_statics::math::{sin_cos_build_lanes, sin_cos_simd};
-use criterion::{BenchmarkGroup, BenchmarkId, Throughput};
+use criterion::Throughput;
 use statics_bench::report::{keep, round_id, rounds, Comparison, Session, Summary, BATCH};
 use statics_reference::SplitMix64;
 use std::hint::black_box;
-
-fn timed<F: FnMut()>(
-    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
-    side: &str,
-    round: &str,
-    mut f: F,
-) {
-    g.bench_function(BenchmarkId::new(side, round), |b| b.iter(&mut f));
-}
 
 fn libm<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
     let (mut s, mut c) = ([0.0; M], [0.0; M]);
@@ -34,6 +27,18 @@ fn libm<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
         (s[i], c[i]) = x[i].sin_cos();
     }
     (s, c)
+}
+
+/// Every array through `f`, each shifted by a millionth of the previous array's first sine, so
+/// that no call can start before the previous one has finished.
+#[inline(always)]
+fn chained<const M: usize>(x: &[[f64; M]], f: impl Fn([f64; M]) -> ([f64; M], [f64; M])) {
+    let mut carry = 0.0;
+    for a in black_box(x) {
+        let (s, c) = f(a.map(|v| v + carry));
+        carry = s[0] * 1e-6;
+        keep((s, c));
+    }
 }
 
 fn inputs<const M: usize>(seed: u64) -> Vec<[f64; M]> {
@@ -65,16 +70,29 @@ fn group<const M: usize>(c: &mut criterion::Criterion, name: &str, round: &str, 
             keep(libm(*a));
         }
     });
+    // Latency: each array waits for the previous one's sines (as a loop of generated code
+    // waits for its angles before anything else), instead of overlapping with it.
+    timed(&mut g, "kernel_chained", round, || chained(x, sin_cos_simd));
+    timed(&mut g, "build_lanes_chained", round, || {
+        chained(x, sin_cos_build_lanes)
+    });
+    timed(&mut g, "libm_chained", round, || chained(x, libm));
     g.finish();
 }
 
 fn main() {
     let session = Session::new(rounds(7));
     let mut c = common::criterion(&session);
-    let (x3, x6, x12) = (inputs::<3>(3), inputs::<6>(6), inputs::<12>(12));
+    let (x2, x3, x6, x12) = (
+        inputs::<2>(2),
+        inputs::<3>(3),
+        inputs::<6>(6),
+        inputs::<12>(12),
+    );
     let (x29, x48) = (inputs::<29>(29), inputs::<48>(48));
     for r in 0..session.rounds() {
         let round = round_id(r);
+        group(&mut c, "trig_2", &round, &x2);
         group(&mut c, "trig_3", &round, &x3);
         group(&mut c, "trig_6", &round, &x6);
         group(&mut c, "trig_12", &round, &x12);
@@ -85,6 +103,7 @@ fn main() {
 
     let mut s = Summary::new();
     let groups = [
+        ("trig_2", "2 angles"),
         ("trig_3", "3 angles"),
         ("trig_6", "6 angles"),
         ("trig_12", "12 angles"),
@@ -92,14 +111,23 @@ fn main() {
         ("trig_48", "48 angles"),
     ];
     for (group, what) in groups {
-        for (baseline, label) in [("libm", "libm"), ("build_lanes", "build's lanes")] {
-            let what = format!("{what}: kernel / {label}");
+        for (side, baseline, label) in [
+            ("kernel", "libm", "libm"),
+            ("kernel", "build_lanes", "build's lanes"),
+            ("kernel_chained", "libm_chained", "libm, chained"),
+            (
+                "kernel_chained",
+                "build_lanes_chained",
+                "build's lanes, chained",
+            ),
+        ] {
+            let what = format!("{what}: {side} / {label}");
             s.compare(
                 &session,
                 &Comparison {
                     group,
                     what: &what,
-                    side: "kernel",
+                    side,
                     baseline,
                     target: "-",
                 },

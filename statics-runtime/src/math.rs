@@ -24,8 +24,9 @@
 //! four parts into a double-double, then fdlibm's minimax polynomials (evaluated by Estrin's
 //! scheme, for a shorter chain of dependent operations). On an x86-64 `std` build without AVX
 //! in its target features (the default build), a machine found at run time to have AVX runs the
-//! same kernel in 4-lane AVX registers instead (`math/x86.rs`, as glibc's `sincos` picks its
-//! FMA variant at run time): 1.2–1.4× faster than 2 lanes from 12 angles on. Lane-wise these
+//! same kernel in 4-lane AVX registers instead for arrays of 16 angles or more (`math/x86.rs`,
+//! as glibc's `sincos` picks its FMA variant at run time): 29 and 48 angles in 0.72 and 0.68 of
+//! the time of 2 lanes. Lane-wise these
 //! are the same IEEE operations, never fused, so an angle gets the same bits whichever lane,
 //! array or function it is computed in, and whatever the target features or the machine:
 //! `g(q)` and the Jacobians share their terms exactly, and every call gives the same bits.
@@ -368,7 +369,7 @@ one_angle!(sin_cos_array);
 /// The derive writes these instead of the functions above in every function of a robot any of
 /// whose functions is a loop over tables ([`crate::recursive`]): a loop computes all its angles
 /// at once, where the kernel is 2–3× as fast as libm's `sincos` on the default build (29
-/// angles: 170 against 335 ns, 48: 277 against 668 ns, `benches/trig.rs`), while
+/// angles: 153 against 322 ns, 48: 221 against 656 ns, `benches/trig.rs`), while
 /// straight-line code overlaps libm's calls with its arithmetic. One robot's functions then share one kernel, so an angle's sine has the same
 /// bits in all of them (in `g` and in every Jacobian); with AVX both paths are the kernel.
 ///

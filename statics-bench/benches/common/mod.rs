@@ -1,7 +1,7 @@
 //! The criterion configuration every benchmark uses: short warm-up and measurement, because
 //! each comparison is repeated in interleaved rounds (`Session`) instead of one long sample.
 
-use criterion::Criterion;
+use criterion::{BenchmarkGroup, BenchmarkId, Criterion};
 use statics_bench::report::Session;
 use std::time::Duration;
 
@@ -14,4 +14,15 @@ pub fn criterion(session: &Session) -> Criterion {
         .sample_size(40)
         .without_plots()
         .configure_from_args()
+}
+
+/// Times `f` as side `side` of round `round` in the group (a benchmark id `side/round`).
+#[allow(dead_code)] // the benches that time every side in their own loops do not call it
+pub fn timed<F: FnMut()>(
+    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    side: &str,
+    round: &str,
+    mut f: F,
+) {
+    g.bench_function(BenchmarkId::new(side, round), |b| b.iter(&mut f));
 }

@@ -11,8 +11,9 @@
 //!
 //! A feature test is one load of a flag that `std` caches after its first `cpuid`. The lanes run
 //! in a function compiled for the feature, which cannot be inlined into its caller: one call
-//! per array. Measured (`cargo bench -p statics-bench --bench trig`, `docs/performance.md` §7):
-//! 3, 6, 12, 29 and 48 angles in 0.62, 0.96, 0.80, 0.54 and 0.50 of the time of two lanes.
+//! per array; so only arrays of `WIDE_FROM` angles or more take this path. Measured
+//! (`cargo bench -p statics-bench --bench trig`, `docs/performance.md` §7): 29 and 48 angles
+//! in 0.68 and 0.79 of the time of two lanes (throughput), 0.86 and 0.82 (latency).
 //!
 //! Not 8 lanes (AVX-512F): its intrinsics need Rust 1.89, above the workspace's 1.85; and one
 //! 8-lane vector is one chain of dependent operations, which for 6 angles took 45 ns against
@@ -25,12 +26,21 @@ use super::{S1, S2, S3, S4, S5, S6};
 use core::arch::x86_64::*;
 use core::ops::{Add, BitOr, Mul, Neg, Sub};
 
+/// From this many angles on, 4 lanes. Fewer are a few 2-lane vectors of the build's, inlined
+/// where they are used, which the call into a function compiled for AVX cannot be, and their
+/// independent chains overlap: in the loops of the scaling bench's chains, 4 lanes for every
+/// array took `g` of n = 2 from 28.5 to 53.8 ns and of n = 4 from 60 to 75 ns, and left n = 8
+/// even (143 ns); with each array waiting for the previous one (`benches/trig.rs`,
+/// `*_chained`), 12 angles took 95.9 ns in 4 lanes and 95.6 in 2, 29 angles 229 against 243,
+/// 48 angles 260 against 335.
+const WIDE_FROM: usize = 16;
+
 /// Computes `(sin, cos)` of every entry of `x` into `s` and `c` in lanes wider than the
 /// build's, if this machine has them, and says whether it did (otherwise the caller's lanes
 /// do it).
 #[inline]
 pub(super) fn sin_cos<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
-    if !cfg!(target_feature = "avx") && std::is_x86_feature_detected!("avx") {
+    if M >= WIDE_FROM && !cfg!(target_feature = "avx") && std::is_x86_feature_detected!("avx") {
         // SAFETY: the machine has AVX, the only feature `sin_cos_x4` is compiled for.
         unsafe { sin_cos_x4(x, s, c) };
         true
