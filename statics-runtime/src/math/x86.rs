@@ -4,16 +4,16 @@
 //!
 //! glibc does the same for its own `sincos`, which the baseline build calls: on a machine with
 //! FMA it runs `__sincos_fma`. The kernel is the same text as for the build's own lanes (the
-//! `kernel!` macro of the parent module) on two more vector types, so every lane does the same
-//! IEEE operations, never fused: an angle gets the same bits from 2, 4 or 8 lanes, whichever
-//! the machine has (the unit tests below compare them bit for bit, and
+//! `kernel!` macro of the parent module) on one more vector type, so every lane does the same
+//! IEEE operations, never fused: an angle gets the same bits from 2 or 4 lanes, whichever the
+//! machine has (the unit tests below compare them bit for bit, and
 //! `tests/trig_accuracy.rs` checks every lane position).
 //!
 //! A feature test is one load of a flag that `std` caches after its first `cpuid`. The lanes run
 //! in a function compiled for the feature, which cannot be inlined into its caller: one call
 //! per array; so only arrays of `WIDE_FROM` angles or more take this path. Measured
 //! (`cargo bench -p statics-bench --bench trig`, `docs/performance.md` §7): 29 and 48 angles
-//! in 0.68 and 0.79 of the time of two lanes (throughput), 0.86 and 0.82 (latency).
+//! in 0.72 and 0.68 of the time of two lanes (throughput), 0.77 and 0.77 (latency).
 //!
 //! Not 8 lanes (AVX-512F): its intrinsics need Rust 1.89, above the workspace's 1.85; and one
 //! 8-lane vector is one chain of dependent operations, which for 6 angles took 45 ns against
