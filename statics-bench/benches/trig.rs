@@ -1,9 +1,11 @@
 //! The sine-and-cosine kernel (`math::sin_cos_simd`, what generated loops and AVX builds call)
 //! against libm's `sincos` per angle and against the kernel in the build's own lanes only
-//! (`math::sin_cos_build_lanes`: 2 on the SSE2 baseline), for arrays of 3, 6, 12, 29 and 48
-//! angles, the sizes of an A1 foot, the Panda, an A1, a G1 and the longest chain of the scaling
-//! bench. On an x86-64 `std` build for the baseline the kernel runs in 4 lanes (AVX) or, from
-//! 16 angles, 8 (AVX-512F) when the machine has them (`statics-runtime/src/math/x86.rs`).
+//! (`math::sin_cos_build_lanes`: 2 on the SSE2 baseline), for arrays of 2, 3, 6, 12, 29 and 48
+//! angles (a short chain, an A1 foot, the Panda, an A1, a G1, the longest chain of the scaling
+//! bench). On an x86-64 `std` build for the baseline the kernel runs arrays of 16 angles or
+//! more in 4 lanes when the machine has AVX (`statics-runtime/src/math/x86.rs`), so below 16
+//! the two kernel sides are the same code. The `*_chained` sides make each array wait for the
+//! previous one (latency); the others let consecutive arrays overlap (throughput).
 //!
 //! Inputs: 256 arrays of angles uniform in ±π (SplitMix64, fixed seed); each side produces
 //! the same bits on both kernel sides (checked before timing). Interleaved rounds as in every

@@ -26,8 +26,8 @@ pub const BATCH: usize = 256;
 /// `black_box` a reference to it; handing `black_box` a returned matrix *by value* instead
 /// would add a copy of it to our side alone (a 6 × 18 Jacobian is 864 bytes: a `memmove`
 /// that was 14% of the A1 foot Jacobian's measured time). Here the value is built in place
-/// (the call's return slot is `value` itself) and only its address escapes, so every store of the result
-/// still has to happen.
+/// (the call's return slot is `value` itself) and only its address escapes, so every store of
+/// the result still has to happen.
 #[inline(always)]
 pub fn keep<T>(value: T) {
     std::hint::black_box(&value);

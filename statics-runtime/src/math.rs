@@ -26,10 +26,10 @@
 //! in its target features (the default build), a machine found at run time to have AVX runs the
 //! same kernel in 4-lane AVX registers instead for arrays of 16 angles or more (`math/x86.rs`,
 //! as glibc's `sincos` picks its FMA variant at run time): 29 and 48 angles in 0.72 and 0.68 of
-//! the time of 2 lanes. Lane-wise these
-//! are the same IEEE operations, never fused, so an angle gets the same bits whichever lane,
-//! array or function it is computed in, and whatever the target features or the machine:
-//! `g(q)` and the Jacobians share their terms exactly, and every call gives the same bits.
+//! the time of 2 lanes. Lane-wise these are the same IEEE operations, never fused, so an angle
+//! gets the same bits whichever lane, array or function it is computed in, and whatever the
+//! target features or the machine: `g(q)` and the Jacobians share their terms exactly, and
+//! every call gives the same bits.
 //!
 //! Accuracy: at most 1 ulp over |x| ≤ [`TRIG_KERNEL_BOUND`] (measured against a double-double
 //! reference by `statics-runtime/tests/trig_accuracy.rs`; the figure and the command are in
@@ -155,11 +155,7 @@ fn write_back<T: 'static, U: 'static, const M: usize>(out: &mut [T; M], v: [U; M
 fn sin_cos_f64<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
     let mut s = [0.0; M];
     let mut c = [0.0; M];
-    #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx")))]
-    let wider = x86::sin_cos(&x, &mut s, &mut c);
-    #[cfg(not(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))))]
-    let wider = false;
-    if !wider {
+    if !x86::sin_cos(&x, &mut s, &mut c) {
         build_lanes(&x, &mut s, &mut c);
     }
     // Outside the tested range (and for ±∞, NaN): libm, element by element.
@@ -241,16 +237,9 @@ const C6: f64 = -1.1359647557788195e-11;
 /// double-double (exact products, error-free sums), as in fdlibm's `__ieee754_rem_pio2`, and
 /// fdlibm's kernels use its low part.
 macro_rules! kernel {
-    ($(#[$attr:meta])* unsafe $name:ident, $v:ty) => {
-        kernel!(@body [$(#[$attr])*] [unsafe] $name, $v);
-    };
     ($(#[$attr:meta])* $name:ident, $v:ty) => {
-        kernel!(@body [$(#[$attr])*] [] $name, $v);
-    };
-    (@body [$(#[$attr:meta])*] [$($unsafe:tt)?] $name:ident, $v:ty) => {
-        #[inline]
         $(#[$attr])*
-        $($unsafe)? fn $name(x: $v) -> ($v, $v) {
+        fn $name(x: $v) -> ($v, $v) {
             let splat = <$v>::splat;
             let xa = x.abs();
             // k = round(|x| · 2/π) and its quadrant k mod 4, both exact small integers.
@@ -309,11 +298,34 @@ where
     (s, (a - (s - bb)) + (b - bb))
 }
 
-kernel!(kernel_x2, f64x2);
-kernel!(kernel_x4, f64x4);
+kernel!(
+    #[inline]
+    kernel_x2,
+    f64x2
+);
+kernel!(
+    #[inline]
+    kernel_x4,
+    f64x4
+);
 
 #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx")))]
 mod x86;
+
+/// Where `x86` is not compiled (another architecture, `no_std`, or AVX in the build's own
+/// lanes already): no wider lanes to find.
+#[cfg(not(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))))]
+mod x86 {
+    /// Never: the build's lanes do it.
+    #[inline(always)]
+    pub(super) fn sin_cos<const M: usize>(
+        _: &[f64; M],
+        _: &mut [f64; M],
+        _: &mut [f64; M],
+    ) -> bool {
+        false
+    }
+}
 
 /// `x[at..at + L]`, zero past the end (no bounds check to panic).
 #[inline(always)]
@@ -370,8 +382,9 @@ one_angle!(sin_cos_array);
 /// whose functions is a loop over tables ([`crate::recursive`]): a loop computes all its angles
 /// at once, where the kernel is 2–3× as fast as libm's `sincos` on the default build (29
 /// angles: 153 against 322 ns, 48: 221 against 656 ns, `benches/trig.rs`), while
-/// straight-line code overlaps libm's calls with its arithmetic. One robot's functions then share one kernel, so an angle's sine has the same
-/// bits in all of them (in `g` and in every Jacobian); with AVX both paths are the kernel.
+/// straight-line code overlaps libm's calls with its arithmetic. One robot's functions then
+/// share one kernel, so an angle's sine has the same bits in all of them (in `g` and in every
+/// Jacobian); with AVX both paths are the kernel.
 ///
 /// ```
 /// use statics_runtime::math::{kernel, sin_cos_simd};

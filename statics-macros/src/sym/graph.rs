@@ -239,17 +239,10 @@ impl Graph {
         let mut terms = Vec::new();
         self.collect_terms(a, &mut terms);
         self.collect_terms(b, &mut terms);
-        // Collect like terms (a constant is the term `1` with its value as coefficient).
+        // Collect like terms.
         let mut merged: Vec<(Id, f64)> = Vec::with_capacity(terms.len());
         for (c, t) in terms {
-            let (c, t) = match self.as_const(t) {
-                Some(v) => (c * v, Self::ONE),
-                None => (c, t),
-            };
-            match merged.iter_mut().find(|(u, _)| *u == t) {
-                Some(entry) => entry.1 += c,
-                None => merged.push((t, c)),
-            }
+            self.collect_like(&mut merged, c, t);
         }
         if merged.iter().any(|&(_, c)| !c.is_finite()) {
             return plain(self);
@@ -274,6 +267,21 @@ impl Graph {
         acc
     }
 
+    /// Adds `c·t` to the collected terms `merged` (term, coefficient): to the entry of a like
+    /// term if there is one. A coefficient inside `t` (which `mul` puts in front) joins `c`, and
+    /// a constant is the term `1` with its value as coefficient.
+    fn collect_like(&self, merged: &mut Vec<(Id, f64)>, c: f64, t: Id) {
+        let (k, t) = self.split_coefficient(t);
+        let (c, t) = match self.as_const(t) {
+            Some(v) => (c * k * v, Self::ONE),
+            None => (c * k, t),
+        };
+        match merged.iter_mut().find(|(u, _)| *u == t) {
+            Some(entry) => entry.1 += c,
+            None => merged.push((t, c)),
+        }
+    }
+
     /// `k·sin²θ·R + k·cos²θ·R = k·R` among the collected terms of a sum, until no such pair
     /// is left. A chain's rotation products leave these pairs (an A1 foot's Jacobian had
     /// `−0.2 c₁(c₁c₂₃) − 0.2 s₁(s₁c₂₃)`, which is `−0.2 c₂₃`).
@@ -284,18 +292,7 @@ impl Graph {
             merged.remove(j);
             merged.remove(i);
             let t = rest.into_iter().fold(Self::ONE, |acc, f| self.mul(acc, f));
-            // The common factors may carry a constant (which `mul` put in front).
-            let (c, t) = match self.as_const(t) {
-                Some(v) => (c * v, Self::ONE),
-                None => {
-                    let (k, t) = self.split_coefficient(t);
-                    (c * k, t)
-                }
-            };
-            match merged.iter_mut().find(|(u, _)| *u == t) {
-                Some(entry) => entry.1 += c,
-                None => merged.push((t, c)),
-            }
+            self.collect_like(merged, c, t);
             merged.retain(|&(_, c)| c != 0.0);
         }
     }
@@ -588,31 +585,21 @@ impl Graph {
 fn multiset_split(a: &[Id], b: &[Id]) -> (Vec<Id>, Vec<Id>, Vec<Id>) {
     let (mut only_a, mut only_b, mut common) = (Vec::new(), Vec::new(), Vec::new());
     let (mut i, mut j) = (0, 0);
-    while i < a.len() || j < b.len() {
+    loop {
         match (a.get(i), b.get(j)) {
             (Some(x), Some(y)) if x == y => {
                 common.push(*x);
-                i += 1;
-                j += 1;
+                (i, j) = (i + 1, j + 1);
             }
-            (Some(x), Some(y)) if x < y => {
+            (Some(x), y) if y.is_none_or(|y| x < y) => {
                 only_a.push(*x);
                 i += 1;
             }
-            (Some(_), Some(y)) => {
+            (_, Some(y)) => {
                 only_b.push(*y);
                 j += 1;
             }
-            (Some(x), None) => {
-                only_a.push(*x);
-                i += 1;
-            }
-            (None, Some(y)) => {
-                only_b.push(*y);
-                j += 1;
-            }
-            (None, None) => break,
+            _ => return (only_a, only_b, common),
         }
     }
-    (only_a, only_b, common)
 }

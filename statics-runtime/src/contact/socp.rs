@@ -300,14 +300,11 @@ impl Program {
     }
 
     fn solve(&self) -> Result<Solved, SolveError> {
+        // Clarabel's own tolerances (1e-8) and iteration limit (200): tighter tolerances
+        // (1e-10) took 15% longer, and the polish below restores the balance rows to rounding
+        // either way.
         let settings = DefaultSettings {
             verbose: false,
-            // Clarabel's own defaults: tighter (1e-10) took 15% longer, and the polish below
-            // restores the balance rows to rounding either way.
-            tol_feas: 1e-8,
-            tol_gap_abs: 1e-8,
-            tol_gap_rel: 1e-8,
-            max_iter: 200,
             ..DefaultSettings::default()
         };
         let p = csc(&self.p, true);

@@ -40,7 +40,7 @@ const WIDE_FROM: usize = 16;
 /// do it).
 #[inline]
 pub(super) fn sin_cos<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
-    if M >= WIDE_FROM && !cfg!(target_feature = "avx") && std::is_x86_feature_detected!("avx") {
+    if M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
         // SAFETY: the machine has AVX, the only feature `sin_cos_x4` is compiled for.
         unsafe { sin_cos_x4(x, s, c) };
         true
@@ -55,19 +55,18 @@ pub(super) fn sin_cos<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f
 unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
     let mut at = 0;
     while at < M {
-        // SAFETY: this function's caller guarantees AVX.
-        let (vs, vc) = unsafe { kernel_x4(X4::load(lanes(x, at))) };
+        let (vs, vc) = kernel_x4(X4::load(lanes(x, at)));
         put(s, at, &vs.store());
         put(c, at, &vc.store());
         at += 4;
     }
 }
 
-// The kernel, compiled for AVX. The operations of `X4` below are `inline(always)` functions
-// without the feature: they are only ever inlined into it.
+// The kernel on `X4`. It and the operations of `X4` below are `inline(always)` functions
+// without the feature: they are only ever inlined into `sin_cos_x4`, which has it.
 kernel!(
-    #[target_feature(enable = "avx")]
-    unsafe kernel_x4,
+    #[inline(always)]
+    kernel_x4,
     X4
 );
 
@@ -76,8 +75,8 @@ kernel!(
 struct X4(__m256d);
 
 // SAFETY (every `unsafe` block from here on): these are AVX intrinsics, and `X4` is private
-// to this module, whose only user is `kernel_x4`, compiled for AVX and called only after the
-// machine was found to have it.
+// to this module, whose only user is `kernel_x4`, inlined into `sin_cos_x4`, which is compiled
+// for AVX and called only after the machine was found to have it.
 
 impl X4 {
     #[inline(always)]
@@ -137,34 +136,29 @@ impl Neg for X4 {
     }
 }
 
-/// `+`, `−` and `×` of two lane types, by their intrinsics.
-macro_rules! arithmetic {
-    ($v:ident, $add:ident, $sub:ident, $mul:ident) => {
-        impl Add for $v {
-            type Output = $v;
-            #[inline(always)]
-            fn add(self, o: $v) -> $v {
-                $v(unsafe { $add(self.0, o.0) })
-            }
-        }
-        impl Sub for $v {
-            type Output = $v;
-            #[inline(always)]
-            fn sub(self, o: $v) -> $v {
-                $v(unsafe { $sub(self.0, o.0) })
-            }
-        }
-        impl Mul for $v {
-            type Output = $v;
-            #[inline(always)]
-            fn mul(self, o: $v) -> $v {
-                $v(unsafe { $mul(self.0, o.0) })
-            }
-        }
-    };
+impl Add for X4 {
+    type Output = X4;
+    #[inline(always)]
+    fn add(self, o: X4) -> X4 {
+        X4(unsafe { _mm256_add_pd(self.0, o.0) })
+    }
 }
 
-arithmetic!(X4, _mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd);
+impl Sub for X4 {
+    type Output = X4;
+    #[inline(always)]
+    fn sub(self, o: X4) -> X4 {
+        X4(unsafe { _mm256_sub_pd(self.0, o.0) })
+    }
+}
+
+impl Mul for X4 {
+    type Output = X4;
+    #[inline(always)]
+    fn mul(self, o: X4) -> X4 {
+        X4(unsafe { _mm256_mul_pd(self.0, o.0) })
+    }
+}
 
 #[cfg(test)]
 mod tests {
