@@ -25,6 +25,36 @@ ALLOWED = {"sincos", "sin", "cos", "sqrt", "pow", "powi"}
 # What the loops of the recursive form may call besides: the compiler's own copies and fills
 # of their small arrays (they cannot panic or allocate).
 ALLOWED_IN_RUNTIME = {"memcpy", "memset"}
+# std's cached `cpuid` (`is_x86_feature_detected!`, in the kernel's choice of 4 AVX lanes at run
+# time): its first call fills the cache, which cannot panic or allocate.
+ALLOWED_IN_RUNTIME.add("std_detect::detect::cache::detect_and_initialize")
+# Followed like the runtime's functions: the generated code's own functions, where LLVM left
+# one out of line in its probe (a lane-typed Jacobian).
+FOLLOWED = ("statics_runtime::", "statics_bench::")
+# GOT slots of a position-independent binary that `objdump` names `_DYNAMIC+0x…`: slot -> symbol.
+GOT = {}
+
+
+def read_got(binary):
+    """Resolves the binary's `R_X86_64_RELATIVE` GOT slots to the symbols they point at."""
+    names = {}
+    for l in subprocess.run(["nm", "-C", binary], capture_output=True, text=True).stdout.splitlines():
+        f = l.split(" ", 2)
+        if len(f) == 3 and f[0] and f[1] in "TtBbDd":
+            names[int(f[0], 16)] = f[2]
+    for l in subprocess.run(["readelf", "-rW", binary], capture_output=True, text=True).stdout.splitlines():
+        f = l.split()
+        if len(f) >= 4 and f[2] == "R_X86_64_RELATIVE":
+            target = int(f[3], 16)
+            if target in names:
+                GOT[int(f[0], 16)] = names[target]
+
+
+def symbol(address, name):
+    """`name`, or the symbol behind a GOT slot that `objdump` could only name `_DYNAMIC+…`."""
+    if name.startswith("_DYNAMIC"):
+        return GOT.get(int(address, 16), name)
+    return base(name)
 
 
 def target_dir():
@@ -87,17 +117,17 @@ def callees_of(binary, name, body):
     registers = {}
     for line in body.splitlines():
         # A GOT load: mov 0x...(%rip),%reg   # addr <symbol>
-        m = re.search(r"mov\s+\S+\(%rip\),(%\w+)\s+# [0-9a-f]+ <([^>]+)>", line)
+        m = re.search(r"mov\s+\S+\(%rip\),(%\w+)\s+# ([0-9a-f]+) <([^>]+)>", line)
         if m:
-            registers[m[1]] = base(m[2])
+            registers[m[1]] = symbol(m[2], m[3])
         m = re.search(r"\b(call|jmp)\s+([0-9a-f]+) <([^>]+)>", line)
         if m and base(m[3]) != name:
             callees.add(base(m[3]))
             if "+" not in m[3]:
                 reached.add(int(m[2], 16))
-        m = re.search(r"\bcall\s+\*\S*\(%rip\)\s+# [0-9a-f]+ <([^>]+)>", line)
+        m = re.search(r"\bcall\s+\*\S*\(%rip\)\s+# ([0-9a-f]+) <([^>]+)>", line)
         if m:
-            callees.add(base(m[1]))
+            callees.add(symbol(m[1], m[2]))
         m = re.search(r"\b(call|jmp)\s+\*(%\w+)$", line.strip())
         if m:
             if m[2] in registers:
@@ -115,6 +145,7 @@ def main():
         cwd=ROOT, check=True,
     )
     probe = os.path.join(target_dir(), "release", "examples", "callgrind_probe")
+    read_got(probe)
     listing = subprocess.run([probe], capture_output=True, text=True, check=True).stdout
     generated = [l.split()[0] for l in listing.splitlines()[1:] if l.endswith(" true")]
     asm = subprocess.run(
@@ -147,12 +178,12 @@ def main():
             instructions += sum(1 for l in fbody.splitlines() if re.match(r"\s+[0-9a-f]+:\t", l))
             branches += sum(1 for l in fbody.splitlines() if re.search(r"\tj(?!mp)[a-z]+\s", l))
             for address in reached:
-                if address in at and at[address][0].startswith("statics_runtime::"):
+                if address in at and at[address][0].startswith(FOLLOWED):
                     key = f"{at[address][0]}@{address:x}"
                     if key not in seen:
                         seen.add(key)
                         work.append(at[address])
-        callees = {c for c in callees if not c.startswith("statics_runtime::")}
+        callees = {c for c in callees if not c.startswith(FOLLOWED)}
         allowed = ALLOWED | (ALLOWED_IN_RUNTIME if len(seen) > 1 else set())
         bad = sorted(c for c in callees if c not in allowed)
         verdict = "ok" if not bad and not indirect_unresolved else "FAIL"
@@ -162,15 +193,15 @@ def main():
         print(
             f"{name:<30} {verdict}: {instructions} instructions, {branches} conditional "
             f"branches, calls {sorted(callees) or '-'}"
-            + (f" (and {followed} statics_runtime function(s), followed)" if followed else "")
+            + (f" (and {followed} runtime or generated function(s), followed)" if followed else "")
             + (f", {tables} jump table(s) within the function (the match on the frame)" if tables else "")
             + (f", unresolved indirect calls {indirect_unresolved}" if indirect_unresolved else "")
             + (f", NOT ALLOWED {bad}" if bad else "")
         )
     if failures:
         sys.exit(f"{failures} generated function(s) can reach something other than libm")
-    print("no generated function calls anything but libm (and, inside the loops of the "
-          "recursive form, memcpy/memset): no panicking branch")
+    print("no generated function calls anything but libm (and, inside the runtime functions "
+          "it calls, memcpy/memset and std's cached cpuid): no panicking branch")
 
 
 if __name__ == "__main__":

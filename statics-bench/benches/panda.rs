@@ -141,9 +141,12 @@ fn main() {
             F64x4::unpack(&Panda.gravity_torque(q)),
             F64x4::unpack(&Panda.frame_jacobian(fl, q)),
         );
+        // The lanes' sines are the SIMD kernel's, the scalar's libm's on the default build:
+        // equal to rounding, not bit for bit (`tests/lanes.rs` checks the bits).
         for i in 0..4 {
-            assert_eq!(g[i], Panda.gravity_torque(&c[i].q), "lanes: g");
-            assert_eq!(j[i], Panda.frame_jacobian(fl, &c[i].q), "lanes: J");
+            let dg = (g[i] - Panda.gravity_torque(&c[i].q)).abs().max();
+            let dj = (j[i] - Panda.frame_jacobian(fl, &c[i].q)).abs().max();
+            assert!(dg < 1e-12 && dj < 1e-12, "lanes: |Δg| {dg:e}, |ΔJ| {dj:e}");
         }
     }
     let n = dyn_robot.order.len();

@@ -3,7 +3,7 @@
 //! (`math::sin_cos_build_lanes`: 2 on the SSE2 baseline), for arrays of 2, 3, 6, 12, 29 and 48
 //! angles (a short chain, an A1 foot, the Panda, an A1, a G1, the longest chain of the scaling
 //! bench). On an x86-64 `std` build for the baseline the kernel runs arrays of 16 angles or
-//! more in 4 lanes when the machine has AVX (`statics-runtime/src/math/x86.rs`), so below 16
+//! more in 4 lanes when the machine has AVX (`statics-runtime/src/math/simd/x86.rs`), so below 16
 //! the two kernel sides are the same code. The `*_chained` sides make each array wait for the
 //! previous one (latency); the others let consecutive arrays overlap (throughput).
 //!

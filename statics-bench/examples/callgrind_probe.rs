@@ -19,7 +19,7 @@
 mod support;
 
 use constrained_statics::nalgebra::SVector;
-use constrained_statics::FrameId;
+use constrained_statics::{F64x4, FrameId};
 use statics_bench::panda::{
     evaluate_by_pieces, flange, flange_nomimic, panda_inputs, reference, tcp_on_plane, trig_floor,
     Panda, PandaInput, PandaNoMimic, PandaOnPlane, PandaRecursive,
@@ -60,6 +60,23 @@ pub fn probe_panda_g_recursive(inputs: &[PandaInput]) {
 pub fn probe_panda_jac_recursive(inputs: &[PandaInput], f: FrameId<PandaRecursive>) {
     for x in inputs {
         black_box(PandaRecursive.frame_jacobian(f, &x.q));
+    }
+}
+
+/// Four configurations per call (`F64x4`), packed outside the probe.
+#[no_mangle]
+#[inline(never)]
+pub fn probe_panda_g_lanes(lanes: &[SVector<F64x4, 8>]) {
+    for q in lanes {
+        black_box(Panda.gravity_torque(q));
+    }
+}
+
+#[no_mangle]
+#[inline(never)]
+pub fn probe_panda_jac_lanes(lanes: &[SVector<F64x4, 8>], f: FrameId<Panda>) {
+    for q in lanes {
+        black_box(Panda.frame_jacobian(f, q));
     }
 }
 
@@ -205,7 +222,7 @@ pub fn probe_reference_jac(r: &RefRobot, qs: &[Vec<f64>]) {
 }
 
 /// Every case: (name, whether it is generated code).
-pub const CASES: [(&str, bool); 20] = [
+pub const CASES: [(&str, bool); 22] = [
     ("2r_generated", true),
     ("2r_hand", false),
     ("2r_numeric", false),
@@ -213,6 +230,8 @@ pub const CASES: [(&str, bool); 20] = [
     ("panda_g_nomimic", true),
     ("panda_g_recursive", true),
     ("panda_jac_recursive", true),
+    ("panda_g_lanes", true),
+    ("panda_jac_lanes", true),
     ("trig_floor", false),
     ("dynibo_g", false),
     ("reference_g", false),
@@ -254,6 +273,10 @@ fn main() {
     let r = reference();
     let qs: Vec<Vec<f64>> = panda.iter().map(|x| x.q.as_slice().to_vec()).collect();
     let (fl, fl_nm, tcp) = (flange(), flange_nomimic(), tcp_on_plane());
+    let lanes: Vec<SVector<F64x4, 8>> = panda
+        .chunks_exact(4)
+        .map(|c| F64x4::pack(&[c[0].q, c[1].q, c[2].q, c[3].q]))
+        .collect();
     for _ in 0..reps {
         match case {
             "2r_generated" => probe_2r_generated(&planar),
@@ -265,6 +288,8 @@ fn main() {
                 &panda,
                 PandaRecursive::frame("panda_hand_tcp").expect("the TCP"),
             ),
+            "panda_g_lanes" => probe_panda_g_lanes(&lanes),
+            "panda_jac_lanes" => probe_panda_jac_lanes(&lanes, fl),
             "panda_g_nomimic" => probe_panda_g_nomimic(&panda),
             "trig_floor" => probe_trig_floor(&panda),
             "dynibo_g" => probe_dynibo_g(&mut d, &d_inputs, &mut out_tau),

@@ -23,12 +23,25 @@
 //! example): `F64x4::pack` the configurations, call, `F64x4::unpack` the result.
 //!
 //!
-//! **Bit for bit.** Every operation is lane-wise and the same as the scalar one: `+ − × ÷`, `√`
-//! (correctly rounded in both), never fused; `sin`/`cos` run the scalar path's kernel
-//! ([`math::sin_cos_array`](crate::math::sin_cos_array)) on the lanes; everything else calls
-//! the `f64` (`f32`) function of [`ComplexField`]/[`RealField`] lane by lane. So lane `i` of a
-//! lane evaluation equals the scalar evaluation of configuration `i` exactly (tested on the
-//! Panda's `gravity_torque` and flange Jacobian in `tests/lanes.rs` of the facade).
+//! **Bits.** Every operation is lane-wise and the same as the scalar one: `+ − × ÷`, `√`
+//! (correctly rounded in both), never fused; everything but the sine and cosine calls the `f64`
+//! (`f32`) function of [`ComplexField`]/[`RealField`] lane by lane. Sines and cosines come from
+//! the SIMD kernel of the scalar path ([`math::sin_cos_simd`](crate::math::sin_cos_simd)) on
+//! **every** build, for all the lanes of all the angles of a call at once: a generated function's
+//! `sin_cos_array` of `M` angles is `4 · M` (`8 · M`) angles for the kernel, which from 16 on runs
+//! them in 4-lane AVX registers where the machine has them, even on the default build (the
+//! Panda's `g`: 60 → 38 ns per configuration, `docs/performance.md` §7). So:
+//! - a configuration gets the same bits in whichever lane it is, and from every function (`g`
+//!   and the Jacobians share their sines exactly);
+//! - lane `i` equals the scalar evaluation of configuration `i` **bit for bit** wherever the
+//!   scalar path takes its sines from the kernel too: builds with AVX
+//!   ([`math::SIMD_TRIG`](crate::math::SIMD_TRIG)), and robots with a loop form on any build;
+//! - on the default build the scalar path of straight-line code calls libm per angle, and lane
+//!   `i` agrees with it to rounding (each sine and cosine within 1 ulp of the true value on both
+//!   sides).
+//!
+//! `tests/lanes.rs` of the facade checks all three on the Panda (`g`, the TCP Jacobian, `τ_a` with
+//! a wrench, `V`; and `F32x8` against `f32`).
 //!
 //! **What has no lane-wise meaning.** A `RealField` is ordered and answers single `bool`s; lanes
 //! are not. Here `==` and `is_finite`, `is_sign_positive`, `is_positive` hold when they hold in
@@ -39,7 +52,7 @@
 //! functions (straight-line code, no branches), and the solvers on `f64`. As nalgebra's
 //! `SimdValue` these types are one lane (`LANES = 1`, `Element = Self`): nalgebra sees a scalar.
 
-use crate::math;
+use crate::math::simd;
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 use core::fmt;
 use core::ops::{
@@ -50,7 +63,7 @@ use num_traits::{FromPrimitive, Num, One, Signed, Zero};
 use simba::scalar::SubsetOf;
 
 macro_rules! lanes {
-    ($(#[$doc:meta])* $name:ident, $wide:ty, $e:ty, $n:literal, $other:ty) => {
+    ($(#[$doc:meta])* $name:ident, $wide:ty, $e:ty, $n:literal, $other:ty, $trig:ident) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Debug)]
         #[repr(transparent)]
@@ -459,11 +472,11 @@ macro_rules! lanes {
             fn cos(self) -> Self {
                 self.sin_cos().1
             }
-            /// The lanes through the kernel of the scalar path, so the same bits.
+            /// The lanes through the SIMD kernel, on every build (see the module docs).
             #[inline(always)]
             fn sin_cos(self) -> (Self, Self) {
-                let (s, c) = math::sin_cos_array(self.lanes());
-                (Self::from_lanes(s), Self::from_lanes(c))
+                let ([s], [c]) = $trig(&[self]);
+                (s, c)
             }
             fn tan(self) -> Self {
                 self.map(ComplexField::tan)
@@ -632,7 +645,8 @@ lanes!(
     wide::f64x4,
     f64,
     4,
-    f32
+    f32,
+    sin_cos_f64x4
 );
 
 lanes!(
@@ -643,5 +657,52 @@ lanes!(
     wide::f32x8,
     f32,
     8,
-    f64
+    f64,
+    sin_cos_f32x8
 );
+
+/// `(sin, cos)` of every lane of every entry, by the SIMD kernel: all `4 · M` angles in one
+/// call (so in 4-lane AVX registers from 16 angles on, where the machine has them).
+// Loops, not `array::map`: LLVM left `map`'s monomorphisations out of line.
+#[inline]
+pub(crate) fn sin_cos_f64x4<const M: usize>(x: &[F64x4; M]) -> ([F64x4; M], [F64x4; M]) {
+    let mut quads = [[0.0; 4]; M];
+    for (q, v) in quads.iter_mut().zip(x) {
+        *q = v.lanes();
+    }
+    let (sq, cq) = simd::sin_cos_quads(&quads);
+    let (mut s, mut c) = (*x, *x);
+    for (((si, ci), sv), cv) in s.iter_mut().zip(c.iter_mut()).zip(&sq).zip(&cq) {
+        (*si, *ci) = (F64x4::from_lanes(*sv), F64x4::from_lanes(*cv));
+    }
+    (s, c)
+}
+
+/// `(sin, cos)` of every lane of every entry, as `f32`'s: through the `f64` kernel, rounded once,
+/// in two calls of `4 · M` angles (the low and the high four lanes).
+#[inline]
+pub(crate) fn sin_cos_f32x8<const M: usize>(x: &[F32x8; M]) -> ([F32x8; M], [F32x8; M]) {
+    let (mut low, mut high) = ([[0.0; 4]; M], [[0.0; 4]; M]);
+    for ((l, h), v) in low.iter_mut().zip(high.iter_mut()).zip(x) {
+        let v = v.lanes();
+        for i in 0..4 {
+            (l[i], h[i]) = (f64::from(v[i]), f64::from(v[4 + i]));
+        }
+    }
+    let ((sl, cl), (sh, ch)) = (simd::sin_cos_quads(&low), simd::sin_cos_quads(&high));
+    let join = |low: &[f64; 4], high: &[f64; 4]| {
+        let mut v = [0.0_f32; 8];
+        for i in 0..4 {
+            (v[i], v[4 + i]) = (low[i] as f32, high[i] as f32);
+        }
+        F32x8::from_lanes(v)
+    };
+    let (mut s, mut c) = (*x, *x);
+    for (k, (si, ci)) in s.iter_mut().zip(c.iter_mut()).enumerate() {
+        // k < M: the four arrays have M entries (`get` keeps the loop free of a bounds check).
+        if let (Some(a), Some(b), Some(d), Some(e)) = (sl.get(k), sh.get(k), cl.get(k), ch.get(k)) {
+            (*si, *ci) = (join(a, b), join(d, e));
+        }
+    }
+    (s, c)
+}

@@ -62,6 +62,37 @@ unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f6
     }
 }
 
+/// [`sin_cos`] for arrays of 4-lane values (`[F64x4; M]`'s lanes): `4 · M` angles.
+#[inline]
+pub(super) fn sin_cos_quads<const M: usize>(
+    x: &[[f64; 4]; M],
+    s: &mut [[f64; 4]; M],
+    c: &mut [[f64; 4]; M],
+) -> bool {
+    if 4 * M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
+        // SAFETY: the machine has AVX, the only feature `sin_cos_quads_x4` is compiled for.
+        unsafe { sin_cos_quads_x4(x, s, c) };
+        true
+    } else {
+        false
+    }
+}
+
+/// # Safety
+/// The machine must have AVX.
+#[target_feature(enable = "avx")]
+unsafe fn sin_cos_quads_x4<const M: usize>(
+    x: &[[f64; 4]; M],
+    s: &mut [[f64; 4]; M],
+    c: &mut [[f64; 4]; M],
+) {
+    for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+        let (vs, vc) = kernel_x4(X4::load(*xi));
+        *si = vs.store();
+        *ci = vc.store();
+    }
+}
+
 // The kernel on `X4`. It and the operations of `X4` below are `inline(always)` functions
 // without the feature: they are only ever inlined into `sin_cos_x4`, which has it.
 kernel!(
@@ -163,7 +194,7 @@ impl Mul for X4 {
 #[cfg(test)]
 mod tests {
     use super::super::{build_lanes, TRIG_KERNEL_BOUND};
-    use super::sin_cos_x4;
+    use super::{sin_cos_quads_x4, sin_cos_x4};
     use core::f64::consts::FRAC_PI_2;
 
     /// Random angles over the kernel's range, the floating-point neighbours of multiples of
@@ -230,5 +261,25 @@ mod tests {
         same_bits::<3>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
         same_bits::<7>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
         same_bits::<29>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+    }
+
+    #[test]
+    fn four_lanes_give_the_bits_of_the_builds_lanes_for_quads() {
+        if !std::is_x86_feature_detected!("avx") {
+            eprintln!("this machine has no AVX: nothing to compare");
+            return;
+        }
+        // Quads (the lanes of `F64x4`) flattened: entry `4k + i` is lane `i` of quad `k`.
+        fn quads<const M: usize, const Q: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
+            let q: [[f64; 4]; Q] = core::array::from_fn(|k| core::array::from_fn(|i| x[4 * k + i]));
+            let (mut qs, mut qc) = ([[0.0; 4]; Q], [[0.0; 4]; Q]);
+            // SAFETY: the machine has AVX (tested above).
+            unsafe { sin_cos_quads_x4(&q, &mut qs, &mut qc) };
+            for k in 0..M {
+                (s[k], c[k]) = (qs[k / 4][k % 4], qc[k / 4][k % 4]);
+            }
+        }
+        same_bits::<4>(quads::<4, 1>);
+        same_bits::<28>(quads::<28, 7>);
     }
 }
