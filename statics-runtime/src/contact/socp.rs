@@ -302,9 +302,15 @@ impl Program {
     fn solve(&self) -> Result<Solved, SolveError> {
         // Clarabel's own tolerances (1e-8) and iteration limit (200): tighter tolerances
         // (1e-10) took 15% longer, and the polish below restores the balance rows to rounding
-        // either way.
+        // either way. No equilibration and no iterative refinement: these programs are a few
+        // dozen unknowns in newtons and metres, and on the 56 solves of the contact tests both
+        // took the same iterations (365 against 367), the same verdicts (44 optimal, 4 primal
+        // and 1 dual infeasible) and the same optima (cvxpy within 1.2e-8 against 5.3e-8), in
+        // 0.66–0.80 of the time (`docs/performance.md` §6).
         let settings = DefaultSettings {
             verbose: false,
+            equilibrate_enable: false,
+            iterative_refinement_enable: false,
             ..DefaultSettings::default()
         };
         let p = csc(&self.p, true);
