@@ -304,7 +304,7 @@ impl Program {
         // (1e-10) took 15% longer, and the polish below restores the balance rows to rounding
         // either way. No equilibration and no iterative refinement: these programs are a few
         // dozen unknowns in newtons and metres, and on the 56 solves of the contact tests both
-        // took the same iterations (365 against 367), the same verdicts (44 optimal, 4 primal
+        // took the same iterations (402 against 406), the same verdicts (50 solved, 5 primal
         // and 1 dual infeasible) and the same optima (cvxpy within 1.2e-8 against 5.3e-8), in
         // 0.66–0.80 of the time (`docs/performance.md` §6).
         let settings = DefaultSettings {
