@@ -11,7 +11,8 @@
 //! needs (`sin_cos`, `sin` and `cos` call it with one angle). Built with AVX
 //! ([`SIMD_TRIG`]: `-C target-cpu=native` on a recent x86-64, or `-C target-feature=+avx`), it
 //! runs the SIMD kernel [`sin_cos_simd`] for `f64` and `f32`; on the SSE2 baseline every angle
-//! is libm's, as before the kernel existed. There the kernel (even in the 4 AVX lanes it finds
+//! is libm's, as before the kernel existed, except in robots that call [`kernel`] instead (a
+//! loop form, or a function of 16 angles or more). There the kernel (even in the 4 AVX lanes it finds
 //! at run time) is faster alone, but not in place in straight-line code, whose arithmetic
 //! overlaps libm's calls: the Panda's `g` took 0.85 of the time, but its hand Jacobian 1.06,
 //! the A1's foot Jacobian 1.10 and the G1's ankle Jacobian 1.21 (`docs/performance.md` §7).
@@ -210,10 +211,11 @@ one_angle!(sin_cos_array);
 /// [`ComplexField::sin_cos`], as there).
 ///
 /// The derive writes these instead of the functions above in every function of a robot any of
-/// whose functions is a loop over tables ([`crate::recursive`]): a loop computes all its angles
-/// at once, where the kernel is 2–3× as fast as libm's `sincos` on the default build (29
-/// angles: 153 against 322 ns, 48: 221 against 656 ns, `benches/trig.rs`), while
-/// straight-line code overlaps libm's calls with its arithmetic. One robot's functions then
+/// whose functions is a loop over tables ([`crate::recursive`]) or evaluates 16 angles or more
+/// at once (the G1 humanoid, Talos, the example's floating A1): such arrays are where the
+/// kernel is 2–3× as fast as libm's `sincos` on the default build (29 angles: 153 against
+/// 322 ns, 48: 221 against 656 ns, `benches/trig.rs`), while straight-line code with few angles
+/// overlaps libm's calls with its arithmetic. One robot's functions then
 /// share one kernel, so an angle's sine has the same bits in all of them (in `g` and in every
 /// Jacobian); with AVX both paths are the kernel.
 ///

@@ -47,6 +47,10 @@ pub struct Codegen<'a> {
     /// Whether a function was written as a loop over the tables (then every function takes
     /// its trigonometry from `math::kernel`, as the loops do: see `trig`).
     pub loops: bool,
+    /// The most angles one body evaluates at once (its `sin_cos_array`): from
+    /// [`KERNEL_FROM_ANGLES`](super::trig::KERNEL_FROM_ANGLES) on, every function of the robot
+    /// takes its trigonometry from `math::kernel` too (see `trig`).
+    pub widest_trig: usize,
 }
 
 /// A `usize` literal without suffix.
@@ -66,6 +70,7 @@ impl Codegen<'_> {
     ) -> TokenStream {
         let l = &self.locals;
         let block: Block = emit(&self.sym.graph, roots, &l.vars, &l.reserved);
+        self.widest_trig = self.widest_trig.max(block.ops.sin_cos);
         match self.ops.iter_mut().find(|(n, _)| n == fname) {
             Some((_, o)) => o.add(&block.ops),
             None => self.ops.push((fname.to_string(), block.ops)),

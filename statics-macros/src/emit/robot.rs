@@ -44,10 +44,12 @@ pub fn generate(name: &Ident, scalar: Option<&Ident>, model: &Model, sym: &Symbo
             .then(|| crate::recursive::tables(model))
             .flatten(),
         loops: false,
+        widest_trig: 0,
     };
     let tokens = impls(&mut code, name, (&text, &latex));
-    // Written after every body: whether any is a loop is known only then.
-    let tokens = if code.loops {
+    // Written after every body: whether any is a loop, or evaluates many angles, is known only
+    // then.
+    let tokens = if code.loops || code.widest_trig >= super::trig::KERNEL_FROM_ANGLES {
         super::trig::from_kernel(tokens)
     } else {
         tokens

@@ -1,9 +1,18 @@
 //! One robot's trigonometry from one kernel: when any of its functions is a loop over tables
-//! (which takes its sines and cosines from `math::kernel` on every build), every other
-//! function's `math::sin_cos_array`, `sin_cos`, `sin` and `cos` become `math::kernel::…`, so an
-//! angle's sine has the same bits in `g` and in every Jacobian.
+//! (which takes its sines and cosines from `math::kernel` on every build), or evaluates
+//! [`KERNEL_FROM_ANGLES`] angles or more at once, every function's `math::sin_cos_array`,
+//! `sin_cos`, `sin` and `cos` become `math::kernel::…`, so an angle's sine has the same bits in
+//! `g` and in every Jacobian.
 
 use proc_macro2::{Group, Ident, TokenStream, TokenTree};
+
+/// From this many angles in one function on, the robot takes its trigonometry from the kernel.
+/// The runtime's kernel runs such arrays in 4 AVX lanes when a default build finds AVX at run
+/// time (its `WIDE_FROM`, the same 16), where even in place in straight-line code it beats
+/// libm's call per angle: the floating G1's whole-body `g` (29 angles) took 0.58 of the time,
+/// its ankle Jacobian (a few angles, then from the kernel in 2 lanes) 0.97 (`docs/performance.md`
+/// §6). Below, the Panda's functions (6–7 angles) keep libm on the default build.
+pub const KERNEL_FROM_ANGLES: usize = 16;
 
 /// The functions of `math` that have a `math::kernel` twin.
 const TWINS: [&str; 4] = ["sin_cos_array", "sin_cos", "sin", "cos"];
