@@ -19,8 +19,11 @@ pub const RECURSIVE_AT_MOST: f64 = 0.6;
 
 /// Without `form`, a function is also a loop when the straight-line body is larger than this
 /// and the loop does fewer operations: straight-line code of this size stops fitting the
-/// instruction cache (a dense 32-joint chain's `g` and last Jacobian).
-pub const STRAIGHT_AT_MOST_OPERATIONS: usize = 4_000;
+/// instruction cache. It was 4 000 (a dense 32-joint chain's `g` and last Jacobian); on an AMD
+/// EPYC the dense 16-joint chain's last Jacobian (2 404 operations straight, 1 538 as a loop)
+/// took 514 ns straight and 286 ns as a loop (1.29× and 2.34× dynibo's 669 ns,
+/// `docs/performance.md` §3), so from 2 000 on.
+pub const STRAIGHT_AT_MOST_OPERATIONS: usize = 2_000;
 
 /// Whether a function is written as a loop, from the operations of its two forms.
 pub fn chosen(form: Form, straight: &OpCount, recursive: &OpCount) -> bool {
