@@ -134,17 +134,22 @@ macro_rules! kernel {
             // floor(k/4) = round(k/4 − 3/8): k/4 has a fraction of 0, ¼, ½ or ¾, never a tie.
             let floor = ((quarter - splat(0.375)) + splat(ROUNDER)) - splat(ROUNDER);
             let n = k - floor * splat(4.0);
-            // r = |x| − k·π/2 as hi + lo: the first product and difference are exact, the
-            // next two products are exact and their differences error-free (two-sum).
+            // r = |x| − k·π/2 as hi + lo: the first product and difference are exact; the
+            // next two products are exact, and their sum, off the critical path, is the
+            // double-double t (Fast2Sum: |k·PIO2_2| ≥ |k·PIO2_3|); one error-free difference
+            // (two-sum) takes t's high part from the first difference.
             let r1 = xa - k * splat(PIO2_1);
-            let (h, e1) = two_sum(r1, -(k * splat(PIO2_2)));
-            let (h, e2) = two_sum(h, -(k * splat(PIO2_3)));
-            let l = (e1 + e2) - k * splat(PIO2_3T);
+            let (t, t_err) = fast_two_sum(k * splat(PIO2_2), k * splat(PIO2_3));
+            let (h, e) = two_sum(r1, -t);
+            let l = e - (t_err + k * splat(PIO2_3T));
             let hi = h + l;
             let lo = l - (hi - h);
-            // sin(hi + lo) and cos(hi + lo) on |hi| ≤ π/4 (fdlibm's kernels).
+            // sin(hi + lo) and cos(hi + lo) on |hi| ≤ π/4: fdlibm's kernels, their small terms
+            // summed in an order with fewer dependent steps (hi and w still added last).
             let z = hi * hi;
             let v = z * hi;
+            let zv = z * v;
+            let hz = splat(0.5) * z;
             // The polynomials by Estrin's scheme (pairs, then powers z², z⁴), not Horner's:
             // the kernel is one chain of dependent operations for all its lanes, so its
             // latency is its cost when a function has few angles.
@@ -152,13 +157,13 @@ macro_rules! kernel {
             let z4 = z2 * z2;
             let rs = (splat(S2) + z * splat(S3))
                 + z2 * ((splat(S4) + z * splat(S5)) + z2 * splat(S6));
-            let sr = hi - ((z * (splat(0.5) * lo - v * rs) - lo) - v * splat(S1));
-            let rc = z
-                * (((splat(C1) + z * splat(C2)) + z2 * (splat(C3) + z * splat(C4)))
-                    + z4 * (splat(C5) + z * splat(C6)));
-            let hz = splat(0.5) * z;
+            // fdlibm: hi − ((z·(lo/2 − v·rs) − lo) − v·S1) = hi + ((v·S1 + (lo − hz·lo)) + zv·rs).
+            let sr = hi + ((v * splat(S1) + (lo - hz * lo)) + zv * rs);
+            let rc = ((splat(C1) + z * splat(C2)) + z2 * (splat(C3) + z * splat(C4)))
+                + z4 * (splat(C5) + z * splat(C6));
             let w = splat(1.0) - hz;
-            let cr = w + (((splat(1.0) - w) - hz) + (z * rc - hi * lo));
+            // fdlibm: w + (((1 − w) − hz) + (z·(z·rc) − hi·lo)), z·(z·rc) as z²·rc.
+            let cr = w + ((((splat(1.0) - w) - hz) - hi * lo) + z2 * rc);
             // Quadrants: sin = sr, cr, −sr, −cr and cos = cr, −sr, −cr, sr for n = 0, 1, 2, 3;
             // sin is odd, cos even.
             let odd = n.simd_eq(splat(1.0)) | n.simd_eq(splat(3.0));
@@ -171,6 +176,16 @@ macro_rules! kernel {
             (s.flip_signs(flip_s).flip_signs(x), c.flip_signs(flip_c))
         }
     };
+}
+
+/// `(a + b, error)` with `a + b = sum + error` exactly when |a| ≥ |b| (Dekker's Fast2Sum).
+#[inline(always)]
+fn fast_two_sum<V>(a: V, b: V) -> (V, V)
+where
+    V: Copy + core::ops::Add<Output = V> + core::ops::Sub<Output = V>,
+{
+    let s = a + b;
+    (s, b - (s - a))
 }
 
 /// `(a + b, error)` with `a + b = sum + error` exactly (Knuth's two-sum, any magnitudes).

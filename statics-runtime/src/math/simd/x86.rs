@@ -20,7 +20,7 @@
 //! 36 ns for two independent 4-lane vectors (it won from about 16 angles: 29 in 130 against
 //! 169 ns).
 
-use super::{lanes, put, two_sum};
+use super::{fast_two_sum, lanes, put, two_sum};
 use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER};
 use super::{S1, S2, S3, S4, S5, S6};
 use core::arch::x86_64::*;
