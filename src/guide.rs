@@ -389,8 +389,10 @@
 //! **Four configurations per call.** [`F64x4`](crate::F64x4) (four `f64` lanes) and
 //! [`F32x8`](crate::F32x8) are `Real` scalars too: pack four configurations into one vector of
 //! lanes, call any generated function once, unpack four results. Lane `i` equals the `f64`
-//! evaluation of configuration `i` bit for bit (see [`lanes`](crate::lanes) for what
-//! comparisons mean on lanes: use them for generated functions, the solvers on `f64`).
+//! evaluation of configuration `i`: bit for bit where the `f64` path takes its sines from the
+//! SIMD kernel as lanes always do (builds with AVX, robots with a loop form), to rounding where
+//! it calls libm (see [`lanes`](crate::lanes) for that, and for what comparisons mean on lanes:
+//! use them for generated functions, the solvers on `f64`).
 //!
 //! ```
 //! use constrained_statics::nalgebra::{SVector, Vector2};
@@ -416,8 +418,8 @@
 //! let ee = Arm::frame("ee").unwrap();
 //! let j = F64x4::unpack(&Arm.frame_jacobian(ee, &q));
 //! for i in 0..4 {
-//!     assert_eq!(g[i], Arm.gravity_torque(&qs[i]));
-//!     assert_eq!(j[i], Arm.frame_jacobian(ee, &qs[i]));
+//!     assert!((g[i] - Arm.gravity_torque(&qs[i])).norm() < 1e-13);
+//!     assert!((j[i] - Arm.frame_jacobian(ee, &qs[i])).norm() < 1e-13);
 //! }
 //! assert_eq!(q[1].lane(2), -0.3); // one lane of one entry
 //! ```
