@@ -12,10 +12,11 @@
 //! ([`SIMD_TRIG`]: `-C target-cpu=native` on a recent x86-64, or `-C target-feature=+avx`), it
 //! runs the SIMD kernel [`sin_cos_simd`] for `f64` and `f32`; on the SSE2 baseline every angle
 //! is libm's, as before the kernel existed, except in robots that call [`kernel`] instead (a
-//! loop form, or a function of 16 angles or more). There the kernel (even in the 4 AVX lanes it finds
-//! at run time) is faster alone, but not in place in straight-line code, whose arithmetic
-//! overlaps libm's calls: the Panda's `g` took 0.85 of the time, but its hand Jacobian 1.06,
-//! the A1's foot Jacobian 1.10 and the G1's ankle Jacobian 1.21 (`docs/performance.md` §7).
+//! loop form, or a function of 16 angles or more). There the kernel (even in the 4 AVX lanes
+//! it finds at run time) is faster alone, but on a Xeon not in place in straight-line code of
+//! few angles, whose arithmetic overlaps libm's calls: the Panda's `g` took 0.85 of the time,
+//! but its hand Jacobian 1.06, the A1's foot Jacobian 1.10 and the G1's ankle Jacobian 1.21
+//! (`docs/performance.md` §7; on an AMD EPYC the G1's `g` took 0.58 and its Jacobian 0.97).
 //! Either way one build gives one answer per angle, in every function and every call. Arrays of
 //! lane types ([`F64x4`], [`F32x8`]) take the kernel on every build, for all their lanes at
 //! once ([`crate::lanes`]).
@@ -27,8 +28,8 @@
 //! four parts into a double-double, then fdlibm's minimax polynomials (evaluated by Estrin's
 //! scheme, for a shorter chain of dependent operations). On an x86-64 `std` build without AVX
 //! in its target features (the default build), a machine found at run time to have AVX runs the
-//! same kernel in 4-lane AVX registers instead for arrays of 16 angles or more (`math/simd/x86.rs`,
-//! as glibc's `sincos` picks its FMA variant at run time): 29 and 48 angles in 0.72 and 0.68 of
+//! same kernel in 4-lane AVX registers instead for arrays of 16 angles or more
+//! (`math/simd/x86.rs`, as glibc's `sincos` picks its FMA variant at run time): 29 and 48 angles in 0.72 and 0.68 of
 //! the time of 2 lanes. Lane-wise these are the same IEEE operations, never fused, so an angle
 //! gets the same bits whichever lane, array or function it is computed in, and whatever the
 //! target features or the machine: `g(q)` and the Jacobians share their terms exactly, and
