@@ -205,3 +205,17 @@ fn comparisons_hold_only_when_they_hold_in_every_lane() {
     );
     assert_eq!(format!("{a}"), "[1, 2, 3, 4]");
 }
+
+#[test]
+fn lanes_beyond_the_kernel_bound_are_libm() {
+    use constrained_statics::nalgebra::ComplexField;
+    let x = [2.0e4, f64::NAN, 0.5, -3.0e5];
+    let (s, c) = ComplexField::sin_cos(F64x4::from_lanes(x));
+    for i in [0, 3] {
+        assert_eq!(s.lane(i).to_bits(), x[i].sin().to_bits(), "sin lane {i}");
+        assert_eq!(c.lane(i).to_bits(), x[i].cos().to_bits(), "cos lane {i}");
+    }
+    assert!(s.lane(1).is_nan() && c.lane(1).is_nan());
+    let (s32, _) = ComplexField::sin_cos(F32x8::splat(3.0e4));
+    assert_eq!(s32.lane(5), (3.0e4_f64).sin() as f32);
+}

@@ -698,11 +698,11 @@ pub(crate) fn sin_cos_f32x8<const M: usize>(x: &[F32x8; M]) -> ([F32x8; M], [F32
         F32x8::from_lanes(v)
     };
     let (mut s, mut c) = (*x, *x);
-    for (k, (si, ci)) in s.iter_mut().zip(c.iter_mut()).enumerate() {
-        // k < M: the four arrays have M entries (`get` keeps the loop free of a bounds check).
-        if let (Some(a), Some(b), Some(d), Some(e)) = (sl.get(k), sh.get(k), cl.get(k), ch.get(k)) {
-            (*si, *ci) = (join(a, b), join(d, e));
-        }
+    for (si, (a, b)) in s.iter_mut().zip(sl.iter().zip(&sh)) {
+        *si = join(a, b);
+    }
+    for (ci, (a, b)) in c.iter_mut().zip(cl.iter().zip(&ch)) {
+        *ci = join(a, b);
     }
     (s, c)
 }

@@ -22,13 +22,19 @@ pub(crate) fn sin_cos<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
     if !x86::sin_cos(&x, &mut s, &mut c) {
         build_lanes(&x, &mut s, &mut c);
     }
-    // Outside the tested range (and for ±∞, NaN): libm, element by element.
+    libm_beyond_bound(&x, &mut s, &mut c);
+    (s, c)
+}
+
+/// Outside the tested range (and for ±∞, NaN): libm, element by element, over the kernel's
+/// answers.
+#[inline]
+fn libm_beyond_bound(x: &[f64], s: &mut [f64], c: &mut [f64]) {
     for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
         if xi.abs() > TRIG_KERNEL_BOUND || xi.is_nan() {
             (*si, *ci) = ComplexField::sin_cos(*xi);
         }
     }
-    (s, c)
 }
 
 /// The kernel on `4 · M` angles given as `M` quads (lanes of `F64x4`), libm beyond the bound.
@@ -44,11 +50,7 @@ pub(crate) fn sin_cos_quads<const M: usize>(x: &[[f64; 4]; M]) -> ([[f64; 4]; M]
         }
     }
     for ((xq, sq), cq) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        for ((xi, si), ci) in xq.iter().zip(sq.iter_mut()).zip(cq.iter_mut()) {
-            if xi.abs() > TRIG_KERNEL_BOUND || xi.is_nan() {
-                (*si, *ci) = ComplexField::sin_cos(*xi);
-            }
-        }
+        libm_beyond_bound(xq, sq, cq);
     }
     (s, c)
 }

@@ -94,7 +94,8 @@ unsafe fn sin_cos_quads_x4<const M: usize>(
 }
 
 // The kernel on `X4`. It and the operations of `X4` below are `inline(always)` functions
-// without the feature: they are only ever inlined into `sin_cos_x4`, which has it.
+// without the feature: they are only ever inlined into `sin_cos_x4` and `sin_cos_quads_x4`,
+// which have it.
 kernel!(
     #[inline(always)]
     kernel_x4,
@@ -106,8 +107,9 @@ kernel!(
 struct X4(__m256d);
 
 // SAFETY (every `unsafe` block from here on): these are AVX intrinsics, and `X4` is private
-// to this module, whose only user is `kernel_x4`, inlined into `sin_cos_x4`, which is compiled
-// for AVX and called only after the machine was found to have it.
+// to this module, whose only user is `kernel_x4`, inlined into `sin_cos_x4` and
+// `sin_cos_quads_x4`, which are compiled for AVX and called only after the machine was found to
+// have it.
 
 impl X4 {
     #[inline(always)]
