@@ -1,9 +1,10 @@
 //! Straight-line Rust code for a set of expressions, following a [`plan`](super::plan): every
 //! binding becomes a `let` (a `sin_cos` for sine and cosine of one argument), everything else is
 //! inlined with the fewest parentheses that keep the evaluation order of the DAG. The sines and
-//! cosines of arguments that read no binding come first, in one statement:
-//! `let ([s1, s2, …], [c1, c2, …]) = __cs::math::sin_cos_array([q1, q2, …]);` (one vectorised
-//! kernel call for all the angles of a function).
+//! cosines of arguments that read no sine or cosine come first (after the sums of coordinates
+//! they read), in one statement:
+//! `let ([s1, s2, s23, …], [c1, c2, c23, …]) = __cs::math::sin_cos_array([q1, q2, t0, …]);`
+//! (one vectorised kernel call for all the angles of a function).
 
 use super::constant;
 use super::counts::OpCount;
@@ -55,36 +56,21 @@ pub fn emit(g: &Graph, roots: &[Id], names: &VarNames, reserved: &BTreeSet<Strin
     };
     let mut statements = Vec::new();
     let mut names_bound: Vec<Vec<Ident>> = Vec::new();
-    let (leading, later) = plan.bindings.split_at(plan.leading_trig);
+    let (values, rest) = plan.bindings.split_at(plan.leading_values);
+    let (leading, later) = rest.split_at(plan.leading_trig);
+    for b in values {
+        let (statement, names) = em.binding(b);
+        statements.push(statement);
+        names_bound.push(names);
+    }
     if let Some((statement, names)) = em.trig_array(leading) {
         statements.push(statement);
         names_bound.push(names);
     }
     for b in later {
-        match b {
-            Binding::SinCos {
-                arg,
-                sin,
-                cos,
-                sin_name,
-                cos_name,
-            } => {
-                let arg_tokens = em.expr(*arg, 0);
-                em.ops.sin_cos += 1;
-                let (si, ci) = (ident(sin_name), ident(cos_name));
-                statements.push(quote!(let (#si, #ci) = __cs::math::sin_cos(#arg_tokens);));
-                names_bound.push(vec![si.clone(), ci.clone()]);
-                em.bound.insert(*sin, quote!(#si));
-                em.bound.insert(*cos, quote!(#ci));
-            }
-            Binding::Value { id, name } => {
-                let value = em.expr(*id, 0);
-                let ni = ident(name);
-                statements.push(quote!(let #ni = #value;));
-                names_bound.push(vec![ni.clone()]);
-                em.bound.insert(*id, quote!(#ni));
-            }
-        }
+        let (statement, names) = em.binding(b);
+        statements.push(statement);
+        names_bound.push(names);
     }
     let roots = roots.iter().map(|&r| em.expr(r, 0)).collect();
     Block {
@@ -124,6 +110,33 @@ fn ident(name: &str) -> Ident {
 }
 
 impl Emitter<'_> {
+    /// One binding's `let`, and the names it binds.
+    fn binding(&mut self, b: &Binding) -> (TokenStream, Vec<Ident>) {
+        match b {
+            Binding::SinCos {
+                arg,
+                sin,
+                cos,
+                sin_name,
+                cos_name,
+            } => {
+                let arg_tokens = self.expr(*arg, 0);
+                self.ops.sin_cos += 1;
+                let (si, ci) = (ident(sin_name), ident(cos_name));
+                self.bound.insert(*sin, quote!(#si));
+                self.bound.insert(*cos, quote!(#ci));
+                let statement = quote!(let (#si, #ci) = __cs::math::sin_cos(#arg_tokens););
+                (statement, vec![si, ci])
+            }
+            Binding::Value { id, name } => {
+                let value = self.expr(*id, 0);
+                let ni = ident(name);
+                self.bound.insert(*id, quote!(#ni));
+                (quote!(let #ni = #value;), vec![ni])
+            }
+        }
+    }
+
     /// The leading `sin_cos` bindings in one `sin_cos_array` statement (with two or more; one
     /// angle is a `sin_cos` call, the same kernel), and the names it binds.
     fn trig_array(&mut self, leading: &[Binding]) -> Option<(TokenStream, Vec<Ident>)> {

@@ -25,8 +25,11 @@ pub enum Binding {
 /// The bindings, in evaluation order, and the variables the expressions read.
 pub struct Plan {
     pub bindings: Vec<Binding>,
-    /// How many of the first bindings are `sin_cos` of arguments that read no binding: the
-    /// emitter evaluates them together, in one `sin_cos_array` call.
+    /// How many of the first bindings are the values the leading angles read (sums of joint
+    /// coordinates), which read no sine or cosine.
+    pub leading_values: usize,
+    /// How many bindings after those are `sin_cos` of arguments that read no sine or cosine:
+    /// the emitter evaluates them together, in one `sin_cos_array` call.
     pub leading_trig: usize,
     pub used_vars: BTreeSet<VarId>,
 }
@@ -110,9 +113,10 @@ pub fn plan(g: &Graph, roots: &[Id], short: &[String], reserved: &BTreeSet<Strin
             width[id.index()] = terms;
         }
     }
-    let (bindings, leading_trig) = trigonometry_first(g, bindings);
+    let (bindings, leading_values, leading_trig) = trigonometry_first(g, &order, bindings);
     Plan {
         bindings,
+        leading_values,
         leading_trig,
         used_vars,
     }
@@ -172,33 +176,63 @@ fn inline_depth(g: &Graph, id: Id, bound: &BTreeSet<Id>, depth: &[usize]) -> usi
         .unwrap_or(1)
 }
 
-/// Moves every `sin_cos` whose argument reads no other binding to the front, and says how many
-/// there are. The emitter evaluates them in one call (SIMD lanes for `f64`); when a call is
-/// not inlined, every floating-point register being caller-saved on x86-64 and AArch64, a call
-/// in the middle of the arithmetic would spill and reload the values live across it.
-fn trigonometry_first(g: &Graph, bindings: Vec<Binding>) -> (Vec<Binding>, usize) {
-    let bound: BTreeSet<Id> = bindings
+/// Moves to the front every `sin_cos` whose argument reads no sine or cosine (a joint
+/// coordinate, or a sum of them such as `q2 + q3` for parallel axes), after the bindings their
+/// arguments read (those sums), and says how many of each there are. The emitter evaluates the
+/// angles in one call (SIMD lanes for `f64`): one kernel call for all of them rather than one per
+/// sum; and when a call is not inlined, every floating-point register being caller-saved on
+/// x86-64 and AArch64, a call in the middle of the arithmetic would spill and reload the values
+/// live across it.
+fn trigonometry_first(
+    g: &Graph,
+    order: &[Id],
+    bindings: Vec<Binding>,
+) -> (Vec<Binding>, usize, usize) {
+    // Whether each node reads a sine or cosine (`order` puts children first).
+    let mut reads_trig = vec![false; g.len()];
+    for &id in order {
+        let own = matches!(g.node(id), Node::Sin(_) | Node::Cos(_));
+        reads_trig[id.index()] = own || g.children(id).any(|c| reads_trig[c.index()]);
+    }
+    let leading =
+        |b: &Binding| matches!(b, Binding::SinCos { arg, .. } if !reads_trig[arg.index()]);
+    // The bound values the leading arguments read, through other bound values.
+    let values: BTreeSet<Id> = bindings
         .iter()
-        .map(|b| match b {
-            Binding::Value { id, .. } => *id,
-            Binding::SinCos { sin, .. } => *sin,
+        .filter_map(|b| match b {
+            Binding::Value { id, .. } => Some(*id),
+            Binding::SinCos { .. } => None,
         })
         .collect();
-    let reads_a_binding = |arg: Id| {
-        let mut stack = vec![arg];
-        while let Some(id) = stack.pop() {
-            if bound.contains(&id) || matches!(g.node(id), Node::Sin(_) | Node::Cos(_)) {
-                return true;
-            }
-            stack.extend(g.children(id));
+    let mut read: BTreeSet<Id> = BTreeSet::new();
+    let mut stack: Vec<Id> = bindings
+        .iter()
+        .filter(|b| leading(b))
+        .filter_map(|b| match b {
+            Binding::SinCos { arg, .. } => Some(*arg),
+            Binding::Value { .. } => None,
+        })
+        .collect();
+    while let Some(id) = stack.pop() {
+        if values.contains(&id) && !read.insert(id) {
+            continue;
         }
-        false
-    };
-    let (first, rest): (Vec<Binding>, Vec<Binding>) = bindings
-        .into_iter()
-        .partition(|b| matches!(b, Binding::SinCos { arg, .. } if !reads_a_binding(*arg)));
-    let leading = first.len();
-    (first.into_iter().chain(rest).collect(), leading)
+        stack.extend(g.children(id));
+    }
+    let (mut prelude, mut array, mut rest) = (Vec::new(), Vec::new(), Vec::new());
+    for b in bindings {
+        match &b {
+            Binding::Value { id, .. } if read.contains(id) => prelude.push(b),
+            _ if leading(&b) => array.push(b),
+            _ => rest.push(b),
+        }
+    }
+    let (values, angles) = (prelude.len(), array.len());
+    (
+        prelude.into_iter().chain(array).chain(rest).collect(),
+        values,
+        angles,
+    )
 }
 
 /// `1` for `q1`, `12` for `q1 + q2`, `_elbow` for `elbow`, `` for anything else.
@@ -225,5 +259,46 @@ fn trig_name(g: &Graph, short: &[String], arg: Id) -> String {
     match digits {
         Some(d) if d.iter().all(|s| s.len() == 1) => d.concat(),
         _ => format!("_{}", vars.join("_")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(b: &Binding) -> String {
+        match b {
+            Binding::Value { name, .. } => name.clone(),
+            Binding::SinCos { sin_name, .. } => sin_name.clone(),
+        }
+    }
+
+    /// Three parallel axes: `q1 + q2` is read by two angles (so it is bound), and the angles
+    /// `q1`, `q1 + q2`, `q1 + q2 + q3` all go to the one array after it; the angle `x·s1`
+    /// reads a sine and stays after the array.
+    #[test]
+    fn sums_of_coordinates_join_the_array_after_the_values_they_read() {
+        let mut g = Graph::new();
+        let q: Vec<Id> = (0..3).map(|i| g.var(VarId(i))).collect();
+        let q12 = g.add(q[0], q[1]);
+        let q123 = g.add(q12, q[2]);
+        let mut roots = Vec::new();
+        for a in [q[0], q12, q123] {
+            let (s, c) = (g.sin(a), g.cos(a));
+            roots.push(g.mul(s, c));
+        }
+        let s1 = g.sin(q[0]);
+        let inner = g.mul(q[2], s1);
+        let (s, c) = (g.sin(inner), g.cos(inner));
+        roots.push(g.add(s, c));
+        let short = ["q1", "q2", "q3"].map(String::from);
+        let p = plan(&g, &roots, &short, &BTreeSet::new());
+        let order: Vec<String> = p.bindings.iter().map(names).collect();
+        assert_eq!((p.leading_values, p.leading_trig), (1, 3), "{order:?}");
+        assert_eq!(order[..4], ["t0", "s1", "s12", "s123"]);
+        assert!(matches!(
+            p.bindings[4],
+            Binding::SinCos { arg, .. } if arg == inner
+        ));
     }
 }
