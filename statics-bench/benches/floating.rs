@@ -5,8 +5,9 @@
 //! `#[statics(urdf = …, base = floating)]`, against dynibo 0.5.3's `FloatingRobot::gravity`
 //! and `FloatingRobot::jacobian` on the same files, both sides in one run (interleaved rounds).
 //!
-//! The `generated_fixed` side of the gravity groups is the fixed-base `gravity_torque(q)` of
-//! the same derive (the base held at the world origin), for what the floating base adds.
+//! The `generated_fixed` side of each group is the fixed-base `gravity_torque(q)` or
+//! `frame_jacobian(foot, q)` of the same derive (the base held at the world origin), for what
+//! the floating base adds.
 //!
 //! Inputs: 256 random base poses (translation uniform in ±1 m, rotation uniform on SO(3))
 //! and configurations (each joint uniform within its URDF limits), SplitMix64 with fixed seeds.
@@ -317,6 +318,11 @@ fn main() {
                 keep(A1.floating_frame_jacobian(a1_foot, &x.base, &x.q));
             }
         });
+        timed(&mut g, "generated_fixed", round, || {
+            for x in black_box(&a1_in) {
+                keep(A1.frame_jacobian(a1_foot, &x.q));
+            }
+        });
         timed(&mut g, "dynibo", round, || {
             for x in black_box(&a1_in) {
                 dyn_a1
@@ -358,6 +364,11 @@ fn main() {
                 keep(G1.floating_frame_jacobian(g1_foot, &x.base, &x.q));
             }
         });
+        timed(&mut g, "generated_fixed", round, || {
+            for x in black_box(&g1_in) {
+                keep(G1.frame_jacobian(g1_foot, &x.q));
+            }
+        });
         timed(&mut g, "dynibo", round, || {
             for x in black_box(&g1_in) {
                 dyn_g1
@@ -397,6 +408,14 @@ fn main() {
     for (group, what) in [
         ("a1_gravity", "A1 g: floating (18 rows) / fixed base (12)"),
         ("g1_gravity", "G1 g: floating (35 rows) / fixed base (29)"),
+        (
+            "a1_jacobian",
+            "A1 FL_foot J: floating (6x18) / fixed base (6x12)",
+        ),
+        (
+            "g1_jacobian",
+            "G1 left_ankle_roll_link J: floating (6x35) / fixed base (6x29)",
+        ),
     ] {
         s.compare(
             &session,

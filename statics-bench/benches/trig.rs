@@ -1,11 +1,11 @@
 //! The sine-and-cosine kernel (`math::sin_cos_simd`, what generated loops and AVX builds call)
 //! against libm's `sincos` per angle and against the kernel in the build's own lanes only
-//! (`math::sin_cos_build_lanes`: 2 on the SSE2 baseline), for arrays of 2, 3, 6, 12, 29 and 48
-//! angles (a short chain, an A1 foot, the Panda, an A1, a G1, the longest chain of the scaling
-//! bench). On an x86-64 `std` build for the baseline the kernel runs arrays of 16 angles or
-//! more in 4 lanes when the machine has AVX (`statics-runtime/src/math/simd/x86.rs`), so below 16
-//! the two kernel sides are the same code. The `*_chained` sides make each array wait for the
-//! previous one (latency); the others let consecutive arrays overlap (throughput).
+//! (`math::sin_cos_build_lanes`: 2 on the SSE2 baseline), for arrays of 2 to 8, 12, 29 and 48
+//! angles (a short chain, an A1 foot, a G1 ankle, the Panda, an A1, a G1, the longest chain of
+//! the scaling bench). On an x86-64 `std` build for the baseline the kernel runs arrays of 3
+//! angles or more in 4 lanes when the machine has AVX (`statics-runtime/src/math/simd/x86.rs`),
+//! so for 2 the two kernel sides are the same code. The `*_chained` sides make each array wait
+//! for the previous one (latency); the others let consecutive arrays overlap (throughput).
 //!
 //! Inputs: 256 arrays of angles uniform in ±π (SplitMix64, fixed seed); each side produces
 //! the same bits on both kernel sides (checked before timing). Interleaved rounds as in every
@@ -92,8 +92,18 @@ fn main() {
         inputs::<12>(12),
     );
     let (x29, x48) = (inputs::<29>(29), inputs::<48>(48));
+    let (x4, x5, x7, x8) = (
+        inputs::<4>(4),
+        inputs::<5>(5),
+        inputs::<7>(7),
+        inputs::<8>(8),
+    );
     for r in 0..session.rounds() {
         let round = round_id(r);
+        group(&mut c, "trig_4", &round, &x4);
+        group(&mut c, "trig_5", &round, &x5);
+        group(&mut c, "trig_7", &round, &x7);
+        group(&mut c, "trig_8", &round, &x8);
         group(&mut c, "trig_2", &round, &x2);
         group(&mut c, "trig_3", &round, &x3);
         group(&mut c, "trig_6", &round, &x6);
@@ -107,7 +117,11 @@ fn main() {
     let groups = [
         ("trig_2", "2 angles"),
         ("trig_3", "3 angles"),
+        ("trig_4", "4 angles"),
+        ("trig_5", "5 angles"),
         ("trig_6", "6 angles"),
+        ("trig_7", "7 angles"),
+        ("trig_8", "8 angles"),
         ("trig_12", "12 angles"),
         ("trig_29", "29 angles"),
         ("trig_48", "48 angles"),

@@ -28,7 +28,7 @@
 //! (`f32`) function of [`ComplexField`]/[`RealField`] lane by lane. Sines and cosines come from
 //! the SIMD kernel of the scalar path ([`math::sin_cos_simd`](crate::math::sin_cos_simd)) on
 //! **every** build, for all the lanes of all the angles of a call at once: a generated function's
-//! `sin_cos_array` of `M` angles is `4 · M` (`8 · M`) angles for the kernel, which from 16 on runs
+//! `sin_cos_array` of `M` angles is `4 · M` (`8 · M`) angles for the kernel, which from 3 on runs
 //! them in 4-lane AVX registers where the machine has them, even on the default build (the
 //! Panda's `g`: 60 → 38 ns per configuration, `docs/performance.md` §7). So:
 //! - a configuration gets the same bits in whichever lane it is, and from every function (`g`
@@ -662,7 +662,7 @@ lanes!(
 );
 
 /// `(sin, cos)` of every lane of every entry, by the SIMD kernel: all `4 · M` angles in one
-/// call (so in 4-lane AVX registers from 16 angles on, where the machine has them).
+/// call (so in 4-lane AVX registers, where the machine has them).
 // Loops, not `array::map`: LLVM left `map`'s monomorphisations out of line.
 #[inline]
 pub(crate) fn sin_cos_f64x4<const M: usize>(x: &[F64x4; M]) -> ([F64x4; M], [F64x4; M]) {

@@ -11,13 +11,13 @@
 //! needs (`sin_cos`, `sin` and `cos` call it with one angle). Built with AVX
 //! ([`SIMD_TRIG`]: `-C target-cpu=native` on a recent x86-64, or `-C target-feature=+avx`), it
 //! runs the SIMD kernel [`sin_cos_simd`] for `f64` and `f32`; on the SSE2 baseline every angle
-//! is libm's, as before the kernel existed, except in robots that call [`kernel`] instead (a
-//! loop form, or a function of 16 angles or more). There the kernel (even in the 4 AVX lanes
-//! it finds at run time) is faster alone, but on a Xeon not in place in straight-line code of
-//! few angles, whose arithmetic overlaps libm's calls: the Panda's `g` took 0.85 of the time,
-//! but its hand Jacobian 1.06, the A1's foot Jacobian 1.10 and the G1's ankle Jacobian 1.21
-//! (`docs/performance.md` §7; on an AMD EPYC the G1's `g` took 0.58 and its Jacobian 0.97).
-//! Either way one build gives one answer per angle, in every function and every call. Arrays of
+//! is libm's, as before the kernel existed, except in robots that call [`kernel`] instead: a
+//! loop form, or any function of 3 angles or more, which is every robot but the smallest (the
+//! seed's 2R keeps libm). There the kernel runs in the 4 AVX lanes it finds at run time, and on
+//! an AMD EPYC it is faster even in place in straight-line code, whose arithmetic overlaps
+//! libm's calls: the Panda's `g` took 0.68 of the time of its copy with libm and its hand
+//! Jacobian 0.77 (`docs/performance.md` §7). Either way one build gives one answer per angle,
+//! in every function and every call. Arrays of
 //! lane types ([`F64x4`], [`F32x8`]) take the kernel on every build, for all their lanes at
 //! once ([`crate::lanes`]).
 //!
@@ -28,9 +28,9 @@
 //! four parts into a double-double, then fdlibm's minimax polynomials (evaluated by Estrin's
 //! scheme, for a shorter chain of dependent operations). On an x86-64 `std` build without AVX
 //! in its target features (the default build), a machine found at run time to have AVX runs the
-//! same kernel in 4-lane AVX registers instead for arrays of 16 angles or more
-//! (`math/simd/x86.rs`, as glibc's `sincos` picks its FMA variant at run time): 29 and 48 angles in 0.72 and 0.68 of
-//! the time of 2 lanes. Lane-wise these are the same IEEE operations, never fused, so an angle
+//! same kernel in 4-lane AVX registers instead for arrays of 3 angles or more
+//! (`math/simd/x86.rs`, as glibc's `sincos` picks its FMA variant at run time): from 3 to 48
+//! angles in 0.63–0.82 of the time of 2 lanes. Lane-wise these are the same IEEE operations, never fused, so an angle
 //! gets the same bits whichever lane, array or function it is computed in, and whatever the
 //! target features or the machine: `g(q)` and the Jacobians share their terms exactly, and
 //! every call gives the same bits.
@@ -212,11 +212,12 @@ one_angle!(sin_cos_array);
 /// [`ComplexField::sin_cos`], as there).
 ///
 /// The derive writes these instead of the functions above in every function of a robot any of
-/// whose functions is a loop over tables ([`crate::recursive`]) or evaluates 16 angles or more
-/// at once (the G1 humanoid, Talos, the example's floating A1): such arrays are where the
-/// kernel is 2–3× as fast as libm's `sincos` on the default build (29 angles: 153 against
-/// 322 ns, 48: 221 against 656 ns, `benches/trig.rs`), while straight-line code with few angles
-/// overlaps libm's calls with its arithmetic. One robot's functions then
+/// whose functions is a loop over tables ([`crate::recursive`]) or evaluates 3 angles or more
+/// at once (every robot but the smallest): from 3 angles on, in the 4 AVX lanes it finds at run
+/// time, the kernel is 2–3.5× as fast as libm's `sincos` on the default build (3 angles: 12.6
+/// against 26 ns, 6: 22 against 50, 48: 132 against 435, `benches/trig.rs` on an AMD EPYC),
+/// which pays even in straight-line code that overlaps libm's calls with its arithmetic.
+/// One robot's functions then
 /// share one kernel, so an angle's sine has the same bits in all of them (in `g` and in every
 /// Jacobian); with AVX both paths are the kernel.
 ///

@@ -8,11 +8,11 @@ use proc_macro2::{Group, Ident, TokenStream, TokenTree};
 
 /// From this many angles in one function on, the robot takes its trigonometry from the kernel.
 /// The runtime's kernel runs such arrays in 4 AVX lanes when a default build finds AVX at run
-/// time (its `WIDE_FROM`, the same 16), where even in place in straight-line code it beats
-/// libm's call per angle: the floating G1's whole-body `g` (29 angles) took 0.58 of the time,
-/// its ankle Jacobian (a few angles, then from the kernel in 2 lanes) 0.97 (`docs/performance.md`
-/// §6). Below, the Panda's functions (6–7 angles) keep libm on the default build.
-pub const KERNEL_FROM_ANGLES: usize = 16;
+/// time (its `WIDE_FROM`, the same 3), where it beats libm's call per angle even in place in
+/// straight-line code: on an AMD EPYC the Panda's `g` (6 angles) took 0.68 of the time of its
+/// copy with libm, its hand Jacobian 0.77 (`docs/performance.md` §7). Robots of 1 or 2 angles
+/// (the seed's 2R) keep libm on the default build.
+pub const KERNEL_FROM_ANGLES: usize = 3;
 
 /// The functions of `math` that have a `math::kernel` twin.
 const TWINS: [&str; 4] = ["sin_cos_array", "sin_cos", "sin", "cos"];

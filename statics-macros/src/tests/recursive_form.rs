@@ -68,10 +68,14 @@ fn a_long_chain_gets_loops_where_its_functions_are_large() {
 }
 
 #[test]
-fn a_robot_without_loops_keeps_the_builds_trigonometry() {
-    let code = chain(8, ", form = straight");
+fn a_robot_without_loops_of_two_angles_keeps_the_builds_trigonometry() {
+    let code = chain(2, ", form = straight");
     assert!(code.contains("math::sin_cos_array("));
     assert!(!code.contains("math::kernel::"));
+    // From 3 angles in one function on, the kernel (`emit::trig::KERNEL_FROM_ANGLES`).
+    let code = chain(4, ", form = straight");
+    assert!(function(&code, "gravity_torque").contains("math::kernel::sin_cos_array("));
+    assert!(!code.contains("math::sin_cos_array("));
 }
 
 #[test]

@@ -27,11 +27,27 @@ pub(crate) fn sin_cos<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
 }
 
 /// Outside the tested range (and for ±∞, NaN): libm, element by element, over the kernel's
-/// answers.
+/// answers. The test is one branch for the whole array, and the calls are out of line: a call
+/// to libm inside the loop made every caller keep its sines and cosines in memory across it,
+/// and cost more than the test (3 angles: 21.4 against 16.9 ns for the kernel alone).
 #[inline]
 fn libm_beyond_bound(x: &[f64], s: &mut [f64], c: &mut [f64]) {
+    if x.iter().fold(false, |any, &xi| any | beyond_bound(xi)) {
+        libm_where_beyond(x, s, c);
+    }
+}
+
+/// `|x| > bound` or NaN; `|` rather than `||` keeps it free of branches.
+#[inline(always)]
+fn beyond_bound(x: f64) -> bool {
+    (x.abs() > TRIG_KERNEL_BOUND) | x.is_nan()
+}
+
+#[cold]
+#[inline(never)]
+fn libm_where_beyond(x: &[f64], s: &mut [f64], c: &mut [f64]) {
     for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        if xi.abs() > TRIG_KERNEL_BOUND || xi.is_nan() {
+        if beyond_bound(*xi) {
             (*si, *ci) = ComplexField::sin_cos(*xi);
         }
     }

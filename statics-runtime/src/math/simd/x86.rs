@@ -12,28 +12,29 @@
 //! A feature test is one load of a flag that `std` caches after its first `cpuid`. The lanes run
 //! in a function compiled for the feature, which cannot be inlined into its caller: one call
 //! per array; so only arrays of `WIDE_FROM` angles or more take this path. Measured
-//! (`cargo bench -p statics-bench --bench trig`, `docs/performance.md` §7): 29 and 48 angles
-//! in 0.72 and 0.68 of the time of two lanes (throughput), 0.77 and 0.77 (latency).
+//! (`cargo bench -p statics-bench --bench trig`, `docs/performance.md` §7): from 3 to 48
+//! angles in 0.63–0.82 of the time of two lanes (throughput).
 //!
 //! Not 8 lanes (AVX-512F): its intrinsics need Rust 1.89, above the workspace's 1.85; and one
 //! 8-lane vector is one chain of dependent operations, which for 6 angles took 45 ns against
 //! 36 ns for two independent 4-lane vectors (it won from about 16 angles: 29 in 130 against
 //! 169 ns).
 
-use super::{fast_two_sum, lanes, put, two_sum};
+use super::{fast_two_sum, kernel_x2, lanes, put, two_sum};
 use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER};
 use super::{S1, S2, S3, S4, S5, S6};
 use core::arch::x86_64::*;
 use core::ops::{Add, BitOr, Mul, Neg, Sub};
+use wide::f64x2;
 
-/// From this many angles on, 4 lanes. Fewer are a few 2-lane vectors of the build's, inlined
-/// where they are used, which the call into a function compiled for AVX cannot be, and their
-/// independent chains overlap: in the loops of the scaling bench's chains, 4 lanes for every
-/// array took `g` of n = 2 from 28.5 to 53.8 ns and of n = 4 from 60 to 75 ns, and left n = 8
-/// even (143 ns); with each array waiting for the previous one (`benches/trig.rs`,
-/// `*_chained`), 12 angles took 95.9 ns in 4 lanes and 95.6 in 2, 29 angles 229 against 243,
-/// 48 angles 260 against 335.
-const WIDE_FROM: usize = 16;
+/// From this many angles on, 4 lanes; 1 or 2 are one 2-lane vector of the build's, inlined
+/// where it is used (the call into a function compiled for AVX cannot be). On an AMD EPYC
+/// (`benches/trig.rs`, 2026-12-24), after the loads were made lane by lane (`X4::load_lanes`),
+/// 4 lanes took 0.63–0.82 of the time of the build's lanes for every size from 3 to 48 angles
+/// (3: 12.6 against 17.8 ns; 6: 22.0 against 26.9; 12: 33.3 against 52.7), and 2 angles 1.2.
+/// Before that fix each full quad was read by one wide load of narrow stores, which stalled
+/// the store buffer, and this threshold was 16.
+const WIDE_FROM: usize = 3;
 
 /// Computes `(sin, cos)` of every entry of `x` into `s` and `c` in lanes wider than the
 /// build's, if this machine has them, and says whether it did (otherwise the caller's lanes
@@ -55,9 +56,16 @@ pub(super) fn sin_cos<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f
 unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
     let mut at = 0;
     while at < M {
-        let (vs, vc) = kernel_x4(X4::load(lanes(x, at)));
-        put(s, at, &vs.store());
-        put(c, at, &vc.store());
+        if M - at <= 2 {
+            // A rest of 1 or 2 in 2 lanes, as the build's lanes do it (VEX-encoded here).
+            let (vs, vc) = kernel_x2(f64x2::new(lanes(x, at)));
+            put(s, at, &vs.to_array());
+            put(c, at, &vc.to_array());
+        } else {
+            let (vs, vc) = kernel_x4(X4::load_lanes(x, at));
+            put(s, at, &vs.store());
+            put(c, at, &vc.store());
+        }
         at += 4;
     }
 }
@@ -118,9 +126,21 @@ impl X4 {
     }
     #[inline(always)]
     fn load(v: [f64; 4]) -> X4 {
-        // Lane by lane: the caller has just stored the angles one by one, and one wide load of
-        // several narrow stores cannot be forwarded from the store buffer (a stall).
-        X4(unsafe { _mm256_set_pd(v[3], v[2], v[1], v[0]) })
+        X4::load_lanes(&v, 0)
+    }
+    /// Lanes `at..at + 4` of `x` (zero past its end), read one by one: the caller has just
+    /// stored the angles in narrower stores, and one wide load of several narrow stores cannot
+    /// be forwarded from the store buffer (a stall). The reads are volatile because LLVM
+    /// otherwise merges four consecutive reads into that one wide load: 4 angles took 26.6 ns,
+    /// against 14.1 for 3, whose reads it could not merge.
+    #[inline(always)]
+    fn load_lanes<const M: usize>(x: &[f64; M], at: usize) -> X4 {
+        let lane = |i: usize| match x.get(at + i) {
+            // SAFETY: a reference to an initialised `f64`.
+            Some(v) => unsafe { core::ptr::read_volatile(v) },
+            None => 0.0,
+        };
+        X4(unsafe { _mm256_set_pd(lane(3), lane(2), lane(1), lane(0)) })
     }
     #[inline(always)]
     fn store(self) -> [f64; 4] {
@@ -260,8 +280,16 @@ mod tests {
             return;
         }
         // SAFETY (every call): the machine has AVX.
+        // Every shape of the last vector: a rest of 1 or 2 in 2 lanes (1, 2, 5, 6), of 3 in a
+        // part-filled quad (3, 7), full quads (4, 8), and a long array.
+        same_bits::<1>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+        same_bits::<2>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
         same_bits::<3>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+        same_bits::<4>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+        same_bits::<5>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+        same_bits::<6>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
         same_bits::<7>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+        same_bits::<8>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
         same_bits::<29>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
     }
 
