@@ -17,9 +17,8 @@
 //! an AMD EPYC it is faster even in place in straight-line code, whose arithmetic overlaps
 //! libm's calls: the Panda's `g` took 0.68 of the time of its copy with libm and its hand
 //! Jacobian 0.77 (`docs/performance.md` §7). Either way one build gives one answer per angle,
-//! in every function and every call. Arrays of
-//! lane types ([`F64x4`], [`F32x8`]) take the kernel on every build, for all their lanes at
-//! once ([`crate::lanes`]).
+//! in every function and every call. Arrays of lane types ([`F64x4`], [`F32x8`]) take the
+//! kernel on every build, for all their lanes at once ([`crate::lanes`]).
 //!
 //! The kernel (for `f64`, and `f32` evaluated in `f64` and rounded) evaluates the angles in
 //! SIMD lanes by the `wide` crate's vector types (which pick the instructions at compile time
@@ -30,10 +29,10 @@
 //! in its target features (the default build), a machine found at run time to have AVX runs the
 //! same kernel in 4-lane AVX registers instead for arrays of 3 angles or more
 //! (`math/simd/x86.rs`, as glibc's `sincos` picks its FMA variant at run time): from 3 to 48
-//! angles in 0.63–0.82 of the time of 2 lanes. Lane-wise these are the same IEEE operations, never fused, so an angle
-//! gets the same bits whichever lane, array or function it is computed in, and whatever the
-//! target features or the machine: `g(q)` and the Jacobians share their terms exactly, and
-//! every call gives the same bits.
+//! angles in 0.63–0.82 of the time of 2 lanes. Lane-wise these are the same IEEE operations,
+//! never fused, so an angle gets the same bits whichever lane, array or function it is computed
+//! in, and whatever the target features or the machine: `g(q)` and the Jacobians share their
+//! terms exactly, and every call gives the same bits.
 //!
 //! Accuracy: at most 1 ulp over |x| ≤ [`TRIG_KERNEL_BOUND`] (measured against a double-double
 //! reference by `statics-runtime/tests/trig_accuracy.rs`; the figure and the command are in
