@@ -85,28 +85,28 @@ fn group<const M: usize>(c: &mut criterion::Criterion, name: &str, round: &str, 
 fn main() {
     let session = Session::new(rounds(7));
     let mut c = common::criterion(&session);
-    let (x2, x3, x6, x12) = (
+    let (x2, x3, x4, x5) = (
         inputs::<2>(2),
         inputs::<3>(3),
+        inputs::<4>(4),
+        inputs::<5>(5),
+    );
+    let (x6, x7, x8, x12) = (
         inputs::<6>(6),
+        inputs::<7>(7),
+        inputs::<8>(8),
         inputs::<12>(12),
     );
     let (x29, x48) = (inputs::<29>(29), inputs::<48>(48));
-    let (x4, x5, x7, x8) = (
-        inputs::<4>(4),
-        inputs::<5>(5),
-        inputs::<7>(7),
-        inputs::<8>(8),
-    );
     for r in 0..session.rounds() {
         let round = round_id(r);
-        group(&mut c, "trig_4", &round, &x4);
-        group(&mut c, "trig_5", &round, &x5);
-        group(&mut c, "trig_7", &round, &x7);
-        group(&mut c, "trig_8", &round, &x8);
         group(&mut c, "trig_2", &round, &x2);
         group(&mut c, "trig_3", &round, &x3);
+        group(&mut c, "trig_4", &round, &x4);
+        group(&mut c, "trig_5", &round, &x5);
         group(&mut c, "trig_6", &round, &x6);
+        group(&mut c, "trig_7", &round, &x7);
+        group(&mut c, "trig_8", &round, &x8);
         group(&mut c, "trig_12", &round, &x12);
         group(&mut c, "trig_29", &round, &x29);
         group(&mut c, "trig_48", &round, &x48);

@@ -197,32 +197,18 @@ fn trigonometry_first(
     let leading =
         |b: &Binding| matches!(b, Binding::SinCos { arg, .. } if !reads_trig[arg.index()]);
     // The bound values the leading arguments read, through other bound values.
-    let values: BTreeSet<Id> = bindings
+    let arguments: Vec<Id> = bindings
         .iter()
         .filter_map(|b| match b {
-            Binding::Value { id, .. } => Some(*id),
-            Binding::SinCos { .. } => None,
+            Binding::SinCos { arg, .. } if leading(b) => Some(*arg),
+            _ => None,
         })
         .collect();
-    let mut read: BTreeSet<Id> = BTreeSet::new();
-    let mut stack: Vec<Id> = bindings
-        .iter()
-        .filter(|b| leading(b))
-        .filter_map(|b| match b {
-            Binding::SinCos { arg, .. } => Some(*arg),
-            Binding::Value { .. } => None,
-        })
-        .collect();
-    while let Some(id) = stack.pop() {
-        if values.contains(&id) && !read.insert(id) {
-            continue;
-        }
-        stack.extend(g.children(id));
-    }
+    let read = g.reachable(&arguments);
     let (mut prelude, mut array, mut rest) = (Vec::new(), Vec::new(), Vec::new());
     for b in bindings {
         match &b {
-            Binding::Value { id, .. } if read.contains(id) => prelude.push(b),
+            Binding::Value { id, .. } if read[id.index()] => prelude.push(b),
             _ if leading(&b) => array.push(b),
             _ => rest.push(b),
         }

@@ -65,9 +65,7 @@ pub(crate) fn sin_cos_quads<const M: usize>(x: &[[f64; 4]; M]) -> ([[f64; 4]; M]
             *ci = vc.to_array();
         }
     }
-    for ((xq, sq), cq) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        libm_beyond_bound(xq, sq, cq);
-    }
+    libm_beyond_bound(x.as_flattened(), s.as_flattened_mut(), c.as_flattened_mut());
     (s, c)
 }
 
@@ -86,22 +84,36 @@ pub fn sin_cos_build_lanes<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) 
 /// for an angle whatever its position.
 #[inline]
 fn build_lanes<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
-    // Chunks of 4 (the last of 1 or 2 in 2 lanes), moved lane by lane at a constant length:
-    // copying the slices of `chunks(4)` made a last chunk of 3 (M = 7, 11, …, 47) a loop of
-    // variable-length `memset`/`memcpy` calls, 2–3× the time of M + 1 angles on SSE2.
+    by_quads(x, s, c, |at| {
+        let (vs, vc) = kernel_x4(f64x4::new(lanes(x, at)));
+        (vs.to_array(), vc.to_array())
+    });
+}
+
+/// The kernel over `x` in chunks of 4 angles, `quad(at)` computing the one at `at` (in the
+/// build's `f64x4`, or in AVX lanes: `x86`), and a rest of 1 or 2 in the build's `f64x2`.
+/// Chunks are moved lane by lane at a constant length: copying the slices of `chunks(4)` made
+/// a last chunk of 3 (M = 7, 11, …, 47) a loop of variable-length `memset`/`memcpy` calls,
+/// 2–3× the time of M + 1 angles on SSE2.
+#[inline(always)]
+fn by_quads<const M: usize>(
+    x: &[f64; M],
+    s: &mut [f64; M],
+    c: &mut [f64; M],
+    quad: impl Fn(usize) -> ([f64; 4], [f64; 4]),
+) {
     let mut at = 0;
     while at < M {
         if M - at <= 2 {
             let (vs, vc) = kernel_x2(f64x2::new(lanes(x, at)));
             put(s, at, &vs.to_array());
             put(c, at, &vc.to_array());
-            at += 2;
         } else {
-            let (vs, vc) = kernel_x4(f64x4::new(lanes(x, at)));
-            put(s, at, &vs.to_array());
-            put(c, at, &vc.to_array());
-            at += 4;
+            let (vs, vc) = quad(at);
+            put(s, at, &vs);
+            put(c, at, &vc);
         }
+        at += 4;
     }
 }
 

@@ -20,12 +20,11 @@
 //! 36 ns for two independent 4-lane vectors (it won from about 16 angles: 29 in 130 against
 //! 169 ns).
 
-use super::{fast_two_sum, kernel_x2, lanes, put, two_sum};
+use super::{by_quads, fast_two_sum, two_sum};
 use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER};
 use super::{S1, S2, S3, S4, S5, S6};
 use core::arch::x86_64::*;
 use core::ops::{Add, BitOr, Mul, Neg, Sub};
-use wide::f64x2;
 
 /// From this many angles on, 4 lanes; 1 or 2 are one 2-lane vector of the build's, inlined
 /// where it is used (the call into a function compiled for AVX cannot be). On an AMD EPYC
@@ -54,20 +53,11 @@ pub(super) fn sin_cos<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f
 /// The machine must have AVX.
 #[target_feature(enable = "avx")]
 unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
-    let mut at = 0;
-    while at < M {
-        if M - at <= 2 {
-            // A rest of 1 or 2 in 2 lanes, as the build's lanes do it (VEX-encoded here).
-            let (vs, vc) = kernel_x2(f64x2::new(lanes(x, at)));
-            put(s, at, &vs.to_array());
-            put(c, at, &vc.to_array());
-        } else {
-            let (vs, vc) = kernel_x4(X4::load_lanes(x, at));
-            put(s, at, &vs.store());
-            put(c, at, &vc.store());
-        }
-        at += 4;
-    }
+    // A rest of 1 or 2 in 2 lanes, as the build's lanes do it (VEX-encoded here).
+    by_quads(x, s, c, |at| {
+        let (vs, vc) = kernel_x4(X4::load_lanes(x, at));
+        (vs.store(), vc.store())
+    });
 }
 
 /// [`sin_cos`] for arrays of 4-lane values (`[F64x4; M]`'s lanes): `4 · M` angles.
@@ -95,7 +85,7 @@ unsafe fn sin_cos_quads_x4<const M: usize>(
     c: &mut [[f64; 4]; M],
 ) {
     for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        let (vs, vc) = kernel_x4(X4::load(*xi));
+        let (vs, vc) = kernel_x4(X4::load_lanes(xi, 0));
         *si = vs.store();
         *ci = vc.store();
     }
@@ -123,10 +113,6 @@ impl X4 {
     #[inline(always)]
     fn splat(v: f64) -> X4 {
         X4(unsafe { _mm256_set1_pd(v) })
-    }
-    #[inline(always)]
-    fn load(v: [f64; 4]) -> X4 {
-        X4::load_lanes(&v, 0)
     }
     /// Lanes `at..at + 4` of `x` (zero past its end), read one by one: the caller has just
     /// stored the angles in narrower stores, and one wide load of several narrow stores cannot
