@@ -158,12 +158,14 @@ macro_rules! kernel {
         fn $name(x: $v) -> ($v, $v) {
             let splat = <$v>::splat;
             let xa = x.abs();
-            // k = round(|x| · 2/π) and its quadrant k mod 4, both exact small integers.
-            let k = (xa * splat(core::f64::consts::FRAC_2_PI) + splat(ROUNDER)) - splat(ROUNDER);
-            let quarter = k * splat(0.25);
-            // floor(k/4) = round(k/4 − 3/8): k/4 has a fraction of 0, ¼, ½ or ¾, never a tie.
-            let floor = ((quarter - splat(0.375)) + splat(ROUNDER)) - splat(ROUNDER);
-            let n = k - floor * splat(4.0);
+            // k = round(|x| · 2/π), an exact small integer. `t`'s ulp is 1, so its two lowest
+            // bits are those of k: the quadrant, read as masks (`odd`: bit 0, `high`: bit 1).
+            // Each bit is OR-ed into 1.0 and compared with it, not compared as a subnormal,
+            // which a denormals-are-zero mode would read as 0.
+            let t = xa * splat(core::f64::consts::FRAC_2_PI) + splat(ROUNDER);
+            let k = t - splat(ROUNDER);
+            let bit = |b: u64| ((t & splat(f64::from_bits(b))) | splat(1.0)).simd_ne(splat(1.0));
+            let (odd, high) = (bit(1), bit(2));
             // r = |x| − k·π/2 as hi + lo: the first product and difference are exact; the
             // next two products are exact, and their sum, off the critical path, is the
             // double-double t (Fast2Sum: |k·PIO2_2| ≥ |k·PIO2_3|); one error-free difference
@@ -194,16 +196,13 @@ macro_rules! kernel {
             let w = splat(1.0) - hz;
             // fdlibm: w + (((1 − w) − hz) + (z·(z·rc) − hi·lo)), z·(z·rc) as z²·rc.
             let cr = w + ((((splat(1.0) - w) - hz) - hi * lo) + z2 * rc);
-            // Quadrants: sin = sr, cr, −sr, −cr and cos = cr, −sr, −cr, sr for n = 0, 1, 2, 3;
-            // sin is odd, cos even.
-            let odd = n.simd_eq(splat(1.0)) | n.simd_eq(splat(3.0));
-            let s = odd.select(cr, sr);
-            let c = odd.select(sr, cr);
-            let flip_s =
-                (n.simd_eq(splat(2.0)) | n.simd_eq(splat(3.0))).select(splat(-1.0), splat(1.0));
-            let flip_c =
-                (n.simd_eq(splat(1.0)) | n.simd_eq(splat(2.0))).select(splat(-1.0), splat(1.0));
-            (s.flip_signs(flip_s).flip_signs(x), c.flip_signs(flip_c))
+            // Quadrants: sin = sr, cr, −sr, −cr and cos = cr, −sr, −cr, sr for k mod 4 = 0, 1,
+            // 2, 3: sin's sign flips with `high` (and with x's: sin is odd), cos's with
+            // `odd ^ high`; a mask XOR-ed into a value and AND-ed with −0 is its sign bit.
+            let sign = splat(-0.0);
+            let s = odd.select(cr, sr) ^ ((high ^ x) & sign);
+            let c = odd.select(sr, cr) ^ ((odd ^ high) & sign);
+            (s, c)
         }
     };
 }

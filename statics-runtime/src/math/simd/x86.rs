@@ -24,7 +24,7 @@ use super::{by_quads, fast_two_sum, two_sum};
 use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER};
 use super::{S1, S2, S3, S4, S5, S6};
 use core::arch::x86_64::*;
-use core::ops::{Add, BitOr, Mul, Neg, Sub};
+use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Neg, Sub};
 
 /// From this many angles on, 4 lanes; 1 or 2 are one 2-lane vector of the build's, inlined
 /// where it is used (the call into a function compiled for AVX cannot be). On an AMD EPYC
@@ -142,19 +142,31 @@ impl X4 {
     fn abs(self) -> X4 {
         X4(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
     }
+    /// All ones where the lanes differ (or either is NaN), as `wide`'s `simd_ne`.
     #[inline(always)]
-    fn simd_eq(self, o: X4) -> X4 {
-        X4(unsafe { _mm256_cmp_pd::<_CMP_EQ_OQ>(self.0, o.0) })
+    fn simd_ne(self, o: X4) -> X4 {
+        X4(unsafe { _mm256_cmp_pd::<_CMP_NEQ_UQ>(self.0, o.0) })
     }
     /// `if_true` where this mask's lanes are set, `if_false` elsewhere.
     #[inline(always)]
     fn select(self, if_true: X4, if_false: X4) -> X4 {
         X4(unsafe { _mm256_blendv_pd(if_false.0, if_true.0, self.0) })
     }
-    /// This value with its signs flipped where `sign`'s are negative (`wide`'s `flip_signs`).
+}
+
+impl BitAnd for X4 {
+    type Output = X4;
     #[inline(always)]
-    fn flip_signs(self, sign: X4) -> X4 {
-        self.xor(X4(unsafe { _mm256_and_pd(sign.0, _mm256_set1_pd(-0.0)) }))
+    fn bitand(self, o: X4) -> X4 {
+        X4(unsafe { _mm256_and_pd(self.0, o.0) })
+    }
+}
+
+impl BitXor for X4 {
+    type Output = X4;
+    #[inline(always)]
+    fn bitxor(self, o: X4) -> X4 {
+        self.xor(o)
     }
 }
 
