@@ -291,6 +291,63 @@ mod tests {
         same_bits::<29>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
     }
 
+    /// Runs `f` with the MXCSR's flush-to-zero and denormals-are-zero bits set, as some
+    /// real-time code runs, then restores the MXCSR. `f` must be out of line: LLVM does not
+    /// order floating-point operations after a write to the MXCSR, only calls.
+    fn with_denormals_zero<R>(f: impl FnOnce() -> R) -> R {
+        let mut saved = 0_u32;
+        // SAFETY: `stmxcsr` and `ldmxcsr` read and write the 4 bytes of a live `u32`.
+        unsafe { core::arch::asm!("stmxcsr [{}]", in(reg) &mut saved) };
+        let flushing = saved | 0x8040;
+        unsafe { core::arch::asm!("ldmxcsr [{}]", in(reg) &flushing) };
+        let r = f();
+        unsafe { core::arch::asm!("ldmxcsr [{}]", in(reg) &saved) };
+        r
+    }
+
+    #[inline(never)]
+    fn build_lanes_out_of_line<const M: usize>(x: &[f64; M]) -> ([f64; M], [f64; M]) {
+        let (mut s, mut c) = ([0.0; M], [0.0; M]);
+        build_lanes(x, &mut s, &mut c);
+        (s, c)
+    }
+
+    #[inline(never)]
+    fn four_lanes_out_of_line<const M: usize>(x: &[f64; M]) -> ([f64; M], [f64; M]) {
+        let (mut s, mut c) = ([0.0; M], [0.0; M]);
+        // SAFETY: only called after the machine was found to have AVX.
+        unsafe { sin_cos_x4(x, &mut s, &mut c) };
+        (s, c)
+    }
+
+    /// The quadrant is read from the bits of a rounded value, never from a subnormal, so a
+    /// denormals-are-zero mode changes nothing: the same bits with it as without, in both
+    /// kinds of lanes, for every argument whose sine and cosine are normal numbers.
+    #[test]
+    fn denormals_are_zero_changes_no_bit() {
+        if !std::is_x86_feature_detected!("avx") {
+            eprintln!("this machine has no AVX: nothing to compare");
+            return;
+        }
+        let args: Vec<f64> = arguments()
+            .into_iter()
+            .filter(|x| x.abs() >= 1e-3)
+            .collect();
+        for chunk in args.chunks_exact(7) {
+            let x: [f64; 7] = core::array::from_fn(|i| chunk[i]);
+            let x4: [f64; 4] = core::array::from_fn(|i| chunk[i]);
+            let bits = |(s, c): ([f64; 7], [f64; 7]), (s4, c4): ([f64; 4], [f64; 4])| {
+                let all = s.into_iter().chain(c).chain(s4).chain(c4);
+                all.map(f64::to_bits).collect::<Vec<_>>()
+            };
+            let plain = bits(build_lanes_out_of_line(&x), four_lanes_out_of_line(&x4));
+            let flushed = with_denormals_zero(|| {
+                bits(build_lanes_out_of_line(&x), four_lanes_out_of_line(&x4))
+            });
+            assert_eq!(plain, flushed, "angles {x:?}");
+        }
+    }
+
     #[test]
     fn four_lanes_give_the_bits_of_the_builds_lanes_for_quads() {
         if !std::is_x86_feature_detected!("avx") {
