@@ -8,7 +8,9 @@
 //! for the previous one (latency); the others let consecutive arrays overlap (throughput).
 //!
 //! Inputs: 256 arrays of angles uniform in ±π (SplitMix64, fixed seed); each side produces
-//! the same bits on both kernel sides (checked before timing). Interleaved rounds as in every
+//! the same values on both kernel sides (checked before timing: the same bits, or within an ulp
+//! where the machine runs the fused kernel and the build's lanes are not fused). Interleaved
+//! rounds as in every
 //! bench here.
 //!
 //! `cargo bench -p statics-bench --bench trig` (rounds: `STATICS_BENCH_ROUNDS`, default 7).
@@ -49,7 +51,13 @@ fn inputs<const M: usize>(seed: u64) -> Vec<[f64; M]> {
         .map(|_| core::array::from_fn(|_| (rng.next_f64() * 2.0 - 1.0) * core::f64::consts::PI))
         .collect();
     for a in &x {
-        assert_eq!(sin_cos_simd(*a), sin_cos_build_lanes(*a), "kernel bits");
+        let ((s, c), (sb, cb)) = (sin_cos_simd(*a), sin_cos_build_lanes(*a));
+        for (v, w) in s.iter().chain(&c).zip(sb.iter().chain(&cb)) {
+            assert!(
+                (v - w).abs() <= f64::EPSILON * w.abs(),
+                "kernel {v} against {w}"
+            );
+        }
     }
     x
 }

@@ -26,13 +26,16 @@
 //! aarch64, scalar code elsewhere) running fdlibm's algorithm: a Cody–Waite reduction by π/2 in
 //! four parts into a double-double, then fdlibm's minimax polynomials (evaluated by Estrin's
 //! scheme, for a shorter chain of dependent operations). On an x86-64 `std` build without AVX
-//! in its target features (the default build), a machine found at run time to have AVX runs the
-//! same kernel in 4-lane AVX registers instead for arrays of 3 angles or more
-//! (`math/simd/x86.rs`, as glibc's `sincos` picks its FMA variant at run time): from 3 to 48
-//! angles in 0.63–0.82 of the time of 2 lanes. Lane-wise these are the same IEEE operations,
-//! never fused, so an angle gets the same bits whichever lane, array or function it is computed
-//! in, and whatever the target features or the machine: `g(q)` and the Jacobians share their
-//! terms exactly, and every call gives the same bits.
+//! in its target features (the default build), the lanes are chosen at run time
+//! (`math/simd/x86.rs`, as glibc's `sincos` picks its FMA variant): a machine with AVX and FMA
+//! runs the kernel fused (one rounding per multiply-add) in 4-lane AVX registers for every
+//! array, and one with AVX only runs it unfused in 4 lanes for arrays of 3 angles or more. The
+//! build's own lanes fuse where the build has FMA (`-C target-cpu=native` on a recent x86-64;
+//! aarch64). So the kernel has two sets of bits, fused and unfused, each within an ulp; one
+//! build on one machine gives an angle the same bits whichever lane, array or function it is
+//! computed in: `g(q)` and the Jacobians share their terms exactly, and every call gives the
+//! same bits. (Until 2026-12-24 the kernel was never fused, and its bits were the same on every
+//! build and machine; `docs/performance.md` §7 has the measurements of both.)
 //!
 //! Accuracy: at most 1 ulp over |x| ≤ [`TRIG_KERNEL_BOUND`] (measured against a double-double
 //! reference by `statics-runtime/tests/trig_accuracy.rs`; the figure and the command are in
@@ -112,7 +115,12 @@ fn sin_cos_of_lanes<T: Real, const M: usize>(x: &[T; M]) -> Option<([T; M], [T; 
 }
 
 /// The body of [`kernel::sin_cos_array`] (here for the kernel's private helpers).
-#[inline]
+// Forced inline in release builds, not in debug ones (see `sin_cos_array`): out of line, a
+// generated function stores its angles one by one and this reads them as vectors, which the
+// store buffer cannot forward (a stall), and LLVM stopped inlining it as the kernel grew: the
+// native build's Panda `g` took 53 against 36 ns (`docs/performance.md` §7).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 fn sin_cos_lanes<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
     if let Some(sc) = sin_cos_of_lanes(&x) {
         return sc;

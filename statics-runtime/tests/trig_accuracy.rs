@@ -6,7 +6,9 @@
 //! statics-runtime --test trig_accuracy -- --nocapture` runs the 10⁸ of `docs/performance.md`.
 //! Both print the largest error in ulps.
 
-use statics_runtime::math::{self, sin_cos_array, sin_cos_simd, TRIG_KERNEL_BOUND};
+use statics_runtime::math::{
+    self, sin_cos_array, sin_cos_build_lanes, sin_cos_simd, TRIG_KERNEL_BOUND,
+};
 
 /// A double-double number `hi + lo`, |lo| ≤ ulp(hi)/2.
 #[derive(Clone, Copy, Debug)]
@@ -156,14 +158,18 @@ fn argument(rng: &mut SplitMix, i: u64) -> f64 {
     }
 }
 
-/// The largest error in ulps of sine and cosine over `n` arguments, with its argument.
-fn max_error(n: u64) -> [(f64, f64); 2] {
+/// A kernel on arrays of 4 angles.
+type Kernel = fn([f64; 4]) -> ([f64; 4], [f64; 4]);
+
+/// The largest error in ulps of sine and cosine of `kernel` over `n` arguments, with its
+/// argument.
+fn max_error(n: u64, kernel: Kernel) -> [(f64, f64); 2] {
     let mut rng = SplitMix(0x5eed_0016);
     let mut worst = [(0.0f64, 0.0f64); 2];
     let mut i = 0;
     while i < n {
         let x: [f64; 4] = core::array::from_fn(|j| argument(&mut rng, i + j as u64));
-        let (s, c) = sin_cos_simd(x);
+        let (s, c) = kernel(x);
         for j in 0..4 {
             let (rs, rc) = reference(x[j]);
             for (w, e) in worst.iter_mut().zip([ulps(s[j], rs), ulps(c[j], rc)]) {
@@ -177,21 +183,30 @@ fn max_error(n: u64) -> [(f64, f64); 2] {
     worst
 }
 
+/// Both variants of the kernel: `sin_cos_simd` runs the fused one (FMA) on a machine or build
+/// that has FMA, and `sin_cos_build_lanes` the build's own lanes, unfused on a build without
+/// FMA (the default x86-64 build).
 #[test]
 fn the_kernel_is_within_one_ulp_of_a_double_double_reference() {
     let n: u64 = std::env::var("STATICS_TRIG_ARGS")
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(1_000_000);
-    let [(es, xs), (ec, xc)] = max_error(n);
-    println!(
-        "{n} arguments, |x| <= {TRIG_KERNEL_BOUND}: max error sin {es:.3} ulp (x = {xs:e}), \
-         cos {ec:.3} ulp (x = {xc:e})"
-    );
-    assert!(
-        es <= 1.0 && ec <= 1.0,
-        "sin {es} ulp at {xs}, cos {ec} ulp at {xc}"
-    );
+    let kernels: [(&str, Kernel); 2] = [
+        ("sin_cos_simd", sin_cos_simd),
+        ("sin_cos_build_lanes", sin_cos_build_lanes),
+    ];
+    for (name, kernel) in kernels {
+        let [(es, xs), (ec, xc)] = max_error(n, kernel);
+        println!(
+            "{name}, {n} arguments, |x| <= {TRIG_KERNEL_BOUND}: max error sin {es:.3} ulp \
+             (x = {xs:e}), cos {ec:.3} ulp (x = {xc:e})"
+        );
+        assert!(
+            es <= 1.0 && ec <= 1.0,
+            "{name}: sin {es} ulp at {xs}, cos {ec} ulp at {xc}"
+        );
+    }
 }
 
 #[test]

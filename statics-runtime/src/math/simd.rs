@@ -15,7 +15,11 @@ pub const TRIG_KERNEL_BOUND: f64 = 10000.0;
 
 /// The f64 kernel: in the widest lanes the machine has (see `x86`), else in the build's lanes
 /// ([`build_lanes`]); libm for the entries beyond [`TRIG_KERNEL_BOUND`].
-#[inline]
+// Forced inline in release builds, as `math::sin_cos_lanes` (why: there); so are the build's
+// lanes where they are the kernel's path (everywhere but the default x86-64 build, where they
+// are the fallback for machines without AVX).
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline)]
 pub(crate) fn sin_cos<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
     let mut s = [0.0; M];
     let mut c = [0.0; M];
@@ -82,7 +86,20 @@ pub fn sin_cos_build_lanes<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) 
 /// The kernel in the build's lanes: chunks of 4 (`f64x4`: one AVX register, or two SSE2/NEON
 /// registers), a rest of 1 or 2 in `f64x2`; the same operations lane by lane, so the same bits
 /// for an angle whatever its position.
-#[inline]
+#[cfg_attr(
+    not(any(
+        debug_assertions,
+        all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
+    )),
+    inline(always)
+)]
+#[cfg_attr(
+    any(
+        debug_assertions,
+        all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
+    ),
+    inline
+)]
 fn build_lanes<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
     by_quads(x, s, c, |at| {
         let (vs, vc) = kernel_x4(f64x4::new(lanes(x, at)));
@@ -143,9 +160,13 @@ const C4: f64 = -2.7557314351390663e-07;
 const C5: f64 = 2.087572321298175e-09;
 const C6: f64 = -1.1359647557788195e-11;
 
-/// The kernel on one SIMD vector type (the same text for `f64x2` and `f64x4`, so the same
-/// operations in every lane). Plain `+`, `−`, `×` only — Rust never contracts them into fused
-/// multiply-adds — so the bits do not depend on `target_feature` either.
+/// The kernel on one SIMD vector type (the same text for `f64x2` and `f64x4`, and for `x86`'s
+/// AVX lanes, so the same operations in every lane). Every product that is summed goes through
+/// `mul_add`, which is one fused multiply-add (one rounding) where the lanes have FMA and a
+/// product then a sum where they do not: `wide`'s types fuse when the build has FMA
+/// (`target_feature`, and always on aarch64's NEON), `x86`'s `X4<true>` always, `X4<false>`
+/// never. So there are two sets of bits, fused and unfused, each within an ulp; one build on
+/// one machine has one of them, for every angle in every lane, array and function.
 ///
 /// Why not `wide`'s own `sin_cos`: its reduction rounds the last product `k · DP3`, an absolute
 /// error of ~10⁻³⁰ that near a multiple of π/2 (where |sin x| can be ~10⁻¹⁸ for |x| ≤ 10⁴) is
@@ -162,18 +183,18 @@ macro_rules! kernel {
             // bits are those of k: the quadrant, read as masks (`odd`: bit 0, `high`: bit 1).
             // Each bit is OR-ed into 1.0 and compared with it, not compared as a subnormal,
             // which a denormals-are-zero mode would read as 0.
-            let t = xa * splat(core::f64::consts::FRAC_2_PI) + splat(ROUNDER);
+            let t = xa.mul_add(splat(core::f64::consts::FRAC_2_PI), splat(ROUNDER));
             let k = t - splat(ROUNDER);
             let bit = |b: u64| ((t & splat(f64::from_bits(b))) | splat(1.0)).simd_ne(splat(1.0));
             let (odd, high) = (bit(1), bit(2));
             // r = |x| − k·π/2 as hi + lo: the first product and difference are exact; the
             // next two products are exact, and their sum, off the critical path, is the
             // double-double t (Fast2Sum: |k·PIO2_2| ≥ |k·PIO2_3|); one error-free difference
-            // (two-sum) takes t's high part from the first difference.
-            let r1 = xa - k * splat(PIO2_1);
+            // takes t's high part from the first difference.
+            let r1 = k.mul_add(splat(-PIO2_1), xa);
             let (t, t_err) = fast_two_sum(k * splat(PIO2_2), k * splat(PIO2_3));
-            let (h, e) = two_sum(r1, -t);
-            let l = e - (t_err + k * splat(PIO2_3T));
+            let (h, e) = two_diff(r1, t);
+            let l = e - k.mul_add(splat(PIO2_3T), t_err);
             let hi = h + l;
             let lo = l - (hi - h);
             // sin(hi + lo) and cos(hi + lo) on |hi| ≤ π/4: fdlibm's kernels, their small terms
@@ -181,21 +202,26 @@ macro_rules! kernel {
             let z = hi * hi;
             let v = z * hi;
             let zv = z * v;
-            let hz = splat(0.5) * z;
+            // −z/2 (fdlibm's hz, negated: it is only ever subtracted).
+            let nhz = splat(-0.5) * z;
             // The polynomials by Estrin's scheme (pairs, then powers z², z⁴), not Horner's:
             // the kernel is one chain of dependent operations for all its lanes, so its
             // latency is its cost when a function has few angles.
             let z2 = z * z;
             let z4 = z2 * z2;
-            let rs = (splat(S2) + z * splat(S3))
-                + z2 * ((splat(S4) + z * splat(S5)) + z2 * splat(S6));
+            let rs = z2.mul_add(
+                z2.mul_add(splat(S6), z.mul_add(splat(S5), splat(S4))),
+                z.mul_add(splat(S3), splat(S2)),
+            );
             // fdlibm: hi − ((z·(lo/2 − v·rs) − lo) − v·S1) = hi + ((v·S1 + (lo − hz·lo)) + zv·rs).
-            let sr = hi + ((v * splat(S1) + (lo - hz * lo)) + zv * rs);
-            let rc = ((splat(C1) + z * splat(C2)) + z2 * (splat(C3) + z * splat(C4)))
-                + z4 * (splat(C5) + z * splat(C6));
-            let w = splat(1.0) - hz;
+            let sr = hi + zv.mul_add(rs, v.mul_add(splat(S1), nhz.mul_add(lo, lo)));
+            let rc = z4.mul_add(
+                z.mul_add(splat(C6), splat(C5)),
+                z2.mul_add(z.mul_add(splat(C4), splat(C3)), z.mul_add(splat(C2), splat(C1))),
+            );
+            let w = splat(1.0) + nhz;
             // fdlibm: w + (((1 − w) − hz) + (z·(z·rc) − hi·lo)), z·(z·rc) as z²·rc.
-            let cr = w + ((((splat(1.0) - w) - hz) - hi * lo) + z2 * rc);
+            let cr = w + z2.mul_add(rc, (-hi).mul_add(lo, (splat(1.0) - w) + nhz));
             // Quadrants: sin = sr, cr, −sr, −cr and cos = cr, −sr, −cr, sr for k mod 4 = 0, 1,
             // 2, 3: sin's sign flips with `high` (and with x's: sin is odd), cos's with
             // `odd ^ high`; a mask XOR-ed into a value and AND-ed with −0 is its sign bit.
@@ -217,24 +243,51 @@ where
     (s, b - (s - a))
 }
 
-/// `(a + b, error)` with `a + b = sum + error` exactly (Knuth's two-sum, any magnitudes).
+/// `(a − b, error)` with `a − b = difference + error` exactly (Knuth's two-sum of `a` and
+/// `−b`, any magnitudes, without the negation).
 #[inline(always)]
-fn two_sum<V>(a: V, b: V) -> (V, V)
+fn two_diff<V>(a: V, b: V) -> (V, V)
 where
     V: Copy + core::ops::Add<Output = V> + core::ops::Sub<Output = V>,
 {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
+    let d = a - b;
+    let bb = d - a;
+    (d, (a - (d - bb)) - (b + bb))
 }
 
 kernel!(
-    #[inline]
+    #[cfg_attr(
+        not(any(
+            debug_assertions,
+            all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
+        )),
+        inline(always)
+    )]
+    #[cfg_attr(
+        any(
+            debug_assertions,
+            all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
+        ),
+        inline
+    )]
     kernel_x2,
     f64x2
 );
 kernel!(
-    #[inline]
+    #[cfg_attr(
+        not(any(
+            debug_assertions,
+            all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
+        )),
+        inline(always)
+    )]
+    #[cfg_attr(
+        any(
+            debug_assertions,
+            all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
+        ),
+        inline
+    )]
     kernel_x4,
     f64x4
 );

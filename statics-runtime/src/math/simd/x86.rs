@@ -1,13 +1,17 @@
 //! The kernel in wider lanes than the build's target features allow, chosen at run time: 4
 //! lanes (AVX) on an x86-64 `std` build for the SSE2 baseline (the default build), where the
-//! build's own lanes are 2.
+//! build's own lanes are 2, and fused (AVX and FMA) where the machine has FMA.
 //!
 //! glibc does the same for its own `sincos`, which the baseline build calls: on a machine with
 //! FMA it runs `__sincos_fma`. The kernel is the same text as for the build's own lanes (the
-//! `kernel!` macro of the parent module) on one more vector type, so every lane does the same
-//! IEEE operations, never fused: an angle gets the same bits from 2 or 4 lanes, whichever the
-//! machine has (the unit tests below compare them bit for bit, and
-//! `tests/trig_accuracy.rs` checks every lane position).
+//! `kernel!` macro of the parent module) on one more vector type, `X4<FUSED>`:
+//! - unfused (`X4<false>`, a machine with AVX but not FMA): every lane does the build's IEEE
+//!   operations, so an angle gets the same bits from 2 or 4 lanes (the unit tests below compare
+//!   them bit for bit, and `tests/trig_accuracy.rs` checks every lane position);
+//! - fused (`X4<true>`): one rounding per `mul_add`, so other bits than the build's lanes (within
+//!   an ulp of them: a unit test). To keep one answer per angle, a machine with FMA sends every
+//!   array there, whatever its length, and never to the build's lanes; its 4-lane vectors are
+//!   the fastest at every length measured, 2 angles included (`docs/performance.md` §7).
 //!
 //! A feature test is one load of a flag that `std` caches after its first `cpuid`. The lanes run
 //! in a function compiled for the feature, which cannot be inlined into its caller: one call
@@ -20,14 +24,15 @@
 //! 36 ns for two independent 4-lane vectors (it won from about 16 angles: 29 in 130 against
 //! 169 ns).
 
-use super::{by_quads, fast_two_sum, two_sum};
+use super::{by_quads, fast_two_sum, put, two_diff};
 use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER};
 use super::{S1, S2, S3, S4, S5, S6};
 use core::arch::x86_64::*;
 use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Neg, Sub};
 
-/// From this many angles on, 4 lanes; 1 or 2 are one 2-lane vector of the build's, inlined
-/// where it is used (the call into a function compiled for AVX cannot be). On an AMD EPYC
+/// From this many angles on, 4 lanes on a machine with AVX but not FMA; 1 or 2 are one 2-lane
+/// vector of the build's, inlined where it is used (the call into a function compiled for AVX
+/// cannot be). On an AMD EPYC
 /// (`benches/trig.rs`, 2026-12-24), after the loads were made lane by lane (`X4::load_lanes`),
 /// 4 lanes took 0.63–0.82 of the time of the build's lanes for every size from 3 to 48 angles
 /// (3: 12.6 against 17.8 ns; 6: 22.0 against 26.9; 12: 33.3 against 52.7), and 2 angles 1.2.
@@ -37,16 +42,27 @@ const WIDE_FROM: usize = 3;
 
 /// Computes `(sin, cos)` of every entry of `x` into `s` and `c` in lanes wider than the
 /// build's, if this machine has them, and says whether it did (otherwise the caller's lanes
-/// do it).
+/// do it). With FMA, every array, whatever its length, takes the fused kernel: an angle must
+/// get the same bits in every array, and the build's lanes are not fused.
 #[inline]
 pub(super) fn sin_cos<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
-    if M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
+    if fused() {
+        // SAFETY: the machine has AVX and FMA, the features `sin_cos_fused` is compiled for.
+        unsafe { sin_cos_fused(x, s, c) };
+        true
+    } else if M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
         // SAFETY: the machine has AVX, the only feature `sin_cos_x4` is compiled for.
         unsafe { sin_cos_x4(x, s, c) };
         true
     } else {
         false
     }
+}
+
+/// Whether this machine runs the fused kernel (AVX and FMA): two cached flags.
+#[inline(always)]
+fn fused() -> bool {
+    std::is_x86_feature_detected!("avx") && std::is_x86_feature_detected!("fma")
 }
 
 /// # Safety
@@ -60,6 +76,21 @@ unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f6
     });
 }
 
+/// # Safety
+/// The machine must have AVX and FMA.
+#[target_feature(enable = "avx,fma")]
+unsafe fn sin_cos_fused<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
+    // Every chunk in 4 lanes, the last one padded: a rest in 2 lanes would need a fused
+    // 2-lane type of its own for a gain of about 3% (measured unfused, at 5 angles).
+    let mut at = 0;
+    while at < M {
+        let (vs, vc) = kernel_x4_fused(X4::load_lanes(x, at));
+        put(s, at, &vs.store());
+        put(c, at, &vc.store());
+        at += 4;
+    }
+}
+
 /// [`sin_cos`] for arrays of 4-lane values (`[F64x4; M]`'s lanes): `4 · M` angles.
 #[inline]
 pub(super) fn sin_cos_quads<const M: usize>(
@@ -67,7 +98,12 @@ pub(super) fn sin_cos_quads<const M: usize>(
     s: &mut [[f64; 4]; M],
     c: &mut [[f64; 4]; M],
 ) -> bool {
-    if 4 * M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
+    if fused() {
+        // SAFETY: the machine has AVX and FMA, the features `sin_cos_quads_fused` is
+        // compiled for.
+        unsafe { sin_cos_quads_fused(x, s, c) };
+        true
+    } else if 4 * M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
         // SAFETY: the machine has AVX, the only feature `sin_cos_quads_x4` is compiled for.
         unsafe { sin_cos_quads_x4(x, s, c) };
         true
@@ -91,28 +127,58 @@ unsafe fn sin_cos_quads_x4<const M: usize>(
     }
 }
 
-// The kernel on `X4`. It and the operations of `X4` below are `inline(always)` functions
-// without the feature: they are only ever inlined into `sin_cos_x4` and `sin_cos_quads_x4`,
-// which have it.
+/// # Safety
+/// The machine must have AVX and FMA.
+#[target_feature(enable = "avx,fma")]
+unsafe fn sin_cos_quads_fused<const M: usize>(
+    x: &[[f64; 4]; M],
+    s: &mut [[f64; 4]; M],
+    c: &mut [[f64; 4]; M],
+) {
+    for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+        let (vs, vc) = kernel_x4_fused(X4::load_lanes(xi, 0));
+        *si = vs.store();
+        *ci = vc.store();
+    }
+}
+
+// The kernel on `X4`, unfused and fused. They and the operations of `X4` below are
+// `inline(always)` functions without the features: they are only ever inlined into the
+// functions above, which have them.
 kernel!(
     #[inline(always)]
     kernel_x4,
-    X4
+    X4<false>
+);
+kernel!(
+    #[inline(always)]
+    kernel_x4_fused,
+    X4<true>
 );
 
-/// Four lanes in one AVX register.
+/// Four lanes in one AVX register; `FUSED`: whether `mul_add` is one FMA instruction (one
+/// rounding) or a product and a sum, as the build's lanes without FMA compute it.
 #[derive(Clone, Copy)]
-struct X4(__m256d);
+struct X4<const FUSED: bool>(__m256d);
 
-// SAFETY (every `unsafe` block from here on): these are AVX intrinsics, and `X4` is private
-// to this module, whose only user is `kernel_x4`, inlined into `sin_cos_x4` and
-// `sin_cos_quads_x4`, which are compiled for AVX and called only after the machine was found to
-// have it.
+// SAFETY (every `unsafe` block from here on): these are AVX intrinsics (and FMA's, in `X4<true>`
+// only), and `X4` is private to this module, whose only users are `kernel_x4` and
+// `kernel_x4_fused`, inlined into the functions above, which are compiled for AVX (and FMA for
+// the fused ones) and called only after the machine was found to have them.
 
-impl X4 {
+impl<const F: bool> X4<F> {
     #[inline(always)]
-    fn splat(v: f64) -> X4 {
-        X4(unsafe { _mm256_set1_pd(v) })
+    fn splat(v: f64) -> Self {
+        Self(unsafe { _mm256_set1_pd(v) })
+    }
+    /// `self · a + b`: fused in `X4<true>`, a product and a sum in `X4<false>`.
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        if F {
+            Self(unsafe { _mm256_fmadd_pd(self.0, a.0, b.0) })
+        } else {
+            self * a + b
+        }
     }
     /// Lanes `at..at + 4` of `x` (zero past its end), read one by one: the caller has just
     /// stored the angles in narrower stores, and one wide load of several narrow stores cannot
@@ -120,13 +186,13 @@ impl X4 {
     /// otherwise merges four consecutive reads into that one wide load: 4 angles took 26.6 ns,
     /// against 14.1 for 3, whose reads it could not merge.
     #[inline(always)]
-    fn load_lanes<const M: usize>(x: &[f64; M], at: usize) -> X4 {
+    fn load_lanes<const M: usize>(x: &[f64; M], at: usize) -> Self {
         let lane = |i: usize| match x.get(at + i) {
             // SAFETY: a reference to an initialised `f64`.
             Some(v) => unsafe { core::ptr::read_volatile(v) },
             None => 0.0,
         };
-        X4(unsafe { _mm256_set_pd(lane(3), lane(2), lane(1), lane(0)) })
+        Self(unsafe { _mm256_set_pd(lane(3), lane(2), lane(1), lane(0)) })
     }
     #[inline(always)]
     fn store(self) -> [f64; 4] {
@@ -135,86 +201,86 @@ impl X4 {
         v
     }
     #[inline(always)]
-    fn xor(self, o: X4) -> X4 {
-        X4(unsafe { _mm256_xor_pd(self.0, o.0) })
+    fn xor(self, o: Self) -> Self {
+        Self(unsafe { _mm256_xor_pd(self.0, o.0) })
     }
     #[inline(always)]
-    fn abs(self) -> X4 {
-        X4(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
+    fn abs(self) -> Self {
+        Self(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
     }
     /// All ones where the lanes differ (or either is NaN), as `wide`'s `simd_ne`.
     #[inline(always)]
-    fn simd_ne(self, o: X4) -> X4 {
-        X4(unsafe { _mm256_cmp_pd::<_CMP_NEQ_UQ>(self.0, o.0) })
+    fn simd_ne(self, o: Self) -> Self {
+        Self(unsafe { _mm256_cmp_pd::<_CMP_NEQ_UQ>(self.0, o.0) })
     }
     /// `if_true` where this mask's lanes are set, `if_false` elsewhere.
     #[inline(always)]
-    fn select(self, if_true: X4, if_false: X4) -> X4 {
-        X4(unsafe { _mm256_blendv_pd(if_false.0, if_true.0, self.0) })
+    fn select(self, if_true: Self, if_false: Self) -> Self {
+        Self(unsafe { _mm256_blendv_pd(if_false.0, if_true.0, self.0) })
     }
 }
 
-impl BitAnd for X4 {
-    type Output = X4;
+impl<const F: bool> BitAnd for X4<F> {
+    type Output = Self;
     #[inline(always)]
-    fn bitand(self, o: X4) -> X4 {
-        X4(unsafe { _mm256_and_pd(self.0, o.0) })
+    fn bitand(self, o: Self) -> Self {
+        Self(unsafe { _mm256_and_pd(self.0, o.0) })
     }
 }
 
-impl BitXor for X4 {
-    type Output = X4;
+impl<const F: bool> BitXor for X4<F> {
+    type Output = Self;
     #[inline(always)]
-    fn bitxor(self, o: X4) -> X4 {
+    fn bitxor(self, o: Self) -> Self {
         self.xor(o)
     }
 }
 
-impl BitOr for X4 {
-    type Output = X4;
+impl<const F: bool> BitOr for X4<F> {
+    type Output = Self;
     #[inline(always)]
-    fn bitor(self, o: X4) -> X4 {
-        X4(unsafe { _mm256_or_pd(self.0, o.0) })
+    fn bitor(self, o: Self) -> Self {
+        Self(unsafe { _mm256_or_pd(self.0, o.0) })
     }
 }
 
-impl Neg for X4 {
-    type Output = X4;
+impl<const F: bool> Neg for X4<F> {
+    type Output = Self;
     /// The sign bit flipped, as `wide`'s negation (so `−0` from `+0`).
     #[inline(always)]
-    fn neg(self) -> X4 {
-        self.xor(X4::splat(-0.0))
+    fn neg(self) -> Self {
+        self.xor(Self::splat(-0.0))
     }
 }
 
-impl Add for X4 {
-    type Output = X4;
+impl<const F: bool> Add for X4<F> {
+    type Output = Self;
     #[inline(always)]
-    fn add(self, o: X4) -> X4 {
-        X4(unsafe { _mm256_add_pd(self.0, o.0) })
+    fn add(self, o: Self) -> Self {
+        Self(unsafe { _mm256_add_pd(self.0, o.0) })
     }
 }
 
-impl Sub for X4 {
-    type Output = X4;
+impl<const F: bool> Sub for X4<F> {
+    type Output = Self;
     #[inline(always)]
-    fn sub(self, o: X4) -> X4 {
-        X4(unsafe { _mm256_sub_pd(self.0, o.0) })
+    fn sub(self, o: Self) -> Self {
+        Self(unsafe { _mm256_sub_pd(self.0, o.0) })
     }
 }
 
-impl Mul for X4 {
-    type Output = X4;
+impl<const F: bool> Mul for X4<F> {
+    type Output = Self;
     #[inline(always)]
-    fn mul(self, o: X4) -> X4 {
-        X4(unsafe { _mm256_mul_pd(self.0, o.0) })
+    fn mul(self, o: Self) -> Self {
+        Self(unsafe { _mm256_mul_pd(self.0, o.0) })
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::{build_lanes, TRIG_KERNEL_BOUND};
-    use super::{sin_cos_quads_x4, sin_cos_x4};
+    use super::{sin_cos_fused, sin_cos_quads_fused, sin_cos_quads_x4, sin_cos_x4};
     use core::f64::consts::FRAC_PI_2;
 
     /// Random angles over the kernel's range, the floating-point neighbours of multiples of
@@ -251,8 +317,11 @@ mod tests {
     }
 
     /// Every argument through `lanes` in arrays of `M` (so in every lane position) and
-    /// through the build's lanes: the same bits.
-    fn same_bits<const M: usize>(lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M])) {
+    /// through `reference` in arrays of its own length `R`: the same bits.
+    fn same_bits_as<const M: usize, const R: usize>(
+        lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M]),
+        reference: impl Fn(&[f64; R], &mut [f64; R], &mut [f64; R]),
+    ) {
         let args = arguments();
         for (i, chunk) in args.chunks(M).enumerate() {
             let mut x = [0.5; M];
@@ -261,14 +330,24 @@ mod tests {
                 x[(j + i) % M] = *a;
             }
             let (mut s, mut c) = ([0.0; M], [0.0; M]);
-            let (mut s2, mut c2) = ([0.0; M], [0.0; M]);
             lanes(&x, &mut s, &mut c);
-            build_lanes(&x, &mut s2, &mut c2);
-            for j in 0..M {
-                assert_eq!(s[j].to_bits(), s2[j].to_bits(), "sin {:e}", x[j]);
-                assert_eq!(c[j].to_bits(), c2[j].to_bits(), "cos {:e}", x[j]);
+            for (j, part) in x.chunks(R).enumerate() {
+                let mut y = [0.5; R];
+                y[..part.len()].copy_from_slice(part);
+                let (mut s2, mut c2) = ([0.0; R], [0.0; R]);
+                reference(&y, &mut s2, &mut c2);
+                for k in 0..part.len() {
+                    let at = j * R + k;
+                    assert_eq!(s[at].to_bits(), s2[k].to_bits(), "sin {:e}", x[at]);
+                    assert_eq!(c[at].to_bits(), c2[k].to_bits(), "cos {:e}", x[at]);
+                }
             }
         }
+    }
+
+    /// [`same_bits_as`] the build's lanes, in arrays of the same length.
+    fn same_bits<const M: usize>(lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M])) {
+        same_bits_as::<M, M>(lanes, build_lanes);
     }
 
     #[test]
@@ -289,6 +368,63 @@ mod tests {
         same_bits::<7>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
         same_bits::<8>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
         same_bits::<29>(|x, s, c| unsafe { sin_cos_x4(x, s, c) });
+    }
+
+    /// The fused kernel gives an angle the same bits in every lane and array (its accuracy
+    /// is `tests/trig_accuracy.rs`'s, which runs it on a machine with FMA).
+    #[test]
+    fn the_fused_kernel_gives_the_same_bits_in_every_lane_and_array() {
+        if !super::fused() {
+            eprintln!("this machine has no AVX and FMA: nothing to compare");
+            return;
+        }
+        // SAFETY (every call): the machine has AVX and FMA.
+        let one =
+            |x: &[f64; 1], s: &mut [f64; 1], c: &mut [f64; 1]| unsafe { sin_cos_fused(x, s, c) };
+        same_bits_as::<2, 1>(|x, s, c| unsafe { sin_cos_fused(x, s, c) }, one);
+        same_bits_as::<3, 1>(|x, s, c| unsafe { sin_cos_fused(x, s, c) }, one);
+        same_bits_as::<4, 1>(|x, s, c| unsafe { sin_cos_fused(x, s, c) }, one);
+        same_bits_as::<5, 1>(|x, s, c| unsafe { sin_cos_fused(x, s, c) }, one);
+        same_bits_as::<7, 1>(|x, s, c| unsafe { sin_cos_fused(x, s, c) }, one);
+        same_bits_as::<29, 1>(|x, s, c| unsafe { sin_cos_fused(x, s, c) }, one);
+        let quads = |x: &[f64; 8], s: &mut [f64; 8], c: &mut [f64; 8]| {
+            let q = [[x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]];
+            let (mut qs, mut qc) = ([[0.0; 4]; 2], [[0.0; 4]; 2]);
+            unsafe { sin_cos_quads_fused(&q, &mut qs, &mut qc) };
+            (*s, *c) = (
+                qs.concat().try_into().unwrap(),
+                qc.concat().try_into().unwrap(),
+            );
+        };
+        same_bits_as::<8, 1>(quads, one);
+    }
+
+    /// The fused kernel differs from the unfused one by at most an ulp (each is within an
+    /// ulp of the exact value, and they differ only by the roundings FMA leaves out).
+    #[test]
+    fn the_fused_kernel_is_within_an_ulp_of_the_unfused_one() {
+        if !super::fused() {
+            eprintln!("this machine has no AVX and FMA: nothing to compare");
+            return;
+        }
+        let (mut differ, args) = (0, arguments());
+        for chunk in args.chunks_exact(4) {
+            let x: [f64; 4] = core::array::from_fn(|i| chunk[i]);
+            let ((mut s, mut c), (mut s2, mut c2)) = (([0.0; 4], [0.0; 4]), ([0.0; 4], [0.0; 4]));
+            // SAFETY: the machine has AVX and FMA.
+            unsafe { sin_cos_fused(&x, &mut s, &mut c) };
+            build_lanes(&x, &mut s2, &mut c2);
+            for (v, w) in s.iter().chain(&c).zip(s2.iter().chain(&c2)) {
+                let ulp = f64::from_bits(w.abs().to_bits() + 1) - w.abs();
+                assert!((v - w).abs() <= ulp, "fused {v:e} against {w:e}");
+                differ += usize::from(v != w);
+            }
+        }
+        // The two kernels are not the same code under another name.
+        assert!(
+            differ > 0,
+            "the fused kernel gave the unfused bits everywhere"
+        );
     }
 
     /// Runs `f` with the MXCSR's flush-to-zero and denormals-are-zero bits set, as some
@@ -320,9 +456,20 @@ mod tests {
         (s, c)
     }
 
+    #[inline(never)]
+    fn fused_out_of_line<const M: usize>(x: &[f64; M]) -> ([f64; M], [f64; M]) {
+        let (mut s, mut c) = ([0.0; M], [0.0; M]);
+        if super::fused() {
+            // SAFETY: the machine has AVX and FMA.
+            unsafe { sin_cos_fused(x, &mut s, &mut c) };
+        }
+        (s, c)
+    }
+
     /// The quadrant is read from the bits of a rounded value, never from a subnormal, so a
-    /// denormals-are-zero mode changes nothing: the same bits with it as without, in both
-    /// kinds of lanes, for every argument whose sine and cosine are normal numbers.
+    /// denormals-are-zero mode changes nothing: the same bits with it as without, in the
+    /// build's lanes, in AVX's and in the fused kernel's (where the machine has FMA), for
+    /// every argument whose sine and cosine are normal numbers.
     #[test]
     fn denormals_are_zero_changes_no_bit() {
         if !std::is_x86_feature_detected!("avx") {
@@ -336,14 +483,27 @@ mod tests {
         for chunk in args.chunks_exact(7) {
             let x: [f64; 7] = core::array::from_fn(|i| chunk[i]);
             let x4: [f64; 4] = core::array::from_fn(|i| chunk[i]);
-            let bits = |(s, c): ([f64; 7], [f64; 7]), (s4, c4): ([f64; 4], [f64; 4])| {
-                let all = s.into_iter().chain(c).chain(s4).chain(c4);
+            let bits = |(s, c): ([f64; 7], [f64; 7]),
+                        (s4, c4): ([f64; 4], [f64; 4]),
+                        (sf, cf): ([f64; 7], [f64; 7])| {
+                let all = s
+                    .into_iter()
+                    .chain(c)
+                    .chain(s4)
+                    .chain(c4)
+                    .chain(sf)
+                    .chain(cf);
                 all.map(f64::to_bits).collect::<Vec<_>>()
             };
-            let plain = bits(build_lanes_out_of_line(&x), four_lanes_out_of_line(&x4));
-            let flushed = with_denormals_zero(|| {
-                bits(build_lanes_out_of_line(&x), four_lanes_out_of_line(&x4))
-            });
+            let run = || {
+                bits(
+                    build_lanes_out_of_line(&x),
+                    four_lanes_out_of_line(&x4),
+                    fused_out_of_line(&x),
+                )
+            };
+            let plain = run();
+            let flushed = with_denormals_zero(run);
             assert_eq!(plain, flushed, "angles {x:?}");
         }
     }
