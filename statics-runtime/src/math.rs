@@ -115,10 +115,11 @@ fn sin_cos_of_lanes<T: Real, const M: usize>(x: &[T; M]) -> Option<([T; M], [T; 
 }
 
 /// The body of [`kernel::sin_cos_array`] (here for the kernel's private helpers).
-// Forced inline in release builds, not in debug ones (see `sin_cos_array`): out of line, a
-// generated function stores its angles one by one and this reads them as vectors, which the
-// store buffer cannot forward (a stall), and LLVM stopped inlining it as the kernel grew: the
-// native build's Panda `g` took 53 against 36 ns (`docs/performance.md` §7).
+// Forced inline in release builds, not in debug ones (see `sin_cos_array`). LLVM stopped
+// inlining it when the chunk loop became a closure (`simd::by_quads`), and out of line the
+// native build's Panda `g` took 53 against 36 ns (`docs/performance.md` §7): a generated
+// function stores its angles one by one and the kernel reads them as vectors, which the store
+// buffer cannot forward (the stall `x86`'s lane-by-lane loads avoid) — the likely cause.
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline)]
 fn sin_cos_lanes<T: Real, const M: usize>(x: [T; M]) -> ([T; M], [T; M]) {
