@@ -107,12 +107,14 @@ pub fn trig_floor(q: &SVector<f64, 8>) -> [f64; 12] {
     out
 }
 
-/// The same six angles through the generated code's kernel: one `math::sin_cos_array` call
-/// (SIMD lanes), as `g(q)` now evaluates them.
+/// The same six angles through the generated code's kernel: one `math::kernel::sin_cos_array`
+/// call (SIMD lanes), as `g(q)` evaluates them. (Until 2026-12-24 this called
+/// `math::sin_cos_array`, which is libm on the default build, so on that build it timed libm
+/// once robots of 3 angles or more had moved to `math::kernel::`.)
 #[inline]
 pub fn kernel_floor(q: &SVector<f64, 8>) -> [f64; 12] {
     let [[_, a2, a3, a4, a5, a6, a7, _]] = q.data.0;
-    let (s, c) = constrained_statics::math::sin_cos_array([a2, a3, a4, a5, a6, a7]);
+    let (s, c) = constrained_statics::math::kernel::sin_cos_array([a2, a3, a4, a5, a6, a7]);
     let mut out = [0.0; 12];
     for (i, (s, c)) in s.into_iter().zip(c).enumerate() {
         out[2 * i] = s;

@@ -283,17 +283,47 @@ fn an_angle_gets_the_same_bits_in_any_lane_array_or_function() {
     }
 }
 
+/// Beyond the bound libm answers, through `sin_cos_array` (libm on the default build anyway)
+/// and through the kernel itself (`sin_cos_simd`, `kernel::sin_cos_array`), in every position
+/// of arrays of 2 and 5 angles (the 2- and 4-lane paths).
 #[test]
 fn beyond_the_bound_and_for_non_finite_arguments_libm_answers() {
-    for x in [1.0e4 + 0.5, -2.0e5, 1.0e300, f64::MAX] {
-        let (s, c) = sin_cos_array([x, 0.5]);
-        assert_eq!(
-            (s[0].to_bits(), c[0].to_bits()),
-            (x.sin().to_bits(), x.cos().to_bits())
-        );
+    macro_rules! libm_at_every_position {
+        ($f:path, $x:expr) => {{
+            let x: f64 = $x;
+            for at in 0..2 {
+                let mut a = [0.5, 1.5];
+                a[at] = x;
+                let (s, c) = $f(a);
+                assert_eq!(
+                    (s[at].to_bits(), c[at].to_bits()),
+                    (x.sin().to_bits(), x.cos().to_bits()),
+                    "{} at {at} of 2: {x}",
+                    stringify!($f)
+                );
+            }
+            for at in 0..5 {
+                let mut a = [0.1, 0.2, 0.3, 0.4, 0.5];
+                a[at] = x;
+                let (s, c) = $f(a);
+                assert_eq!(
+                    (s[at].to_bits(), c[at].to_bits()),
+                    (x.sin().to_bits(), x.cos().to_bits()),
+                    "{} at {at} of 5: {x}",
+                    stringify!($f)
+                );
+            }
+        }};
     }
-    let (s, c) = sin_cos_array([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
-    assert!(s.iter().chain(&c).all(|v| v.is_nan()));
+    for x in [1.0e4 + 0.5, -2.0e5, 1.0e300, f64::MAX] {
+        libm_at_every_position!(sin_cos_array, x);
+        libm_at_every_position!(sin_cos_simd, x);
+        libm_at_every_position!(math::kernel::sin_cos_array, x);
+    }
+    for f in [sin_cos_array, sin_cos_simd, math::kernel::sin_cos_array] {
+        let (s, c) = f([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+        assert!(s.iter().chain(&c).all(|v| v.is_nan()));
+    }
 }
 
 #[test]

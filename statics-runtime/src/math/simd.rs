@@ -23,22 +23,14 @@ pub const TRIG_KERNEL_BOUND: f64 = 10000.0;
 pub(crate) fn sin_cos<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) {
     let mut s = [0.0; M];
     let mut c = [0.0; M];
-    if !x86::sin_cos(&x, &mut s, &mut c) {
-        build_lanes(&x, &mut s, &mut c);
+    let inside = match x86::sin_cos(&x, &mut s, &mut c) {
+        Some(inside) => inside,
+        None => build_lanes(&x, &mut s, &mut c),
+    };
+    if !inside {
+        libm_where_beyond(&x, &mut s, &mut c);
     }
-    libm_beyond_bound(&x, &mut s, &mut c);
     (s, c)
-}
-
-/// Outside the tested range (and for ±∞, NaN): libm, element by element, over the kernel's
-/// answers. The test is one branch for the whole array, and the calls are out of line: a call
-/// to libm inside the loop made every caller keep its sines and cosines in memory across it,
-/// and cost more than the test (3 angles: 21.4 against 16.9 ns for the kernel alone).
-#[inline]
-fn libm_beyond_bound(x: &[f64], s: &mut [f64], c: &mut [f64]) {
-    if x.iter().fold(false, |any, &xi| any | beyond_bound(xi)) {
-        libm_where_beyond(x, s, c);
-    }
 }
 
 /// `|x| > bound` or NaN; `|` rather than `||` keeps it free of branches.
@@ -47,6 +39,11 @@ fn beyond_bound(x: f64) -> bool {
     (x.abs() > TRIG_KERNEL_BOUND) | x.is_nan()
 }
 
+/// Outside the tested range (and for ±∞, NaN): libm, element by element, over the kernel's
+/// answers. The kernel tells whether any angle is there (one compare a vector, `inside`), and
+/// the calls are out of line: a call to libm inside the loop made every caller keep its sines
+/// and cosines in memory across it (3 angles: 21.4 against 16.9 ns for the kernel alone), and
+/// a scalar test over the array cost 1–6 ns (native build, 2–6 angles).
 #[cold]
 #[inline(never)]
 fn libm_where_beyond(x: &[f64], s: &mut [f64], c: &mut [f64]) {
@@ -62,14 +59,22 @@ fn libm_where_beyond(x: &[f64], s: &mut [f64], c: &mut [f64]) {
 pub(crate) fn sin_cos_quads<const M: usize>(x: &[[f64; 4]; M]) -> ([[f64; 4]; M], [[f64; 4]; M]) {
     let mut s = [[0.0; 4]; M];
     let mut c = [[0.0; 4]; M];
-    if !x86::sin_cos_quads(x, &mut s, &mut c) {
-        for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-            let (vs, vc) = kernel_x4(f64x4::new(*xi));
-            *si = vs.to_array();
-            *ci = vc.to_array();
+    let inside = match x86::sin_cos_quads(x, &mut s, &mut c) {
+        Some(inside) => inside,
+        None => {
+            let mut inside = true;
+            for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+                let (vs, vc, quad_inside) = kernel_x4(f64x4::new(*xi));
+                *si = vs.to_array();
+                *ci = vc.to_array();
+                inside &= quad_inside;
+            }
+            inside
         }
+    };
+    if !inside {
+        libm_where_beyond(x.as_flattened(), s.as_flattened_mut(), c.as_flattened_mut());
     }
-    libm_beyond_bound(x.as_flattened(), s.as_flattened_mut(), c.as_flattened_mut());
     (s, c)
 }
 
@@ -85,7 +90,7 @@ pub fn sin_cos_build_lanes<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) 
 
 /// The kernel in the build's lanes: chunks of 4 (`f64x4`: one AVX register, or two SSE2/NEON
 /// registers), a rest of 1 or 2 in `f64x2`; the same operations lane by lane, so the same bits
-/// for an angle whatever its position.
+/// for an angle whatever its position. Says whether every angle was within the bound.
 #[cfg_attr(
     not(any(
         debug_assertions,
@@ -100,15 +105,16 @@ pub fn sin_cos_build_lanes<const M: usize>(x: [f64; M]) -> ([f64; M], [f64; M]) 
     ),
     inline
 )]
-fn build_lanes<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
+fn build_lanes<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
     by_quads(x, s, c, |at| {
-        let (vs, vc) = kernel_x4(f64x4::new(lanes(x, at)));
-        (vs.to_array(), vc.to_array())
-    });
+        let (vs, vc, inside) = kernel_x4(f64x4::new(lanes(x, at)));
+        (vs.to_array(), vc.to_array(), inside)
+    })
 }
 
 /// The kernel over `x` in chunks of 4 angles, `quad(at)` computing the one at `at` (in the
-/// build's `f64x4`, or in AVX lanes: `x86`), and a rest of 1 or 2 in the build's `f64x2`.
+/// build's `f64x4`, or in AVX lanes: `x86`), and a rest of 1 or 2 in the build's `f64x2`;
+/// whether every angle was within [`TRIG_KERNEL_BOUND`].
 /// Chunks are moved lane by lane at a constant length: copying the slices of `chunks(4)` made
 /// a last chunk of 3 (M = 7, 11, …, 47) a loop of variable-length `memset`/`memcpy` calls,
 /// 2–3× the time of M + 1 angles on SSE2.
@@ -117,21 +123,24 @@ fn by_quads<const M: usize>(
     x: &[f64; M],
     s: &mut [f64; M],
     c: &mut [f64; M],
-    quad: impl Fn(usize) -> ([f64; 4], [f64; 4]),
-) {
-    let mut at = 0;
+    quad: impl Fn(usize) -> ([f64; 4], [f64; 4], bool),
+) -> bool {
+    let (mut at, mut inside) = (0, true);
     while at < M {
         if M - at <= 2 {
-            let (vs, vc) = kernel_x2(f64x2::new(lanes(x, at)));
+            let (vs, vc, pair_inside) = kernel_x2(f64x2::new(lanes(x, at)));
             put(s, at, &vs.to_array());
             put(c, at, &vc.to_array());
+            inside &= pair_inside;
         } else {
-            let (vs, vc) = quad(at);
+            let (vs, vc, quad_inside) = quad(at);
             put(s, at, &vs);
             put(c, at, &vc);
+            inside &= quad_inside;
         }
         at += 4;
     }
+    inside
 }
 
 // π/2 in three parts of 33 significant bits and a tail (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`,
@@ -176,9 +185,11 @@ const C6: f64 = -1.1359647557788195e-11;
 macro_rules! kernel {
     ($(#[$attr:meta])* $name:ident, $v:ty) => {
         $(#[$attr])*
-        fn $name(x: $v) -> ($v, $v) {
+        fn $name(x: $v) -> ($v, $v, bool) {
             let splat = <$v>::splat;
             let xa = x.abs();
+            // Whether every lane is within the bound (NaN is not): the caller's libm fallback.
+            let inside = xa.simd_le(splat(TRIG_KERNEL_BOUND)).all();
             // k = round(|x| · 2/π), an exact small integer. `t`'s ulp is 1, so its two lowest
             // bits are those of k: the quadrant, read as masks (`odd`: bit 0, `high`: bit 1).
             // Each bit is OR-ed into 1.0 and compared with it, not compared as a subnormal,
@@ -228,7 +239,7 @@ macro_rules! kernel {
             let sign = splat(-0.0);
             let s = odd.select(cr, sr) ^ ((high ^ x) & sign);
             let c = odd.select(sr, cr) ^ ((odd ^ high) & sign);
-            (s, c)
+            (s, c, inside)
         }
     };
 }
@@ -305,8 +316,8 @@ mod x86 {
         _: &[f64; M],
         _: &mut [f64; M],
         _: &mut [f64; M],
-    ) -> bool {
-        false
+    ) -> Option<bool> {
+        None
     }
 
     /// Never: the build's lanes do it.
@@ -315,8 +326,8 @@ mod x86 {
         _: &[[f64; 4]; M],
         _: &mut [[f64; 4]; M],
         _: &mut [[f64; 4]; M],
-    ) -> bool {
-        false
+    ) -> Option<bool> {
+        None
     }
 }
 

@@ -25,7 +25,7 @@
 //! 169 ns).
 
 use super::{by_quads, fast_two_sum, put, two_diff};
-use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER};
+use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER, TRIG_KERNEL_BOUND};
 use super::{S1, S2, S3, S4, S5, S6};
 use core::arch::x86_64::*;
 use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Neg, Sub};
@@ -41,21 +41,23 @@ use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Neg, Sub};
 const WIDE_FROM: usize = 3;
 
 /// Computes `(sin, cos)` of every entry of `x` into `s` and `c` in lanes wider than the
-/// build's, if this machine has them, and says whether it did (otherwise the caller's lanes
-/// do it). With FMA, every array, whatever its length, takes the fused kernel: an angle must
+/// build's, if this machine has them, and then says whether every angle was within
+/// `TRIG_KERNEL_BOUND`; `None` if it has not (the caller's lanes do it). With FMA, every array, whatever its length, takes the fused kernel: an angle must
 /// get the same bits in every array, and the build's lanes are not fused.
 #[inline]
-pub(super) fn sin_cos<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
+pub(super) fn sin_cos<const M: usize>(
+    x: &[f64; M],
+    s: &mut [f64; M],
+    c: &mut [f64; M],
+) -> Option<bool> {
     if fused() {
         // SAFETY: the machine has AVX and FMA, the features `sin_cos_fused` is compiled for.
-        unsafe { sin_cos_fused(x, s, c) };
-        true
+        Some(unsafe { sin_cos_fused(x, s, c) })
     } else if M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
         // SAFETY: the machine has AVX, the only feature `sin_cos_x4` is compiled for.
-        unsafe { sin_cos_x4(x, s, c) };
-        true
+        Some(unsafe { sin_cos_x4(x, s, c) })
     } else {
-        false
+        None
     }
 }
 
@@ -68,27 +70,29 @@ fn fused() -> bool {
 /// # Safety
 /// The machine must have AVX.
 #[target_feature(enable = "avx")]
-unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
+unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
     // A rest of 1 or 2 in 2 lanes, as the build's lanes do it (VEX-encoded here).
     by_quads(x, s, c, |at| {
-        let (vs, vc) = kernel_x4(X4::load_lanes(x, at));
-        (vs.store(), vc.store())
-    });
+        let (vs, vc, inside) = kernel_x4(X4::load_lanes(x, at));
+        (vs.store(), vc.store(), inside)
+    })
 }
 
 /// # Safety
 /// The machine must have AVX and FMA.
 #[target_feature(enable = "avx,fma")]
-unsafe fn sin_cos_fused<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
+unsafe fn sin_cos_fused<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
     // Every chunk in 4 lanes, the last one padded: a rest in 2 lanes would need a fused
     // 2-lane type of its own for a gain of about 3% (measured unfused, at 5 angles).
-    let mut at = 0;
+    let (mut at, mut inside) = (0, true);
     while at < M {
-        let (vs, vc) = kernel_x4_fused(X4::load_lanes(x, at));
+        let (vs, vc, quad_inside) = kernel_x4_fused(X4::load_lanes(x, at));
         put(s, at, &vs.store());
         put(c, at, &vc.store());
+        inside &= quad_inside;
         at += 4;
     }
+    inside
 }
 
 /// [`sin_cos`] for arrays of 4-lane values (`[F64x4; M]`'s lanes): `4 · M` angles.
@@ -97,18 +101,16 @@ pub(super) fn sin_cos_quads<const M: usize>(
     x: &[[f64; 4]; M],
     s: &mut [[f64; 4]; M],
     c: &mut [[f64; 4]; M],
-) -> bool {
+) -> Option<bool> {
     if fused() {
         // SAFETY: the machine has AVX and FMA, the features `sin_cos_quads_fused` is
         // compiled for.
-        unsafe { sin_cos_quads_fused(x, s, c) };
-        true
+        Some(unsafe { sin_cos_quads_fused(x, s, c) })
     } else if 4 * M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
         // SAFETY: the machine has AVX, the only feature `sin_cos_quads_x4` is compiled for.
-        unsafe { sin_cos_quads_x4(x, s, c) };
-        true
+        Some(unsafe { sin_cos_quads_x4(x, s, c) })
     } else {
-        false
+        None
     }
 }
 
@@ -119,12 +121,15 @@ unsafe fn sin_cos_quads_x4<const M: usize>(
     x: &[[f64; 4]; M],
     s: &mut [[f64; 4]; M],
     c: &mut [[f64; 4]; M],
-) {
+) -> bool {
+    let mut inside = true;
     for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        let (vs, vc) = kernel_x4(X4::load_lanes(xi, 0));
+        let (vs, vc, quad_inside) = kernel_x4(X4::load_lanes(xi, 0));
         *si = vs.store();
         *ci = vc.store();
+        inside &= quad_inside;
     }
+    inside
 }
 
 /// # Safety
@@ -134,12 +139,15 @@ unsafe fn sin_cos_quads_fused<const M: usize>(
     x: &[[f64; 4]; M],
     s: &mut [[f64; 4]; M],
     c: &mut [[f64; 4]; M],
-) {
+) -> bool {
+    let mut inside = true;
     for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        let (vs, vc) = kernel_x4_fused(X4::load_lanes(xi, 0));
+        let (vs, vc, quad_inside) = kernel_x4_fused(X4::load_lanes(xi, 0));
         *si = vs.store();
         *ci = vc.store();
+        inside &= quad_inside;
     }
+    inside
 }
 
 // The kernel on `X4`, unfused and fused. They and the operations of `X4` below are
@@ -207,6 +215,16 @@ impl<const F: bool> X4<F> {
     #[inline(always)]
     fn abs(self) -> Self {
         Self(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
+    }
+    /// All ones where `self ≤ o` (not where either is NaN), as `wide`'s `simd_le`.
+    #[inline(always)]
+    fn simd_le(self, o: Self) -> Self {
+        Self(unsafe { _mm256_cmp_pd::<_CMP_LE_OQ>(self.0, o.0) })
+    }
+    /// Whether every lane of this mask is set, as `wide`'s `all`.
+    #[inline(always)]
+    fn all(self) -> bool {
+        unsafe { _mm256_movemask_pd(self.0) == 0b1111 }
     }
     /// All ones where the lanes differ (or either is NaN), as `wide`'s `simd_ne`.
     #[inline(always)]
@@ -318,9 +336,10 @@ mod tests {
 
     /// Every argument through `lanes` in arrays of `M` (so in every lane position) and
     /// through `reference` in arrays of its own length `R`: the same bits.
+    /// Both say whether every argument is within the bound.
     fn same_bits_as<const M: usize, const R: usize>(
-        lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M]),
-        reference: impl Fn(&[f64; R], &mut [f64; R], &mut [f64; R]),
+        lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M]) -> bool,
+        reference: impl Fn(&[f64; R], &mut [f64; R], &mut [f64; R]) -> bool,
     ) {
         let args = arguments();
         for (i, chunk) in args.chunks(M).enumerate() {
@@ -330,12 +349,13 @@ mod tests {
                 x[(j + i) % M] = *a;
             }
             let (mut s, mut c) = ([0.0; M], [0.0; M]);
-            lanes(&x, &mut s, &mut c);
+            let within = |x: &[f64]| x.iter().all(|v| v.abs() <= TRIG_KERNEL_BOUND);
+            assert_eq!(lanes(&x, &mut s, &mut c), within(&x), "{x:?}");
             for (j, part) in x.chunks(R).enumerate() {
                 let mut y = [0.5; R];
                 y[..part.len()].copy_from_slice(part);
                 let (mut s2, mut c2) = ([0.0; R], [0.0; R]);
-                reference(&y, &mut s2, &mut c2);
+                assert_eq!(reference(&y, &mut s2, &mut c2), within(&y), "{y:?}");
                 for k in 0..part.len() {
                     let at = j * R + k;
                     assert_eq!(s[at].to_bits(), s2[k].to_bits(), "sin {:e}", x[at]);
@@ -346,7 +366,7 @@ mod tests {
     }
 
     /// [`same_bits_as`] the build's lanes, in arrays of the same length.
-    fn same_bits<const M: usize>(lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M])) {
+    fn same_bits<const M: usize>(lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M]) -> bool) {
         same_bits_as::<M, M>(lanes, build_lanes);
     }
 
@@ -390,11 +410,12 @@ mod tests {
         let quads = |x: &[f64; 8], s: &mut [f64; 8], c: &mut [f64; 8]| {
             let q = [[x[0], x[1], x[2], x[3]], [x[4], x[5], x[6], x[7]]];
             let (mut qs, mut qc) = ([[0.0; 4]; 2], [[0.0; 4]; 2]);
-            unsafe { sin_cos_quads_fused(&q, &mut qs, &mut qc) };
+            let inside = unsafe { sin_cos_quads_fused(&q, &mut qs, &mut qc) };
             (*s, *c) = (
                 qs.concat().try_into().unwrap(),
                 qc.concat().try_into().unwrap(),
             );
+            inside
         };
         same_bits_as::<8, 1>(quads, one);
     }
@@ -508,6 +529,52 @@ mod tests {
         }
     }
 
+    /// Every path says an angle beyond the bound, an infinity or a NaN is there, in every lane
+    /// position of arrays of 1 to 8 and of quads; and not for the bound itself.
+    #[test]
+    fn every_path_finds_an_angle_beyond_the_bound() {
+        fn check<const M: usize>() {
+            for at in 0..M {
+                for (bad, beyond) in [
+                    (TRIG_KERNEL_BOUND, false),
+                    (-TRIG_KERNEL_BOUND, false),
+                    (TRIG_KERNEL_BOUND * (1.0 + f64::EPSILON), true),
+                    (-2.0e5, true),
+                    (f64::INFINITY, true),
+                    (f64::NAN, true),
+                ] {
+                    let mut x = [0.5; M];
+                    x[at] = bad;
+                    let (mut s, mut c) = ([0.0; M], [0.0; M]);
+                    assert_eq!(build_lanes(&x, &mut s, &mut c), !beyond, "{M} {at} {bad}");
+                    if std::is_x86_feature_detected!("avx") {
+                        // SAFETY: the machine has AVX.
+                        let inside = unsafe { sin_cos_x4(&x, &mut s, &mut c) };
+                        assert_eq!(inside, !beyond, "AVX {M} {at} {bad}");
+                    }
+                    if super::super::x86::fused() {
+                        // SAFETY: the machine has AVX and FMA.
+                        let inside = unsafe { sin_cos_fused(&x, &mut s, &mut c) };
+                        assert_eq!(inside, !beyond, "fused {M} {at} {bad}");
+                        let mut q = [[0.5; 4]; 2];
+                        q[at / 4 % 2][at % 4] = bad;
+                        let (mut qs, mut qc) = ([[0.0; 4]; 2], [[0.0; 4]; 2]);
+                        let inside = unsafe { sin_cos_quads_fused(&q, &mut qs, &mut qc) };
+                        assert_eq!(inside, !beyond, "fused quads {at} {bad}");
+                    }
+                }
+            }
+        }
+        check::<1>();
+        check::<2>();
+        check::<3>();
+        check::<4>();
+        check::<5>();
+        check::<6>();
+        check::<7>();
+        check::<8>();
+    }
+
     #[test]
     fn four_lanes_give_the_bits_of_the_builds_lanes_for_quads() {
         if !std::is_x86_feature_detected!("avx") {
@@ -515,14 +582,19 @@ mod tests {
             return;
         }
         // Quads (the lanes of `F64x4`) flattened: entry `4k + i` is lane `i` of quad `k`.
-        fn quads<const M: usize, const Q: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) {
+        fn quads<const M: usize, const Q: usize>(
+            x: &[f64; M],
+            s: &mut [f64; M],
+            c: &mut [f64; M],
+        ) -> bool {
             let q: [[f64; 4]; Q] = core::array::from_fn(|k| core::array::from_fn(|i| x[4 * k + i]));
             let (mut qs, mut qc) = ([[0.0; 4]; Q], [[0.0; 4]; Q]);
             // SAFETY: the machine has AVX (tested above).
-            unsafe { sin_cos_quads_x4(&q, &mut qs, &mut qc) };
+            let inside = unsafe { sin_cos_quads_x4(&q, &mut qs, &mut qc) };
             for k in 0..M {
                 (s[k], c[k]) = (qs[k / 4][k % 4], qc[k / 4][k % 4]);
             }
+            inside
         }
         same_bits::<4>(quads::<4, 1>);
         same_bits::<28>(quads::<28, 7>);
