@@ -5,7 +5,7 @@
 //! `math` and `lanes` can use it.
 
 use nalgebra::ComplexField;
-use wide::{f64x2, f64x4};
+use wide::{f64x2, f64x4, f64x8};
 
 /// The largest |x| (radians) that [`sin_cos_array`](super::sin_cos_array) evaluates with its
 /// SIMD kernel for `f64` and `f32`; larger arguments go to libm. The kernel's reduction is
@@ -61,21 +61,63 @@ pub(crate) fn sin_cos_quads<const M: usize>(x: &[[f64; 4]; M]) -> ([[f64; 4]; M]
     let mut c = [[0.0; 4]; M];
     let inside = match x86::sin_cos_quads(x, &mut s, &mut c) {
         Some(inside) => inside,
-        None => {
-            let mut inside = true;
-            for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-                let (vs, vc, quad_inside) = kernel_x4(f64x4::new(*xi));
-                *si = vs.to_array();
-                *ci = vc.to_array();
-                inside &= quad_inside;
-            }
-            inside
-        }
+        None => quads_in_build_lanes(x, &mut s, &mut c),
     };
     if !inside {
         libm_where_beyond(x.as_flattened(), s.as_flattened_mut(), c.as_flattened_mut());
     }
     (s, c)
+}
+
+/// Quads in the build's lanes: in pairs, as one 8-lane vector, where the build has AVX-512
+/// (`f64x8` is one register there, and two quads in one vector are half the instructions),
+/// else one by one. Whether every angle was within the bound.
+#[inline]
+fn quads_in_build_lanes<const M: usize>(
+    x: &[[f64; 4]; M],
+    s: &mut [[f64; 4]; M],
+    c: &mut [[f64; 4]; M],
+) -> bool {
+    let pairs = if cfg!(target_feature = "avx512f") {
+        2
+    } else {
+        1
+    };
+    let mut inside = true;
+    for ((xi, si), ci) in x
+        .chunks(pairs)
+        .zip(s.chunks_mut(pairs))
+        .zip(c.chunks_mut(pairs))
+    {
+        match (xi, si, ci) {
+            ([a, b], [sa, sb], [ca, cb]) => {
+                let (vs, vc, pair_inside) = kernel_x8(f64x8::new(join(a, b)));
+                (*sa, *sb) = split(vs.to_array());
+                (*ca, *cb) = split(vc.to_array());
+                inside &= pair_inside;
+            }
+            ([a, ..], [sa, ..], [ca, ..]) => {
+                let (vs, vc, quad_inside) = kernel_x4(f64x4::new(*a));
+                *sa = vs.to_array();
+                *ca = vc.to_array();
+                inside &= quad_inside;
+            }
+            _ => {}
+        }
+    }
+    inside
+}
+
+/// Two quads as one array of 8.
+#[inline(always)]
+fn join(a: &[f64; 4], b: &[f64; 4]) -> [f64; 8] {
+    [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
+}
+
+/// An array of 8 as two quads.
+#[inline(always)]
+fn split(v: [f64; 8]) -> ([f64; 4], [f64; 4]) {
+    ([v[0], v[1], v[2], v[3]], [v[4], v[5], v[6], v[7]])
 }
 
 /// The kernel in the build's own lanes, never in wider ones found at run time, and without
@@ -302,6 +344,11 @@ kernel!(
     kernel_x4,
     f64x4
 );
+kernel!(
+    #[inline]
+    kernel_x8,
+    f64x8
+);
 
 #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx")))]
 mod x86;
@@ -347,6 +394,61 @@ fn put<const M: usize, const L: usize>(out: &mut [f64; M], at: usize, v: &[f64; 
     for (i, x) in v.iter().enumerate() {
         if let Some(o) = out.get_mut(at + i) {
             *o = *x;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{kernel_x4, kernel_x8, quads_in_build_lanes, TRIG_KERNEL_BOUND};
+    use wide::{f64x4, f64x8};
+
+    /// 8 lanes (one AVX-512 register on a build that has it; two `f64x4` elsewhere) give every
+    /// angle the bits of 4, and so do pairs of quads in the build's lanes, whatever the count
+    /// of quads.
+    #[test]
+    fn eight_lanes_give_the_bits_of_four() {
+        let mut state = 0x2545_F491_4F6C_DD1D_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            ((state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * TRIG_KERNEL_BOUND
+        };
+        for _ in 0..20_000 {
+            let (a, b): ([f64; 4], [f64; 4]) = (
+                core::array::from_fn(|_| next()),
+                core::array::from_fn(|_| next()),
+            );
+            let (s8, c8, in8) =
+                kernel_x8(f64x8::new([a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]));
+            let ((sa, ca, ina), (sb, cb, inb)) =
+                (kernel_x4(f64x4::new(a)), kernel_x4(f64x4::new(b)));
+            let four = [sa.to_array(), sb.to_array(), ca.to_array(), cb.to_array()];
+            let eight = (s8.to_array(), c8.to_array());
+            assert_eq!(
+                eight.0.map(f64::to_bits).to_vec(),
+                four[..2]
+                    .concat()
+                    .into_iter()
+                    .map(f64::to_bits)
+                    .collect::<Vec<_>>()
+            );
+            assert_eq!(
+                eight.1.map(f64::to_bits).to_vec(),
+                four[2..]
+                    .concat()
+                    .into_iter()
+                    .map(f64::to_bits)
+                    .collect::<Vec<_>>()
+            );
+            assert_eq!(in8, ina & inb);
+            let x = [a, b, a];
+            let (mut s, mut c) = ([[0.0; 4]; 3], [[0.0; 4]; 3]);
+            assert!(quads_in_build_lanes(&x, &mut s, &mut c));
+            assert_eq!(s[0].map(f64::to_bits), sa.to_array().map(f64::to_bits));
+            assert_eq!(s[1].map(f64::to_bits), sb.to_array().map(f64::to_bits));
+            assert_eq!(c[2].map(f64::to_bits), ca.to_array().map(f64::to_bits));
         }
     }
 }
