@@ -158,8 +158,11 @@ fn argument(rng: &mut SplitMix, i: u64) -> f64 {
     }
 }
 
+/// A kernel on arrays of `M` angles.
+type KernelOf<const M: usize> = fn([f64; M]) -> ([f64; M], [f64; M]);
+
 /// A kernel on arrays of 4 angles.
-type Kernel = fn([f64; 4]) -> ([f64; 4], [f64; 4]);
+type Kernel = KernelOf<4>;
 
 /// The largest error in ulps of sine and cosine of `kernel` over `n` arguments, with its
 /// argument.
@@ -283,6 +286,20 @@ fn an_angle_gets_the_same_bits_in_any_lane_array_or_function() {
     }
 }
 
+/// `f` gives `x` libm's bits in every position of an array of `M` angles.
+fn libm_at_every_position<const M: usize>(name: &str, f: KernelOf<M>, x: f64) {
+    for at in 0..M {
+        let mut a: [f64; M] = core::array::from_fn(|i| 0.1 * (i + 1) as f64);
+        a[at] = x;
+        let (s, c) = f(a);
+        assert_eq!(
+            (s[at].to_bits(), c[at].to_bits()),
+            (x.sin().to_bits(), x.cos().to_bits()),
+            "{name} at {at} of {M}: {x}"
+        );
+    }
+}
+
 /// Beyond the bound libm answers, through `sin_cos_array` (libm on the default build anyway)
 /// and through the kernel itself (`sin_cos_simd`, `kernel::sin_cos_array`), in every position
 /// of arrays of 2 and 5 angles (the 2- and 4-lane paths).
@@ -290,29 +307,8 @@ fn an_angle_gets_the_same_bits_in_any_lane_array_or_function() {
 fn beyond_the_bound_and_for_non_finite_arguments_libm_answers() {
     macro_rules! libm_at_every_position {
         ($f:path, $x:expr) => {{
-            let x: f64 = $x;
-            for at in 0..2 {
-                let mut a = [0.5, 1.5];
-                a[at] = x;
-                let (s, c) = $f(a);
-                assert_eq!(
-                    (s[at].to_bits(), c[at].to_bits()),
-                    (x.sin().to_bits(), x.cos().to_bits()),
-                    "{} at {at} of 2: {x}",
-                    stringify!($f)
-                );
-            }
-            for at in 0..5 {
-                let mut a = [0.1, 0.2, 0.3, 0.4, 0.5];
-                a[at] = x;
-                let (s, c) = $f(a);
-                assert_eq!(
-                    (s[at].to_bits(), c[at].to_bits()),
-                    (x.sin().to_bits(), x.cos().to_bits()),
-                    "{} at {at} of 5: {x}",
-                    stringify!($f)
-                );
-            }
+            libm_at_every_position::<2>(stringify!($f), $f, $x);
+            libm_at_every_position::<5>(stringify!($f), $f, $x);
         }};
     }
     for x in [1.0e4 + 0.5, -2.0e5, 1.0e300, f64::MAX] {

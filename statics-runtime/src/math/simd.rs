@@ -308,39 +308,15 @@ where
     (d, (a - (d - bb)) - (b + bb))
 }
 
+// `inline(always)`: they are only called by the loops of this module and `lanes`, once per
+// array length, never from generated code directly, so debug builds do not grow with them.
 kernel!(
-    #[cfg_attr(
-        not(any(
-            debug_assertions,
-            all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
-        )),
-        inline(always)
-    )]
-    #[cfg_attr(
-        any(
-            debug_assertions,
-            all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
-        ),
-        inline
-    )]
+    #[inline(always)]
     kernel_x2,
     f64x2
 );
 kernel!(
-    #[cfg_attr(
-        not(any(
-            debug_assertions,
-            all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
-        )),
-        inline(always)
-    )]
-    #[cfg_attr(
-        any(
-            debug_assertions,
-            all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))
-        ),
-        inline
-    )]
+    #[inline(always)]
     kernel_x4,
     f64x4
 );
