@@ -321,7 +321,7 @@ kernel!(
     f64x4
 );
 kernel!(
-    #[inline]
+    #[inline(always)]
     kernel_x8,
     f64x8
 );

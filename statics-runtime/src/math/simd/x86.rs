@@ -122,30 +122,38 @@ unsafe fn sin_cos_quads_x4<const M: usize>(
     s: &mut [[f64; 4]; M],
     c: &mut [[f64; 4]; M],
 ) -> bool {
-    let mut inside = true;
-    for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        let (vs, vc, quad_inside) = kernel_x4(X4::load_lanes(xi, 0));
-        *si = vs.store();
-        *ci = vc.store();
-        inside &= quad_inside;
-    }
-    inside
+    // A closure, not the function item: see `each_quad`.
+    #[allow(clippy::redundant_closure)]
+    each_quad(x, s, c, |v| kernel_x4(v))
 }
 
 /// # Safety
 /// The machine must have AVX and FMA.
-// The loop of `sin_cos_quads_x4` again, with the fused kernel: written once over a kernel
-// passed as a function, the call went through `Fn::call`, a shim without the features, so the
-// kernel was not inlined (`check_no_panic.py` found the call).
 #[target_feature(enable = "avx,fma")]
 unsafe fn sin_cos_quads_fused<const M: usize>(
     x: &[[f64; 4]; M],
     s: &mut [[f64; 4]; M],
     c: &mut [[f64; 4]; M],
 ) -> bool {
+    // A closure, not the function item: see `each_quad`.
+    #[allow(clippy::redundant_closure)]
+    each_quad(x, s, c, |v| kernel_x4_fused(v))
+}
+
+/// `kernel` on every quad; whether every angle was within the bound. Given a closure written
+/// in the function with the features (as `by_quads` is), which is inlined there: a kernel passed
+/// as a function item went through `Fn::call`, a shim without the features, and was not
+/// (`check_no_panic.py` found the call).
+#[inline(always)]
+fn each_quad<const M: usize, const F: bool>(
+    x: &[[f64; 4]; M],
+    s: &mut [[f64; 4]; M],
+    c: &mut [[f64; 4]; M],
+    kernel: impl Fn(X4<F>) -> (X4<F>, X4<F>, bool),
+) -> bool {
     let mut inside = true;
     for ((xi, si), ci) in x.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
-        let (vs, vc, quad_inside) = kernel_x4_fused(X4::load_lanes(xi, 0));
+        let (vs, vc, quad_inside) = kernel(X4::load_lanes(xi, 0));
         *si = vs.store();
         *ci = vc.store();
         inside &= quad_inside;
