@@ -161,19 +161,20 @@ fn argument(rng: &mut SplitMix, i: u64) -> f64 {
 /// A kernel on arrays of `M` angles.
 type KernelOf<const M: usize> = fn([f64; M]) -> ([f64; M], [f64; M]);
 
-/// A kernel on arrays of 4 angles.
-type Kernel = KernelOf<4>;
+/// A run of [`max_error`] on some number of arguments: the worst (ulps, argument) of sine and
+/// cosine.
+type MaxError = fn(u64) -> [(f64, f64); 2];
 
-/// The largest error in ulps of sine and cosine of `kernel` over `n` arguments, with its
-/// argument.
-fn max_error(n: u64, kernel: Kernel) -> [(f64, f64); 2] {
+/// The largest error in ulps of sine and cosine of `kernel` over `n` arguments (in arrays of
+/// `M`), with its argument.
+fn max_error<const M: usize>(n: u64, kernel: KernelOf<M>) -> [(f64, f64); 2] {
     let mut rng = SplitMix(0x5eed_0016);
     let mut worst = [(0.0f64, 0.0f64); 2];
     let mut i = 0;
     while i < n {
-        let x: [f64; 4] = core::array::from_fn(|j| argument(&mut rng, i + j as u64));
+        let x: [f64; M] = core::array::from_fn(|j| argument(&mut rng, i + j as u64));
         let (s, c) = kernel(x);
-        for j in 0..4 {
+        for j in 0..M {
             let (rs, rc) = reference(x[j]);
             for (w, e) in worst.iter_mut().zip([ulps(s[j], rs), ulps(c[j], rc)]) {
                 if e > w.0 {
@@ -181,26 +182,34 @@ fn max_error(n: u64, kernel: Kernel) -> [(f64, f64); 2] {
                 }
             }
         }
-        i += 4;
+        i += M as u64;
     }
     worst
 }
 
 /// Both variants of the kernel: `sin_cos_simd` runs the fused one (FMA) on a machine or build
 /// that has FMA, and `sin_cos_build_lanes` the build's own lanes, unfused on a build without
-/// FMA (the default x86-64 build).
+/// FMA (the default x86-64 build). `sin_cos_simd` twice: in arrays of 4 (one quad) and of 8
+/// (one AVX-512 vector where the build or the machine has AVX-512F, two quads elsewhere).
 #[test]
 fn the_kernel_is_within_one_ulp_of_a_double_double_reference() {
     let n: u64 = std::env::var("STATICS_TRIG_ARGS")
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(1_000_000);
-    let kernels: [(&str, Kernel); 2] = [
-        ("sin_cos_simd", sin_cos_simd),
-        ("sin_cos_build_lanes", sin_cos_build_lanes),
+    let runs: [(&str, MaxError); 3] = [
+        ("sin_cos_simd, arrays of 4", |n| {
+            max_error::<4>(n, sin_cos_simd)
+        }),
+        ("sin_cos_simd, arrays of 8", |n| {
+            max_error::<8>(n, sin_cos_simd)
+        }),
+        ("sin_cos_build_lanes, arrays of 4", |n| {
+            max_error::<4>(n, sin_cos_build_lanes)
+        }),
     ];
-    for (name, kernel) in kernels {
-        let [(es, xs), (ec, xc)] = max_error(n, kernel);
+    for (name, run) in runs {
+        let [(es, xs), (ec, xc)] = run(n);
         println!(
             "{name}, {n} arguments, |x| <= {TRIG_KERNEL_BOUND}: max error sin {es:.3} ulp \
              (x = {xs:e}), cos {ec:.3} ulp (x = {xc:e})"

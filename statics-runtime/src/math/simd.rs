@@ -272,8 +272,14 @@ macro_rules! kernel {
             // which a denormals-are-zero mode would read as 0.
             let t = xa.mul_add(splat(core::f64::consts::FRAC_2_PI), splat(ROUNDER));
             let k = t - splat(ROUNDER);
-            let bit = |b: u64| ((t & splat(f64::from_bits(b))) | splat(1.0)).simd_ne(splat(1.0));
-            let (odd, high) = (bit(1), bit(2));
+            // A nested function, not a closure: LLVM left the closure out of line for `x86`'s
+            // AVX-512 lanes, without their features (so every intrinsic in it a call).
+            #[inline(always)]
+            fn bit(t: $v, b: u64) -> $v {
+                let splat = <$v>::splat;
+                ((t & splat(f64::from_bits(b))) | splat(1.0)).simd_ne(splat(1.0))
+            }
+            let (odd, high) = (bit(t, 1), bit(t, 2));
             // r = |x| − k·π/2 as hi + lo: the first product and difference are exact; the
             // next two products are exact, and their sum, off the critical path, is the
             // double-double t (Fast2Sum: |k·PIO2_2| ≥ |k·PIO2_3|); one error-free difference

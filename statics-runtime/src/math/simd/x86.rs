@@ -1,17 +1,22 @@
 //! The kernel in wider lanes than the build's target features allow, chosen at run time: 4
 //! lanes (AVX) on an x86-64 `std` build for the SSE2 baseline (the default build), where the
-//! build's own lanes are 2, and fused (AVX and FMA) where the machine has FMA.
+//! build's own lanes are 2, fused (AVX and FMA) where the machine has FMA, and 8 fused lanes
+//! (AVX-512F, the submodule `avx512`) where it has that too.
 //!
 //! glibc does the same for its own `sincos`, which the baseline build calls: on a machine with
 //! FMA it runs `__sincos_fma`. The kernel is the same text as for the build's own lanes (the
-//! `kernel!` macro of the parent module) on one more vector type, `X4<FUSED>`:
+//! `kernel!` macro of the parent module) on more vector types, `X4<FUSED>` and `avx512`'s `X8`:
 //! - unfused (`X4<false>`, a machine with AVX but not FMA): every lane does the build's IEEE
 //!   operations, so an angle gets the same bits from 2 or 4 lanes (the unit tests below compare
 //!   them bit for bit, and `tests/trig_accuracy.rs` checks every lane position);
-//! - fused (`X4<true>`): one rounding per `mul_add`, so other bits than the build's lanes (within
-//!   an ulp of them: a unit test). To keep one answer per angle, a machine with FMA sends every
-//!   array there, whatever its length, and never to the build's lanes; its 4-lane vectors are
-//!   the fastest at every length measured, 2 angles included (`docs/performance.md` §7).
+//! - fused (`X4<true>`, and `X8`, which does the same operations): one rounding per `mul_add`,
+//!   so other bits than the build's lanes (within an ulp of them: a unit test). To keep one
+//!   answer per angle, a machine with FMA sends every array there, whatever its length, and
+//!   never to the build's lanes; its 4-lane vectors are the fastest at every length measured, 2
+//!   angles included (`docs/performance.md` §7). With AVX-512F, arrays of 5 angles or more and
+//!   quads in pairs take 8 lanes: the same bits as 4 (a unit test), in half the instructions
+//!   (the Panda's 6 angles: 19.4 → 11.6–13.3 ns; `F64x4`'s `g`: 27 → 18–21 ns per
+//!   configuration; `examples/min_time.rs`, old and new binaries in turn, 2026-12-24).
 //!
 //! A feature test is one load of a flag that `std` caches after its first `cpuid`. The lanes run
 //! in a function compiled for the feature, which cannot be inlined into its caller: one call
@@ -19,15 +24,19 @@
 //! (`cargo bench -p statics-bench --bench trig`, `docs/performance.md` §7): from 3 to 48
 //! angles in 0.63–0.82 of the time of two lanes (throughput).
 //!
-//! Not 8 lanes (AVX-512F): its intrinsics need Rust 1.89, above the workspace's 1.85; and one
-//! 8-lane vector is one chain of dependent operations, which for 6 angles took 45 ns against
-//! 36 ns for two independent 4-lane vectors (it won from about 16 angles: 29 in 130 against
-//! 169 ns).
+//! The 8 lanes need AVX-512F's intrinsics, stable from Rust 1.89, above the workspace's 1.85:
+//! `build.rs` compiles them (`cfg(statics_avx512)`) only where the compiler has them; older
+//! compilers keep the quads.
 
 use super::{by_quads, fast_two_sum, put, two_diff};
 use super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER, TRIG_KERNEL_BOUND};
 use super::{S1, S2, S3, S4, S5, S6};
 use core::arch::x86_64::*;
+
+// Only compiled by Rust 1.89 or later (`build.rs`), so Clippy checks it against that.
+#[cfg(statics_avx512)]
+#[clippy::msrv = "1.89"]
+mod avx512;
 use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Neg, Sub};
 
 /// From this many angles on, 4 lanes on a machine with AVX but not FMA; 1 or 2 are one 2-lane
@@ -51,6 +60,9 @@ pub(super) fn sin_cos<const M: usize>(
     c: &mut [f64; M],
 ) -> Option<bool> {
     if fused() {
+        if let Some(inside) = octets(x, s, c) {
+            return Some(inside);
+        }
         // SAFETY: the machine has AVX and FMA, the features `sin_cos_fused` is compiled for.
         Some(unsafe { sin_cos_fused(x, s, c) })
     } else if M >= WIDE_FROM && std::is_x86_feature_detected!("avx") {
@@ -59,6 +71,46 @@ pub(super) fn sin_cos<const M: usize>(
     } else {
         None
     }
+}
+
+/// The array in 8 lanes (`avx512`), if it has enough angles and this machine has AVX-512F;
+/// only asked where it has AVX and FMA (`fused`).
+#[cfg(statics_avx512)]
+#[inline(always)]
+fn octets<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> Option<bool> {
+    // SAFETY: the machine has AVX-512F, and AVX and FMA (the caller's test).
+    (M >= avx512::OCTETS_FROM && avx512::available()).then(|| unsafe { avx512::sin_cos(x, s, c) })
+}
+
+/// The quads in pairs in 8 lanes (`avx512`), if there are two or more and this machine has
+/// AVX-512F; only asked where it has AVX and FMA (`fused`).
+#[cfg(statics_avx512)]
+#[inline(always)]
+fn octets_of_quads<const M: usize>(
+    x: &[[f64; 4]; M],
+    s: &mut [[f64; 4]; M],
+    c: &mut [[f64; 4]; M],
+) -> Option<bool> {
+    // SAFETY: the machine has AVX-512F, and AVX and FMA (the caller's test).
+    (M >= 2 && avx512::available()).then(|| unsafe { avx512::sin_cos_quads(x, s, c) })
+}
+
+/// Never, where the compiler has no AVX-512F intrinsics (before Rust 1.89).
+#[cfg(not(statics_avx512))]
+#[inline(always)]
+fn octets<const M: usize>(_: &[f64; M], _: &mut [f64; M], _: &mut [f64; M]) -> Option<bool> {
+    None
+}
+
+/// Never, where the compiler has no AVX-512F intrinsics (before Rust 1.89).
+#[cfg(not(statics_avx512))]
+#[inline(always)]
+fn octets_of_quads<const M: usize>(
+    _: &[[f64; 4]; M],
+    _: &mut [[f64; 4]; M],
+    _: &mut [[f64; 4]; M],
+) -> Option<bool> {
+    None
 }
 
 /// Whether this machine runs the fused kernel (AVX and FMA): two cached flags.
@@ -103,6 +155,9 @@ pub(super) fn sin_cos_quads<const M: usize>(
     c: &mut [[f64; 4]; M],
 ) -> Option<bool> {
     if fused() {
+        if let Some(inside) = octets_of_quads(x, s, c) {
+            return Some(inside);
+        }
         // SAFETY: the machine has AVX and FMA, the features `sin_cos_quads_fused` is
         // compiled for.
         Some(unsafe { sin_cos_quads_fused(x, s, c) })
@@ -309,6 +364,8 @@ impl<const F: bool> Mul for X4<F> {
 #[cfg(test)]
 mod tests {
     use super::super::{build_lanes, TRIG_KERNEL_BOUND};
+    #[cfg(statics_avx512)]
+    use super::avx512;
     use super::{sin_cos_fused, sin_cos_quads_fused, sin_cos_quads_x4, sin_cos_x4};
     use core::f64::consts::FRAC_PI_2;
 
@@ -431,6 +488,46 @@ mod tests {
         same_bits_as::<8, 1>(quads, one);
     }
 
+    /// AVX-512F's 8 lanes give every angle the fused quads' bits: arrays of every shape of
+    /// the last octet (a padded rest of 5–7, full octets, octets then a quad) and quads in pairs
+    /// (an odd one last included), against arrays of one angle in the fused kernel.
+    #[cfg(statics_avx512)]
+    #[test]
+    fn eight_lanes_give_the_bits_of_the_fused_kernel() {
+        if !(super::fused() && avx512::available()) {
+            eprintln!("this machine has no AVX-512F, AVX and FMA: nothing to compare");
+            return;
+        }
+        // SAFETY (every call): the machine has AVX-512F, AVX and FMA.
+        let one =
+            |x: &[f64; 1], s: &mut [f64; 1], c: &mut [f64; 1]| unsafe { sin_cos_fused(x, s, c) };
+        same_bits_as::<5, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        same_bits_as::<6, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        same_bits_as::<7, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        same_bits_as::<8, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        same_bits_as::<11, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        same_bits_as::<12, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        same_bits_as::<13, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        same_bits_as::<29, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        fn quads<const M: usize, const Q: usize>(
+            x: &[f64; M],
+            s: &mut [f64; M],
+            c: &mut [f64; M],
+        ) -> bool {
+            let q: [[f64; 4]; Q] = core::array::from_fn(|k| core::array::from_fn(|i| x[4 * k + i]));
+            let (mut qs, mut qc) = ([[0.0; 4]; Q], [[0.0; 4]; Q]);
+            // SAFETY: the machine has AVX-512F, AVX and FMA (tested above).
+            let inside = unsafe { avx512::sin_cos_quads(&q, &mut qs, &mut qc) };
+            for k in 0..M {
+                (s[k], c[k]) = (qs[k / 4][k % 4], qc[k / 4][k % 4]);
+            }
+            inside
+        }
+        same_bits_as::<8, 1>(quads::<8, 2>, one);
+        same_bits_as::<12, 1>(quads::<12, 3>, one);
+        same_bits_as::<28, 1>(quads::<28, 7>, one);
+    }
+
     /// The fused kernel differs from the unfused one by at most an ulp (each is within an
     /// ulp of the exact value, and they differ only by the roundings FMA leaves out).
     #[test]
@@ -540,6 +637,39 @@ mod tests {
         }
     }
 
+    #[cfg(statics_avx512)]
+    #[inline(never)]
+    fn eight_lanes_out_of_line<const M: usize>(x: &[f64; M]) -> ([f64; M], [f64; M]) {
+        let (mut s, mut c) = ([0.0; M], [0.0; M]);
+        // SAFETY: only called after the machine was found to have AVX-512F, AVX and FMA.
+        unsafe { avx512::sin_cos(x, &mut s, &mut c) };
+        (s, c)
+    }
+
+    /// As `denormals_are_zero_changes_no_bit`, in AVX-512F's 8 lanes (a full octet and a
+    /// padded one).
+    #[cfg(statics_avx512)]
+    #[test]
+    fn denormals_are_zero_changes_no_bit_in_eight_lanes() {
+        if !(super::fused() && avx512::available()) {
+            eprintln!("this machine has no AVX-512F, AVX and FMA: nothing to compare");
+            return;
+        }
+        let args: Vec<f64> = arguments()
+            .into_iter()
+            .filter(|x| x.abs() >= 1e-3)
+            .collect();
+        for chunk in args.chunks_exact(14) {
+            let x: [f64; 14] = core::array::from_fn(|i| chunk[i]);
+            let bits = |(s, c): ([f64; 14], [f64; 14])| {
+                s.into_iter().chain(c).map(f64::to_bits).collect::<Vec<_>>()
+            };
+            let plain = bits(eight_lanes_out_of_line(&x));
+            let flushed = bits(with_denormals_zero(|| eight_lanes_out_of_line(&x)));
+            assert_eq!(plain, flushed, "angles {x:?}");
+        }
+    }
+
     /// Every path says an angle beyond the bound, an infinity or a NaN is there, in every lane
     /// position of arrays of 1 to 8 and of quads; and not for the bound itself.
     #[test]
@@ -572,6 +702,14 @@ mod tests {
                         let (mut qs, mut qc) = ([[0.0; 4]; 2], [[0.0; 4]; 2]);
                         let inside = unsafe { sin_cos_quads_fused(&q, &mut qs, &mut qc) };
                         assert_eq!(inside, !beyond, "fused quads {at} {bad}");
+                        #[cfg(statics_avx512)]
+                        if avx512::available() {
+                            // SAFETY: the machine has AVX-512F, AVX and FMA.
+                            let inside = unsafe { avx512::sin_cos(&x, &mut s, &mut c) };
+                            assert_eq!(inside, !beyond, "AVX-512 {M} {at} {bad}");
+                            let inside = unsafe { avx512::sin_cos_quads(&q, &mut qs, &mut qc) };
+                            assert_eq!(inside, !beyond, "AVX-512 quads {at} {bad}");
+                        }
                     }
                 }
             }
