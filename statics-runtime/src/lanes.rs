@@ -1,5 +1,5 @@
 //! SIMD lanes as a scalar: [`F64x4`] (four `f64`) and [`F32x8`] (eight `f32`) implement
-//! nalgebra's [`RealField`], so they are a [`Real`](crate::Real) and every generated function
+//! nalgebra's [`RealField`], so they are a [`Real`] and every generated function
 //! accepts them as `T`: one call evaluates four (eight) configurations.
 //!
 //! ```
@@ -29,9 +29,8 @@
 //! the SIMD kernel of the scalar path ([`math::sin_cos_simd`](crate::math::sin_cos_simd)) on
 //! **every** build, for all the lanes of all the angles of a call at once: a generated function's
 //! `sin_cos_array` of `M` angles is `4 · M` (`8 · M`) angles for the kernel, which from 3 on runs
-//! them in 4-lane AVX registers where the machine has them, even on the default build (the
-//! Panda's `g`: 60 → 26 ns per configuration, and 13 ns on a native AVX-512 build;
-//! `docs/performance.md` §7). So:
+//! them in 4-lane AVX registers where the machine has them, even on the default build, and in
+//! 8-lane AVX-512 ones in pairs of quads. So:
 //! - a configuration gets the same bits in whichever lane it is, and from every function (`g`
 //!   and the Jacobians share their sines exactly);
 //! - lane `i` equals the scalar evaluation of configuration `i` **bit for bit** wherever the
@@ -40,6 +39,14 @@
 //! - on the default build the scalar path of straight-line code calls libm per angle, and lane
 //!   `i` agrees with it to rounding (each sine and cosine within 1 ulp of the true value on both
 //!   sides).
+//!
+//! **Registers.** On the default x86-64 build (SSE2, `std`), a generated function called with
+//! `F64x4` runs a second copy of itself compiled for AVX2 and FMA when the machine has them
+//! (one test of three cached flags a call; [`in_widest_registers`]): its four lanes are then one
+//! AVX register, not two SSE2 ones. The same operations, so the same bits (a unit test compares
+//! the two copies). The Panda's `g` per configuration, default build: 60 → 26 (the kernel) →
+//! 17–18 (its AVX-512 lanes) → 13–14 ns (this), and 13 ns on a native AVX-512 build
+//! (`docs/performance.md` §7). `F32x8` stays in the build's registers.
 //!
 //! `tests/lanes.rs` of the facade checks all three on the Panda (`g`, the TCP Jacobian, `τ_a` with
 //! a wrench, `V`; and `F32x8` against `f32`).
@@ -54,6 +61,7 @@
 //! `SimdValue` these types are one lane (`LANES = 1`, `Element = Self`): nalgebra sees a scalar.
 
 use crate::math::simd;
+use crate::Real;
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 use core::fmt;
 use core::ops::{
@@ -62,6 +70,87 @@ use core::ops::{
 use nalgebra::{ComplexField, Field, RealField, SMatrix, SimdValue};
 use num_traits::{FromPrimitive, Num, One, Signed, Zero};
 use simba::scalar::SubsetOf;
+
+#[cfg(all(target_arch = "x86_64", not(target_feature = "avx")))]
+mod quad;
+/// `F64x4`'s lanes on x86-64 without AVX: plain scalar code that LLVM widens to the registers
+/// of the function it is compiled in (`quad`), so [`in_widest_registers`] can widen them.
+#[cfg(all(target_arch = "x86_64", not(target_feature = "avx")))]
+type Lanes4 = quad::Quad;
+/// `F64x4`'s lanes: `wide`'s, in the build's own registers.
+#[cfg(not(all(target_arch = "x86_64", not(target_feature = "avx"))))]
+type Lanes4 = wide::f64x4;
+
+/// Runs `body`, the body of a generated function with scalar `T`: as it is, or, for
+/// [`F64x4`] on an x86-64 `std` build without AVX (the default build) on a machine with AVX2
+/// and FMA, in a second copy of it compiled for those features, where its four lanes are one
+/// AVX register instead of two SSE2 ones.
+///
+/// The same operations either way, each correctly rounded, so the same bits (`tests/lanes.rs`
+/// compares lanes with the scalar evaluation on both paths); the trigonometry picks its own
+/// lanes at run time as before (`math::sin_cos_array`). Measured on the Panda, default build,
+/// per configuration: `g` 17.2–17.5 → 13.0–13.9 ns, the flange Jacobian 22.8–23.3 → 16.9–18.5
+/// (`examples/min_time.rs`, binaries in turn; `docs/performance.md` §7). For every other
+/// scalar, and on other builds, this is `body()` and nothing more: the test is a constant of
+/// `T`, and the second copy is not even compiled. Generated code calls it; users need not.
+#[doc(hidden)]
+#[inline(always)]
+pub fn in_widest_registers<T: Real, R>(body: impl FnOnce() -> R) -> R {
+    wider::run::<T, R>(body)
+}
+
+/// [`in_widest_registers`] where `F64x4` can be widened at run time.
+#[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx")))]
+pub(crate) mod wider {
+    use super::F64x4;
+    use crate::Real;
+    use core::any::TypeId;
+    use core::mem::{align_of, size_of};
+
+    #[inline(always)]
+    pub(crate) fn run<T: Real, R>(body: impl FnOnce() -> R) -> R {
+        // A constant of `T` first, in an inline `const` block: where it is false (every
+        // other scalar) the compiler does not instantiate `in_avx2` at all, so a derived
+        // robot's `f64` functions compile once, as before.
+        if const { size_of::<T>() == size_of::<F64x4>() && align_of::<T>() == align_of::<F64x4>() }
+            && TypeId::of::<T>() == TypeId::of::<F64x4>()
+            && avx2_fma()
+        {
+            // SAFETY: the machine has AVX, AVX2 and FMA, the features of `in_avx2`.
+            return unsafe { in_avx2(body) };
+        }
+        body()
+    }
+
+    /// Whether this machine has AVX, AVX2 and FMA: three flags `std` caches.
+    #[inline(always)]
+    pub(super) fn avx2_fma() -> bool {
+        std::is_x86_feature_detected!("avx")
+            && std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("fma")
+    }
+
+    /// `body` compiled for AVX, AVX2 and FMA: generated code passes it as an `inline(always)`
+    /// closure, so the whole generated function is compiled here a second time.
+    ///
+    /// # Safety
+    /// The machine must have AVX, AVX2 and FMA.
+    #[target_feature(enable = "avx,avx2,fma")]
+    unsafe fn in_avx2<R>(body: impl FnOnce() -> R) -> R {
+        body()
+    }
+}
+
+/// [`in_widest_registers`] elsewhere: the build's registers are the widest it uses.
+#[cfg(not(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))))]
+pub(crate) mod wider {
+    use crate::Real;
+
+    #[inline(always)]
+    pub(crate) fn run<T: Real, R>(body: impl FnOnce() -> R) -> R {
+        body()
+    }
+}
 
 macro_rules! lanes {
     ($(#[$doc:meta])* $name:ident, $wide:ty, $e:ty, $n:literal, $other:ty, $trig:ident) => {
@@ -640,10 +729,10 @@ macro_rules! lanes {
 lanes!(
     /// Four `f64` lanes as one scalar: a generated function called with `T = F64x4` evaluates
     /// four configurations (one AVX register, or two SSE2/NEON registers, chosen at compile
-    /// time by `wide`). See the [module docs](self) for packing and what has no lane-wise
-    /// meaning.
+    /// time by `wide`; on the default x86-64 build, AVX at run time where the machine has
+    /// AVX2). See the [module docs](self) for packing and what has no lane-wise meaning.
     F64x4,
-    wide::f64x4,
+    Lanes4,
     f64,
     4,
     f32,
@@ -672,12 +761,12 @@ lanes!(
 pub(crate) fn sin_cos_f64x4<const M: usize>(x: &[F64x4; M]) -> ([F64x4; M], [F64x4; M]) {
     let mut quads = [wide::f64x4::ZERO; M];
     for (q, v) in quads.iter_mut().zip(x) {
-        *q = v.0;
+        *q = bytemuck::cast(v.0);
     }
     let (sq, cq) = simd::sin_cos_quads(&quads);
     let (mut s, mut c) = (*x, *x);
     for (((si, ci), sv), cv) in s.iter_mut().zip(c.iter_mut()).zip(&sq).zip(&cq) {
-        (*si, *ci) = (F64x4(*sv), F64x4(*cv));
+        (*si, *ci) = (F64x4(bytemuck::cast(*sv)), F64x4(bytemuck::cast(*cv)));
     }
     (s, c)
 }
@@ -712,4 +801,60 @@ pub(crate) fn sin_cos_f32x8<const M: usize>(x: &[F32x8; M]) -> ([F32x8; M], [F32
         *ci = join(a, b);
     }
     (s, c)
+}
+
+#[cfg(all(
+    test,
+    target_arch = "x86_64",
+    feature = "std",
+    not(target_feature = "avx")
+))]
+mod tests {
+    use super::F64x4;
+    use nalgebra::{ComplexField, RealField};
+
+    /// Every operation generated code uses, on lanes, sines and cosines included.
+    #[inline(always)]
+    fn arithmetic([a, b, c]: [F64x4; 3]) -> [F64x4; 7] {
+        let (s, co) = crate::math::sin_cos_array([a, b, c, a + b, b * c, a - c]);
+        [
+            a * b + c,
+            a / b - c * s[3],
+            ComplexField::sqrt(ComplexField::abs(a) + b * b),
+            -a * co[4] + RealField::max(b, c),
+            ComplexField::powi(c, 3) - s[0] * co[1],
+            s[2] * s[5] + co[0] * co[2] - co[3] * co[5],
+            ComplexField::mul_add(a, b, c) + RealField::atan2(a, c),
+        ]
+    }
+
+    /// The same bits from a function's second copy in AVX2 registers (the path generated code
+    /// takes on this machine when it has AVX2 and FMA) as from the build's SSE2 registers.
+    #[test]
+    fn widened_registers_give_the_same_bits() {
+        if !super::wider::avx2_fma() {
+            eprintln!("this machine has no AVX2 and FMA: nothing to compare");
+            return;
+        }
+        let mut state = 0x2545_F491_4F6C_DD1D_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 20.0 - 10.0
+        };
+        for _ in 0..20_000 {
+            let x: [F64x4; 3] =
+                core::array::from_fn(|_| F64x4::from_lanes(core::array::from_fn(|_| next())));
+            let wide = super::in_widest_registers::<F64x4, _>(
+                #[inline(always)]
+                move || arithmetic(x),
+            );
+            let build = arithmetic(x);
+            for (w, b) in wide.iter().zip(&build) {
+                let bits = |v: &F64x4| v.lanes().map(f64::to_bits);
+                assert_eq!(bits(w), bits(b), "{x:?}");
+            }
+        }
+    }
 }

@@ -54,7 +54,18 @@ pub use simd::sin_cos_build_lanes;
 
 /// The scalars generated code works with: any [`RealField`] that is `Copy` — `f32`, `f64`,
 /// forward-mode dual numbers such as num-dual's `Dual64`.
-pub trait Real: RealField + Copy {}
+pub trait Real: RealField + Copy {
+    /// Runs `body`, the body of a generated function: for [`F64x4`] on the default x86-64
+    /// build, possibly compiled a second time for wider registers
+    /// ([`lanes::in_widest_registers`], which says when); for every other scalar, `body()`.
+    /// Generated code calls it (`T::in_widest_registers(…)`); the blanket impl below is the
+    /// only one, so no scalar can change it.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn in_widest_registers<R>(body: impl FnOnce() -> R) -> R {
+        lanes::wider::run::<Self, R>(body)
+    }
+}
 
 impl<T: RealField + Copy> Real for T {}
 

@@ -10,7 +10,7 @@
 //! a long chain; once inlined, the part a caller does not use is removed by the optimiser.
 
 use super::codegen::{usize_lit, Codegen, Inputs, Layout};
-use super::methods::FramePart;
+use super::methods::{widest, FramePart};
 use super::recursive::{jacobian_body, pose_body};
 use crate::sym::Id;
 use proc_macro2::TokenStream;
@@ -158,6 +158,11 @@ impl Codegen<'_> {
             } else {
                 (quote!(), quote!(), quote!(__J<#t>))
             };
+            // Each body in the closure `Real::in_widest_registers` runs (see `methods::inherent`);
+            // the public methods that match on the frame are not wrapped themselves, so that
+            // for `f64` they are the code they were (wrapped, LLVM inlined the match into its
+            // callers, and the Panda's flange Jacobian took 1.6 ns longer).
+            let (pose, jacobian) = (widest(t, pose), widest(t, jacobian));
             methods.extend(quote! {
                 #pose_inline
                 fn #pose_fn #generics(&self, #base_arg q: &__Q<#t>) -> (__R<#t>, __P<#t>) { #pose }

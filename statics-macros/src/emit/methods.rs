@@ -556,7 +556,7 @@ pub fn doc(text: &str) -> TokenStream {
     quote!(#(#lines)*)
 }
 
-/// The inherent method `m` with its body.
+/// The inherent method `m` with its body, wrapped by [`widest`].
 pub fn inherent(
     m: &Method,
     types: &Types,
@@ -566,10 +566,29 @@ pub fn inherent(
     let name = format_ident!("{}", m.name);
     let doc = doc(m.doc);
     let sig = types.signature(m);
+    // The frame methods only match on the frame: the frame's own function is wrapped.
+    let body = match m.value {
+        Value::Frame(_) | Value::FloatingFrame(_) => body.clone(),
+        Value::Expressions(_) | Value::Evaluation => widest(&types.scalar, body),
+    };
     quote! {
         #doc
         #[inline]
         pub fn #name #generics #sig { #body }
+    }
+}
+
+/// `body` as the closure the runtime runs as it is, or, for a lane scalar whose registers can be
+/// widened at run time, compiled a second time for them (`Real::in_widest_registers`).
+/// `inline(always)` in release builds, so that either copy is the whole function, with no call
+/// to the closure; not in debug builds, where inlining the body through the wrappers made
+/// `tests/random_robots.rs` compile 40% longer.
+pub fn widest(t: &impl quote::ToTokens, body: &TokenStream) -> TokenStream {
+    quote! {
+        #t::in_widest_registers(
+            #[cfg_attr(not(debug_assertions), inline(always))]
+            move || { #body }
+        )
     }
 }
 

@@ -83,6 +83,31 @@ fn panda_operation_counts_meet_the_targets() {
     assert!(get(&ops, "evaluate").arithmetic() <= separate);
 }
 
+/// The statements of a generated function's body: those of the closure it hands to
+/// `Real::in_widest_registers` (the function's one expression).
+fn method_statements(f: &syn::ImplItemFn) -> &[syn::Stmt] {
+    let [syn::Stmt::Expr(syn::Expr::Call(call), None)] = f.block.stmts.as_slice() else {
+        panic!("{} is not one call", f.sig.ident);
+    };
+    let syn::Expr::Path(callee) = &*call.func else {
+        panic!("{} calls no path", f.sig.ident);
+    };
+    let last = callee.path.segments.last().map(|s| s.ident.to_string());
+    assert_eq!(
+        last.as_deref(),
+        Some("in_widest_registers"),
+        "{}",
+        f.sig.ident
+    );
+    let Some(syn::Expr::Closure(closure)) = call.args.first() else {
+        panic!("{} passes no closure", f.sig.ident);
+    };
+    let syn::Expr::Block(body) = &*closure.body else {
+        panic!("{}'s closure has no block", f.sig.ident);
+    };
+    &body.block.stmts
+}
+
 /// The functions of every `fn` in the generated impls, by name (`const _: () = { … }` opened).
 fn generated_functions(input: &str) -> Vec<syn::ImplItemFn> {
     let input: syn::DeriveInput = syn::parse_str(input).expect("test input parses");
@@ -145,7 +170,7 @@ fn frame_functions_are_one_per_frame() {
         .map(|(_, o)| o.arithmetic())
         .sum();
     assert!(all > 5 * last, "all {all}, last {last}");
-    let statements = find("__frame_jacobian_16").map_or(0, |f| f.block.stmts.len());
+    let statements = find("__frame_jacobian_16").map_or(0, |f| method_statements(f).len());
     assert!(
         statements < last,
         "{statements} statements for {last} operations"
