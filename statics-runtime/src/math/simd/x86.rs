@@ -136,7 +136,19 @@ unsafe fn sin_cos_x4<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f6
 unsafe fn sin_cos_fused<const M: usize>(x: &[f64; M], s: &mut [f64; M], c: &mut [f64; M]) -> bool {
     // Every chunk in 4 lanes, the last one padded: a rest in 2 lanes would need a fused
     // 2-lane type of its own for a gain of about 3% (measured unfused, at 5 angles).
-    let (mut at, mut inside) = (0, true);
+    fused_quads_from(x, s, c, 0)
+}
+
+/// The fused kernel on `x[at..]` in quads, the last one padded; whether every angle was within
+/// the bound. Only inlined into functions compiled for AVX and FMA (this one and `avx512`'s).
+#[inline(always)]
+fn fused_quads_from<const M: usize>(
+    x: &[f64; M],
+    s: &mut [f64; M],
+    c: &mut [f64; M],
+    mut at: usize,
+) -> bool {
+    let mut inside = true;
     while at < M {
         let (vs, vc, quad_inside) = kernel_x4_fused(X4::load_lanes(x, at));
         put(s, at, &vs.store());
@@ -433,6 +445,23 @@ mod tests {
         }
     }
 
+    /// Quads of `kernel` as an array: entry `4k + i` of `x` is lane `i` of quad `k` (the lanes of
+    /// `F64x4` flattened), and the answers come back the same way.
+    fn through_quads<const M: usize, const Q: usize>(
+        kernel: impl Fn(&[[f64; 4]; Q], &mut [[f64; 4]; Q], &mut [[f64; 4]; Q]) -> bool,
+        x: &[f64; M],
+        s: &mut [f64; M],
+        c: &mut [f64; M],
+    ) -> bool {
+        let q: [[f64; 4]; Q] = core::array::from_fn(|k| core::array::from_fn(|i| x[4 * k + i]));
+        let (mut qs, mut qc) = ([[0.0; 4]; Q], [[0.0; 4]; Q]);
+        let inside = kernel(&q, &mut qs, &mut qc);
+        for k in 0..M {
+            (s[k], c[k]) = (qs[k / 4][k % 4], qc[k / 4][k % 4]);
+        }
+        inside
+    }
+
     /// [`same_bits_as`] the build's lanes, in arrays of the same length.
     fn same_bits<const M: usize>(lanes: impl Fn(&[f64; M], &mut [f64; M], &mut [f64; M]) -> bool) {
         same_bits_as::<M, M>(lanes, build_lanes);
@@ -509,19 +538,18 @@ mod tests {
         same_bits_as::<12, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
         same_bits_as::<13, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
         same_bits_as::<29, 1>(|x, s, c| unsafe { avx512::sin_cos(x, s, c) }, one);
+        // SAFETY (in `quads`): the machine has AVX-512F, AVX and FMA (tested above).
         fn quads<const M: usize, const Q: usize>(
             x: &[f64; M],
             s: &mut [f64; M],
             c: &mut [f64; M],
         ) -> bool {
-            let q: [[f64; 4]; Q] = core::array::from_fn(|k| core::array::from_fn(|i| x[4 * k + i]));
-            let (mut qs, mut qc) = ([[0.0; 4]; Q], [[0.0; 4]; Q]);
-            // SAFETY: the machine has AVX-512F, AVX and FMA (tested above).
-            let inside = unsafe { avx512::sin_cos_quads(&q, &mut qs, &mut qc) };
-            for k in 0..M {
-                (s[k], c[k]) = (qs[k / 4][k % 4], qc[k / 4][k % 4]);
-            }
-            inside
+            through_quads::<M, Q>(
+                |q, qs, qc| unsafe { avx512::sin_cos_quads(q, qs, qc) },
+                x,
+                s,
+                c,
+            )
         }
         same_bits_as::<8, 1>(quads::<8, 2>, one);
         same_bits_as::<12, 1>(quads::<12, 3>, one);
@@ -595,6 +623,30 @@ mod tests {
         (s, c)
     }
 
+    /// Asserts that `run` gives the same bits with the MXCSR's denormals-are-zero bits set as
+    /// without, on every chunk of `M` arguments whose sines and cosines are normal numbers.
+    /// `run` must do its arithmetic out of line (see `with_denormals_zero`).
+    fn unchanged_by_denormals_zero<const M: usize>(run: impl Fn(&[f64; M]) -> Vec<u64>) {
+        let args: Vec<f64> = arguments()
+            .into_iter()
+            .filter(|x| x.abs() >= 1e-3)
+            .collect();
+        for chunk in args.chunks_exact(M) {
+            let x: [f64; M] = core::array::from_fn(|i| chunk[i]);
+            let plain = run(&x);
+            let flushed = with_denormals_zero(|| run(&x));
+            assert_eq!(plain, flushed, "angles {x:?}");
+        }
+    }
+
+    /// The bits of sines and cosines, in order.
+    fn bits_of<const M: usize>(sc: &[([f64; M], [f64; M])]) -> Vec<u64> {
+        sc.iter()
+            .flat_map(|(s, c)| s.iter().chain(c))
+            .map(|v| v.to_bits())
+            .collect()
+    }
+
     /// The quadrant is read from the bits of a rounded value, never from a subnormal, so a
     /// denormals-are-zero mode changes nothing: the same bits with it as without, in the
     /// build's lanes, in AVX's and in the fused kernel's (where the machine has FMA), for
@@ -605,36 +657,12 @@ mod tests {
             eprintln!("this machine has no AVX: nothing to compare");
             return;
         }
-        let args: Vec<f64> = arguments()
-            .into_iter()
-            .filter(|x| x.abs() >= 1e-3)
-            .collect();
-        for chunk in args.chunks_exact(7) {
-            let x: [f64; 7] = core::array::from_fn(|i| chunk[i]);
-            let x4: [f64; 4] = core::array::from_fn(|i| chunk[i]);
-            let bits = |(s, c): ([f64; 7], [f64; 7]),
-                        (s4, c4): ([f64; 4], [f64; 4]),
-                        (sf, cf): ([f64; 7], [f64; 7])| {
-                let all = s
-                    .into_iter()
-                    .chain(c)
-                    .chain(s4)
-                    .chain(c4)
-                    .chain(sf)
-                    .chain(cf);
-                all.map(f64::to_bits).collect::<Vec<_>>()
-            };
-            let run = || {
-                bits(
-                    build_lanes_out_of_line(&x),
-                    four_lanes_out_of_line(&x4),
-                    fused_out_of_line(&x),
-                )
-            };
-            let plain = run();
-            let flushed = with_denormals_zero(run);
-            assert_eq!(plain, flushed, "angles {x:?}");
-        }
+        unchanged_by_denormals_zero::<7>(|x| {
+            let x4: [f64; 4] = core::array::from_fn(|i| x[i]);
+            let mut all = bits_of(&[build_lanes_out_of_line(x), fused_out_of_line(x)]);
+            all.extend(bits_of(&[four_lanes_out_of_line(&x4)]));
+            all
+        });
     }
 
     #[cfg(statics_avx512)]
@@ -655,19 +683,7 @@ mod tests {
             eprintln!("this machine has no AVX-512F, AVX and FMA: nothing to compare");
             return;
         }
-        let args: Vec<f64> = arguments()
-            .into_iter()
-            .filter(|x| x.abs() >= 1e-3)
-            .collect();
-        for chunk in args.chunks_exact(14) {
-            let x: [f64; 14] = core::array::from_fn(|i| chunk[i]);
-            let bits = |(s, c): ([f64; 14], [f64; 14])| {
-                s.into_iter().chain(c).map(f64::to_bits).collect::<Vec<_>>()
-            };
-            let plain = bits(eight_lanes_out_of_line(&x));
-            let flushed = bits(with_denormals_zero(|| eight_lanes_out_of_line(&x)));
-            assert_eq!(plain, flushed, "angles {x:?}");
-        }
+        unchanged_by_denormals_zero::<14>(|x| bits_of(&[eight_lanes_out_of_line(x)]));
     }
 
     /// Every path says an angle beyond the bound, an infinity or a NaN is there, in every lane
@@ -730,20 +746,13 @@ mod tests {
             eprintln!("this machine has no AVX: nothing to compare");
             return;
         }
-        // Quads (the lanes of `F64x4`) flattened: entry `4k + i` is lane `i` of quad `k`.
+        // SAFETY (in `quads`): the machine has AVX (tested above).
         fn quads<const M: usize, const Q: usize>(
             x: &[f64; M],
             s: &mut [f64; M],
             c: &mut [f64; M],
         ) -> bool {
-            let q: [[f64; 4]; Q] = core::array::from_fn(|k| core::array::from_fn(|i| x[4 * k + i]));
-            let (mut qs, mut qc) = ([[0.0; 4]; Q], [[0.0; 4]; Q]);
-            // SAFETY: the machine has AVX (tested above).
-            let inside = unsafe { sin_cos_quads_x4(&q, &mut qs, &mut qc) };
-            for k in 0..M {
-                (s[k], c[k]) = (qs[k / 4][k % 4], qc[k / 4][k % 4]);
-            }
-            inside
+            through_quads::<M, Q>(|q, qs, qc| unsafe { sin_cos_quads_x4(q, qs, qc) }, x, s, c)
         }
         same_bits::<4>(quads::<4, 1>);
         same_bits::<28>(quads::<28, 7>);

@@ -10,7 +10,7 @@
 use super::super::{fast_two_sum, two_diff, TRIG_KERNEL_BOUND};
 use super::super::{put, S1, S2, S3, S4, S5, S6};
 use super::super::{C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, PIO2_3T, ROUNDER};
-use super::{kernel_x4_fused, X4};
+use super::{fused_quads_from, kernel_x4_fused, X4};
 use core::arch::x86_64::*;
 use core::ops::{Add, BitAnd, BitOr, BitXor, Mul, Neg, Sub};
 
@@ -46,14 +46,7 @@ pub(super) unsafe fn sin_cos<const M: usize>(
         inside &= octet_inside;
         at += 8;
     }
-    while at < M {
-        let (vs, vc, quad_inside) = kernel_x4_fused(X4::load_lanes(x, at));
-        put(s, at, &vs.store());
-        put(c, at, &vc.store());
-        inside &= quad_inside;
-        at += 4;
-    }
-    inside
+    inside & fused_quads_from(x, s, c, at)
 }
 
 /// Quads (the lanes of `F64x4`) in pairs, one octet each, and a last odd one as a fused quad;
