@@ -392,7 +392,9 @@
 //! evaluation of configuration `i`: bit for bit where the `f64` path takes its sines from the
 //! SIMD kernel as lanes always do (builds with AVX, robots with a loop form), to rounding where
 //! it calls libm (see [`lanes`](crate::lanes) for that, and for what comparisons mean on lanes:
-//! use them for generated functions, the solvers on `f64`).
+//! use them for generated functions, the solvers on `f64`). On the default x86-64 build an
+//! `F64x4` call runs in AVX2 registers where the machine has them, found at run time (the
+//! same bits; the Panda's `g` in about 14 ns per configuration on an AMD EPYC).
 //!
 //! ```
 //! use constrained_statics::nalgebra::{SVector, Vector2};
