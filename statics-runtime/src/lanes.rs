@@ -1,5 +1,5 @@
 //! SIMD lanes as a scalar: [`F64x4`] (four `f64`) and [`F32x8`] (eight `f32`) implement
-//! nalgebra's [`RealField`], so they are a [`Real`] and every generated function
+//! nalgebra's [`RealField`], so they are a [`Real`](crate::Real) and every generated function
 //! accepts them as `T`: one call evaluates four (eight) configurations.
 //!
 //! ```
@@ -42,7 +42,7 @@
 //!
 //! **Registers.** On the default x86-64 build (SSE2, `std`), a generated function called with
 //! `F64x4` runs a second copy of itself compiled for AVX2 and FMA when the machine has them
-//! (one test of three cached flags a call; [`in_widest_registers`]): its four lanes are then one
+//! (one test of three cached flags a call; `Real::in_widest_registers`): its four lanes are then one
 //! AVX register, not two SSE2 ones. The same operations, so the same bits (a unit test compares
 //! the two copies). The Panda's `g` per configuration, default build: 60 → 26 (the kernel) →
 //! 17–18 (its AVX-512 lanes) → 13–14 ns (this), and 13 ns on a native AVX-512 build
@@ -61,7 +61,6 @@
 //! `SimdValue` these types are one lane (`LANES = 1`, `Element = Self`): nalgebra sees a scalar.
 
 use crate::math::simd;
-use crate::Real;
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 use core::fmt;
 use core::ops::{
@@ -74,32 +73,14 @@ use simba::scalar::SubsetOf;
 #[cfg(all(target_arch = "x86_64", not(target_feature = "avx")))]
 mod quad;
 /// `F64x4`'s lanes on x86-64 without AVX: plain scalar code that LLVM widens to the registers
-/// of the function it is compiled in (`quad`), so [`in_widest_registers`] can widen them.
+/// of the function it is compiled in (`quad`), so `Real::in_widest_registers` can widen them.
 #[cfg(all(target_arch = "x86_64", not(target_feature = "avx")))]
 type Lanes4 = quad::Quad;
 /// `F64x4`'s lanes: `wide`'s, in the build's own registers.
 #[cfg(not(all(target_arch = "x86_64", not(target_feature = "avx"))))]
 type Lanes4 = wide::f64x4;
 
-/// Runs `body`, the body of a generated function with scalar `T`: as it is, or, for
-/// [`F64x4`] on an x86-64 `std` build without AVX (the default build) on a machine with AVX2
-/// and FMA, in a second copy of it compiled for those features, where its four lanes are one
-/// AVX register instead of two SSE2 ones.
-///
-/// The same operations either way, each correctly rounded, so the same bits (`tests/lanes.rs`
-/// compares lanes with the scalar evaluation on both paths); the trigonometry picks its own
-/// lanes at run time as before (`math::sin_cos_array`). Measured on the Panda, default build,
-/// per configuration: `g` 17.2–17.5 → 13.0–13.9 ns, the flange Jacobian 22.8–23.3 → 16.9–18.5
-/// (`examples/min_time.rs`, binaries in turn; `docs/performance.md` §7). For every other
-/// scalar, and on other builds, this is `body()` and nothing more: the test is a constant of
-/// `T`, and the second copy is not even compiled. Generated code calls it; users need not.
-#[doc(hidden)]
-#[inline(always)]
-pub fn in_widest_registers<T: Real, R>(body: impl FnOnce() -> R) -> R {
-    wider::run::<T, R>(body)
-}
-
-/// [`in_widest_registers`] where `F64x4` can be widened at run time.
+/// `Real::in_widest_registers` where `F64x4` can be widened at run time.
 #[cfg(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx")))]
 pub(crate) mod wider {
     use super::F64x4;
@@ -141,7 +122,7 @@ pub(crate) mod wider {
     }
 }
 
-/// [`in_widest_registers`] elsewhere: the build's registers are the widest it uses.
+/// `Real::in_widest_registers` elsewhere: the build's registers are the widest it uses.
 #[cfg(not(all(target_arch = "x86_64", feature = "std", not(target_feature = "avx"))))]
 pub(crate) mod wider {
     use crate::Real;
@@ -846,7 +827,7 @@ mod tests {
         for _ in 0..20_000 {
             let x: [F64x4; 3] =
                 core::array::from_fn(|_| F64x4::from_lanes(core::array::from_fn(|_| next())));
-            let wide = super::in_widest_registers::<F64x4, _>(
+            let wide = <F64x4 as crate::Real>::in_widest_registers(
                 #[inline(always)]
                 move || arithmetic(x),
             );

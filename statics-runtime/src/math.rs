@@ -55,9 +55,19 @@ pub use simd::sin_cos_build_lanes;
 /// The scalars generated code works with: any [`RealField`] that is `Copy` — `f32`, `f64`,
 /// forward-mode dual numbers such as num-dual's `Dual64`.
 pub trait Real: RealField + Copy {
-    /// Runs `body`, the body of a generated function: for [`F64x4`] on the default x86-64
-    /// build, possibly compiled a second time for wider registers
-    /// ([`lanes::in_widest_registers`], which says when); for every other scalar, `body()`.
+    /// Runs `body`, the body of a generated function with scalar `T`: as it is, or, for
+    /// [`F64x4`] on an x86-64 `std` build without AVX (the default build) on a machine with AVX2
+    /// and FMA, in a second copy of it compiled for those features, where its four lanes are one
+    /// AVX register instead of two SSE2 ones.
+    ///
+    /// The same operations either way, each correctly rounded, so the same bits (`tests/lanes.rs`
+    /// compares lanes with the scalar evaluation on both paths); the trigonometry picks its own
+    /// lanes at run time as before (`math::sin_cos_array`). Measured on the Panda, default build,
+    /// per configuration: `g` 17.2–17.5 → 13.0–13.9 ns, the flange Jacobian 22.8–23.3 → 16.9–18.5
+    /// (`examples/min_time.rs`, binaries in turn; `docs/performance.md` §7). For every other
+    /// scalar, and on other builds, this is `body()` and nothing more: the test is a constant of
+    /// `T`, and the second copy is not even compiled.
+    ///
     /// Generated code calls it (`T::in_widest_registers(…)`); the blanket impl below is the
     /// only one, so no scalar can change it.
     #[doc(hidden)]

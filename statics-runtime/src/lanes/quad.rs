@@ -2,7 +2,7 @@
 //! every operation lane by lane in plain scalar code. LLVM turns the four lanes into SIMD
 //! instructions as wide as the function they end up in: two SSE2 registers in the default
 //! build's code, one AVX register in the copy compiled for AVX2 at run time
-//! (`lanes::in_widest_registers`). `wide::f64x4`, which picks its instructions when `wide` is
+//! (`Real::in_widest_registers`). `wide::f64x4`, which picks its instructions when `wide` is
 //! compiled, would stay two SSE2 registers there. Every operation is the IEEE one, lane by lane,
 //! so the bits are those of `wide::f64x4` (and of `f64`).
 
